@@ -1,0 +1,337 @@
+"""Command-line plumbing shared by the ``metro``, ``nesting`` and ``feeddrive`` CLIs.
+
+One place for what every subcommand needs: the click group with ``--version``,
+``-v/-q`` and ``--debug``; the exit codes; one-line error messages; ``--json``
+output; atomic files and report folders; saving figures.
+
+Exit codes (STYLE.md):
+
+====  ==========================================================
+0     ok
+1     ran, but a verdict failed (a feature out of tolerance)
+2     usage error (bad option, missing argument, would overwrite)
+3     input or units error (unreadable file, bad field, no scale)
+4     computation failed (fit did not converge, unstable simulation)
+70    internal error (a bug: please report it with ``--debug`` output)
+====  ==========================================================
+
+Subcommands are discovered, not listed: every module ``<package>.commands.<name>``
+that defines ``command`` (a ``click.Command``) becomes the subcommand ``<name>``
+(underscores become hyphens). Command modules import only ``click`` at module level,
+so ``--help`` starts fast; heavy imports live inside the command functions.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import json
+import logging
+import math
+import os
+import pkgutil
+import shutil
+import sys
+import tempfile
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import click
+
+EXIT_OK = 0
+EXIT_VERDICT = 1
+EXIT_USAGE = 2
+EXIT_INPUT = 3
+EXIT_COMPUTATION = 4
+EXIT_INTERNAL = 70
+
+EXIT_CODES_HELP = (
+    "Exit codes: 0 ok; 1 ran, verdict failed (out of tolerance); 2 usage error; "
+    "3 input or units error; 4 computation failed; 70 internal error."
+)
+
+_DISTRIBUTION = "laserkit"
+
+
+def toolkit_version() -> str:
+    """Return the installed distribution's version (``0+unknown`` when not installed)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(_DISTRIBUTION)
+    except PackageNotFoundError:  # pragma: no cover - running from a bare checkout
+        return "0+unknown"
+
+
+class CliState:
+    """What the group options set, available to subcommands as ``ctx.obj``."""
+
+    def __init__(self, prog: str = "") -> None:
+        self.prog = prog
+        self.debug = False
+        self.verbosity = 0
+
+
+def _exit_code_of(exc: BaseException) -> int | None:
+    """Exit code carried by a toolkit exception (``exit_code`` attribute), else None."""
+    code = getattr(exc, "exit_code", None)
+    return code if isinstance(code, int) else None
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+class ToolkitGroup(click.Group):
+    """A click group that discovers its subcommands and turns exceptions into exit codes.
+
+    Toolkit exceptions carry ``exit_code`` (3 for input errors, 4 for failed
+    computations); they print as ``prog: error: message`` on one line. Any other
+    exception is an internal error (exit 70). ``--debug`` re-raises instead.
+    """
+
+    def __init__(self, *args: Any, commands_package: str, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self._commands_package = commands_package
+
+    def _module_names(self) -> dict[str, str]:
+        pkg = importlib.import_module(self._commands_package)
+        names = {}
+        for info in pkgutil.iter_modules(pkg.__path__):
+            if not info.name.startswith("_"):
+                names[info.name.replace("_", "-")] = info.name
+        return names
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(super().list_commands(ctx)) | set(self._module_names()))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        cmd = super().get_command(ctx, cmd_name)
+        if cmd is not None:
+            return cmd
+        module_name = self._module_names().get(cmd_name)
+        if module_name is None:
+            return None
+        module = importlib.import_module(f"{self._commands_package}.{module_name}")
+        return module.command
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
+            raise
+        except KeyboardInterrupt:
+            raise
+        except Exception as exc:  # noqa: BLE001 - the CLI's last line of defence
+            state = ctx.obj if isinstance(ctx.obj, CliState) else None
+            prog = state.prog if state else ctx.info_name
+            if state is not None and state.debug:
+                raise
+            code = _exit_code_of(exc)
+            if code is None:
+                if isinstance(exc, OSError):
+                    code = EXIT_INPUT
+                    message = f"{exc.strerror or exc}: {exc.filename}" if exc.filename else str(exc)
+                else:
+                    code = EXIT_INTERNAL
+                    message = (
+                        f"internal error: {type(exc).__name__}: {exc} "
+                        "(run again with --debug for the traceback and please report it)"
+                    )
+            else:
+                message = str(exc)
+            click.echo(f"{prog}: error: {_one_line(message)}", err=True)
+            ctx.exit(code)
+
+
+def make_group(prog: str, help_text: str) -> click.Group:
+    """Build the top-level click group of one of the toolkit's CLIs.
+
+    Parameters
+    ----------
+    prog : str
+        Program name (``metro``, ``nesting``, ``feeddrive``); its subcommands are the
+        modules of ``<prog>.commands``.
+    help_text : str
+        First paragraph of ``--help``.
+    """
+
+    @click.group(
+        name=prog,
+        cls=ToolkitGroup,
+        commands_package=f"{prog}.commands",
+        help=f"{help_text}\n\n{EXIT_CODES_HELP}",
+        context_settings={"help_option_names": ["-h", "--help"]},
+    )
+    @click.version_option(toolkit_version(), "--version", prog_name=prog,
+                          message="%(prog)s %(version)s")
+    @click.option("-v", "--verbose", count=True, help="More logging on stderr (repeatable).")
+    @click.option("-q", "--quiet", count=True, help="Less logging on stderr (repeatable).")
+    @click.option("--debug", is_flag=True, help="Show tracebacks instead of one-line errors.")
+    @click.pass_context
+    def group(ctx: click.Context, verbose: int, quiet: int, debug: bool) -> None:
+        state = ctx.ensure_object(CliState)
+        state.prog = prog
+        state.debug = debug
+        state.verbosity = verbose - quiet
+        level = {-1: logging.ERROR, 0: logging.WARNING, 1: logging.INFO}.get(
+            max(-1, min(state.verbosity, 2)), logging.DEBUG
+        )
+        logging.basicConfig(level=level, format=f"{prog}: %(levelname)s: %(message)s",
+                            stream=sys.stderr, force=True)
+
+    return group
+
+
+def run(group: click.Group, prog: str) -> None:
+    """Entry point for a console script: run ``group`` with its state object."""
+    group.main(prog_name=prog, obj=CliState(prog))
+
+
+# ----------------------------------------------------------------------------- options
+
+def json_option(func: Callable) -> Callable:
+    """``--json``: print exactly one JSON document on stdout and nothing else."""
+    return click.option("--json", "as_json", is_flag=True,
+                        help="Print one JSON document on stdout (and nothing else).")(func)
+
+
+def out_options(func: Callable) -> Callable:
+    """``--out DIR`` and ``--overwrite`` for commands that write a report folder."""
+    func = click.option("--overwrite", is_flag=True,
+                        help="Replace an existing --out folder.")(func)
+    return click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
+                        default=None,
+                        help="Write the report (Markdown, JSON, plots) to this folder.")(func)
+
+
+# ----------------------------------------------------------------------------- JSON
+
+def _json_default(obj: Any) -> Any:
+    try:
+        import numpy as np
+    except ImportError:  # pragma: no cover
+        np = None
+    if np is not None:
+        if isinstance(obj, np.generic):
+            return obj.item()
+        if isinstance(obj, np.ndarray):
+            return obj.tolist()
+    if isinstance(obj, Path):
+        return str(obj)
+    if hasattr(obj, "to_dict"):
+        return obj.to_dict()
+    from decimal import Decimal
+
+    if isinstance(obj, Decimal):
+        return str(obj)
+    raise TypeError(f"cannot write {type(obj).__name__} as JSON")
+
+
+def _finite(obj: Any) -> Any:
+    """Replace non-finite floats by None so that the document is strict JSON."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    return obj
+
+
+def json_document(payload: dict[str, Any], *, schema: str, units: dict[str, str]) -> str:
+    """Serialise ``payload`` with the toolkit's envelope: ``schema``, ``version``, ``units``.
+
+    NumPy scalars and arrays, ``Path``, ``Decimal`` (as a string) and objects with
+    ``to_dict()`` are converted; NaN and infinities become ``null``.
+    """
+    doc = {"schema": schema, "version": toolkit_version(), "units": dict(units)}
+    doc.update(payload)
+    text = json.dumps(doc, default=_json_default, allow_nan=True)
+    return json.dumps(_finite(json.loads(text)), indent=2, allow_nan=False) + "\n"
+
+
+def echo_json(payload: dict[str, Any], *, schema: str, units: dict[str, str]) -> None:
+    """Print one JSON document on stdout (see :func:`json_document`)."""
+    click.echo(json_document(payload, schema=schema, units=units), nl=False)
+
+
+# ----------------------------------------------------------------------------- files
+
+def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
+    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
+    path = Path(path)
+    mode = "wb" if isinstance(data, bytes) else "w"
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        text_args = {} if mode == "wb" else {"encoding": "utf-8", "newline": ""}
+        with os.fdopen(fd, mode, **text_args) as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def check_new_output(path: Path | None, overwrite: bool) -> None:
+    """Raise a usage error (exit 2) if ``path`` exists and ``--overwrite`` was not given."""
+    if path is not None and path.exists() and not overwrite:
+        raise click.UsageError(f"{path} exists; pass --overwrite to replace it")
+
+
+@contextlib.contextmanager
+def report_folder(out_dir: str | os.PathLike, *, overwrite: bool = False) -> Iterator[Path]:
+    """Yield a temporary folder that becomes ``out_dir`` only if the block succeeds.
+
+    The temporary folder sits beside ``out_dir`` (same file system), so the final
+    step is a rename. On any exception it is removed and ``out_dir`` is left as it
+    was: a failed run leaves no half-written report. An existing ``out_dir`` is
+    refused (exit 2) unless ``overwrite``.
+    """
+    out_dir = Path(out_dir)
+    check_new_output(out_dir, overwrite)
+    parent = out_dir.resolve().parent
+    if not parent.is_dir():
+        raise click.UsageError(f"cannot write {out_dir}: folder {parent} does not exist")
+    tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".tmp"))
+    try:
+        yield tmp
+        if out_dir.exists():
+            old = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".old"))
+            os.replace(out_dir, old / "previous")
+            os.replace(tmp, out_dir)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, out_dir)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def save_figure(fig: Any, path: str | os.PathLike, *, dpi: int = 150) -> Path:
+    """Save a matplotlib figure atomically and close it (only the CLI saves figures)."""
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    finally:
+        plt.close(fig)
+    return path
+
+
+def use_agg() -> None:
+    """Select matplotlib's non-interactive Agg backend (call before pyplot is imported)."""
+    import matplotlib
+
+    matplotlib.use("Agg")

@@ -1,0 +1,201 @@
+"""The CLI plumbing every command shares: groups, exit codes, errors, JSON, report folders."""
+
+import json
+import subprocess
+import sys
+
+import click
+import pytest
+from click.testing import CliRunner
+
+from metro import clikit
+from metro.errors import ComputationError as MetroComputationError
+from metro.errors import InputError as MetroInputError
+from nesting.errors import InputError as NestingInputError
+
+PROGS = ["metro", "nesting", "feeddrive"]
+
+
+def _group(prog):
+    module = __import__(f"{prog}.cli", fromlist=["cli"])
+    return module.cli
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_help_lists_exit_codes_and_options(prog):
+    result = CliRunner().invoke(_group(prog), ["--help"])
+    assert result.exit_code == 0, result.output
+    for text in ("--version", "--verbose", "--quiet", "--debug", "Exit codes: 0 ok"):
+        assert text in result.output
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_version(prog):
+    result = CliRunner().invoke(_group(prog), ["--version"])
+    assert result.exit_code == 0
+    assert result.output.strip() == f"{prog} {clikit.toolkit_version()}"
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_unknown_option_is_usage_error(prog):
+    result = CliRunner().invoke(_group(prog), ["--no-such-option"])
+    assert result.exit_code == 2
+    assert "No such option" in result.output
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_unknown_subcommand_is_usage_error(prog):
+    result = CliRunner().invoke(_group(prog), ["no-such-command"])
+    assert result.exit_code == 2
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_module_entry_point(prog):
+    proc = subprocess.run([sys.executable, "-m", prog, "--version"], capture_output=True,
+                          text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip().startswith(prog)
+
+
+@pytest.mark.parametrize("prog", PROGS)
+def test_help_does_not_import_heavy_modules(prog):
+    """`--help` must start fast: no numpy-heavy stacks imported for the listing."""
+    code = (
+        f"import sys; from {prog}.cli import cli\n"
+        "try:\n    cli.main(['--help'], standalone_mode=False)\nexcept SystemExit:\n    pass\n"
+        "heavy = [m for m in ('matplotlib', 'cv2', 'ezdxf', 'control', 'scipy', 'shapely')"
+        " if m in sys.modules]\n"
+        "print('HEAVY=' + ','.join(heavy))"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip().splitlines()[-1] == "HEAVY=", proc.stdout
+
+
+# A throw-away group built with the same factory, to exercise the error paths.
+def _toy_group():
+    group = clikit.make_group("metro", "Toy.")
+
+    @group.command("input")
+    def _input():
+        raise MetroInputError("part.csv line 17: expected 2 or 3 numbers (x, y[, z]), got 1")
+
+    @group.command("nest-input")
+    def _nest_input():
+        raise NestingInputError("plan.dxf: no closed contours")
+
+    @group.command("compute")
+    def _compute():
+        raise MetroComputationError("least-squares fit did not converge")
+
+    @group.command("bug")
+    def _bug():
+        raise KeyError("oops")
+
+    @group.command("missing")
+    def _missing():
+        open("/nonexistent/file.csv")  # noqa: SIM115
+
+    @group.command("verdict")
+    @click.pass_context
+    def _verdict(ctx):
+        ctx.exit(clikit.EXIT_VERDICT)
+
+    @group.command("doc")
+    @clikit.json_option
+    def _doc(as_json):
+        import numpy as np
+
+        clikit.echo_json({"value": np.float64(1.5), "arr": np.arange(3), "nan": float("nan")},
+                         schema="toy/1", units={"value": "mm"})
+
+    @group.command("report")
+    @clikit.out_options
+    @click.option("--fail", is_flag=True)
+    def _report(out_dir, overwrite, fail):
+        with clikit.report_folder(out_dir, overwrite=overwrite) as tmp:
+            (tmp / "report.md").write_text("# half\n")
+            if fail:
+                raise MetroComputationError("simulation diverged")
+            (tmp / "report.json").write_text("{}\n")
+
+    return group
+
+
+@pytest.mark.parametrize(
+    ("cmd", "code", "message"),
+    [
+        ("input", 3, "metro: error: part.csv line 17: expected 2 or 3 numbers (x, y[, z]), got 1"),
+        ("nest-input", 3, "metro: error: plan.dxf: no closed contours"),
+        ("compute", 4, "metro: error: least-squares fit did not converge"),
+        ("missing", 3, "metro: error: No such file or directory: /nonexistent/file.csv"),
+    ],
+)
+def test_errors_are_one_line_with_exit_code(cmd, code, message):
+    result = CliRunner().invoke(_toy_group(), [cmd])
+    assert result.exit_code == code
+    assert result.stderr.strip() == message
+    assert "Traceback" not in result.output
+
+
+def test_internal_error_is_70_and_asks_for_debug():
+    result = CliRunner().invoke(_toy_group(), ["bug"])
+    assert result.exit_code == 70
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert "internal error: KeyError" in lines[0] and "--debug" in lines[0]
+
+
+def test_debug_re_raises():
+    result = CliRunner().invoke(_toy_group(), ["--debug", "input"])
+    assert isinstance(result.exception, MetroInputError)
+
+
+def test_verdict_exit_code():
+    assert CliRunner().invoke(_toy_group(), ["verdict"]).exit_code == 1
+
+
+def test_json_document_envelope():
+    result = CliRunner().invoke(_toy_group(), ["doc", "--json"])
+    assert result.exit_code == 0
+    doc = json.loads(result.stdout)
+    assert doc["schema"] == "toy/1"
+    assert doc["version"] == clikit.toolkit_version()
+    assert doc["units"] == {"value": "mm"}
+    assert doc["value"] == 1.5 and doc["arr"] == [0, 1, 2] and doc["nan"] is None
+
+
+def test_report_folder_is_atomic(tmp_path):
+    out = tmp_path / "rep"
+    group = _toy_group()
+    runner = CliRunner()
+    failed = runner.invoke(group, ["report", "--out", str(out), "--fail"])
+    assert failed.exit_code == 4
+    assert list(tmp_path.iterdir()) == []  # nothing half-written, no temp folder left
+    ok = runner.invoke(group, ["report", "--out", str(out)])
+    assert ok.exit_code == 0
+    assert sorted(p.name for p in out.iterdir()) == ["report.json", "report.md"]
+    again = runner.invoke(group, ["report", "--out", str(out)])
+    assert again.exit_code == 2 and "--overwrite" in again.output
+    replaced = runner.invoke(group, ["report", "--out", str(out), "--overwrite"])
+    assert replaced.exit_code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]
+    failed_over = runner.invoke(group, ["report", "--out", str(out), "--overwrite", "--fail"])
+    assert failed_over.exit_code == 4
+    assert (out / "report.json").exists()  # the previous report survives a failed run
+
+
+def test_atomic_write_leaves_no_temp_on_error(tmp_path):
+    target = tmp_path / "a.txt"
+    clikit.atomic_write(target, "one\n")
+    with pytest.raises(TypeError):
+        clikit.atomic_write(target, 12345)  # not str or bytes
+    assert target.read_text() == "one\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.txt"]
+
+
+def test_bundled_data_is_found():
+    from metro.resources import data_path
+
+    with pytest.raises(FileNotFoundError, match="no bundled data file"):
+        data_path("machines/no-such-preset.toml")
