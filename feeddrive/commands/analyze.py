@@ -1,0 +1,117 @@
+"""``feeddrive analyze``: linear analysis of one axis's position loop (python-control)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import (
+    axis_option,
+    controller_options,
+    load,
+    preset_options,
+)
+from metro.clikit import echo_json, json_option, out_options
+
+SCHEMA = "feeddrive.analyze/1"
+UNITS = {"damping_ratio": "1", "loop_damping_ratio": "1", "gain_margin": "1",
+         "poles": "rad/s [re, im]", "kp": "bit/mm", "kd": "Kd*Kc V per (1 mm / 10 ms)",
+         "kff": "bit/V"}
+INERTIA_CHOICES = ("motor", "total")  # = feeddrive.model.INERTIA_CHOICES (kept light)
+
+
+def _num(v: float, fmt: str = ".4g") -> str:
+    return "inf" if math.isinf(v) else ("-" if math.isnan(v) else format(v, fmt))
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """Plain-text summary of an analysis document."""
+    a = doc["analysis"]
+    m = a["model"]
+    poles = ", ".join(f"{re:.4g}{im:+.4g}j" for re, im in a["poles"])
+    return [
+        f"{doc['machine']} axis {m['axis']}: Kp = {doc['panel']['kp']:g} bit/mm, "
+        f"Kd = {doc['panel']['kd']:g}, Kff = {doc['panel']['kff']:g}",
+        f"  Kv = {m['kv_per_s']:.4g} 1/s, K1 = {m['k1_rad_per_v_s']:.5g} rad/(V s), "
+        f"tau = {m['tau_s'] * 1e3:.4f} ms ({m['inertia']} inertia), "
+        f"delay = {m['delay_s'] * 1e3:g} ms",
+        f"  closed-loop poles [rad/s]: {poles}",
+        f"  stable: {'yes' if a['stable'] else 'NO'}",
+        f"  damping ratio (dominant pole): {_num(a['damping_ratio'], '.4f')}, "
+        f"of the loop (1+Kv Td)/(2 sqrt(Kv tau)): {_num(a['loop_damping_ratio'], '.4f')}",
+        f"  natural frequency: {_num(a['natural_frequency_rad_s'])} rad/s",
+        f"  gain margin: {_num(a['gain_margin_db'])} dB at "
+        f"{_num(a['phase_crossover_rad_s'])} rad/s",
+        f"  phase margin: {_num(a['phase_margin_deg'])} deg at "
+        f"{_num(a['gain_crossover_rad_s'])} rad/s",
+        f"  bandwidth (-3 dB): {_num(a['bandwidth_rad_s'])} rad/s "
+        f"({_num(a['bandwidth_hz'])} Hz)",
+        f"  step: overshoot {_num(a['overshoot_percent'], '.2f')} %, rise "
+        f"{_num(a['rise_time_s'] * 1e3)} ms, settling (2 %) {_num(a['settling_time_s'] * 1e3)}"
+        " ms",
+    ]
+
+
+@click.command(name="analyze", help=(
+    "Linear analysis of an axis's position loop: speed loop K1/(1+tau s) (3.16), "
+    "transmission Kg/s, P+D controller and feed-forward (3.23), optional CNC delay Ts "
+    "(Pade). Prints closed-loop poles, damping, gain and phase margins, bandwidth and step "
+    "figures; --out writes report.md, report.json, bode.png and step.png."))
+@preset_options
+@axis_option
+@controller_options
+@click.option("--delay/--no-delay", default=False, show_default=True,
+              help="Add a pure delay of one CNC period Ts (Pade approximation).")
+@click.option("--pade-order", type=click.IntRange(1, 10), default=3, show_default=True,
+              help="Order of the Pade approximation of the delay.")
+@click.option("--inertia", type=click.Choice(INERTIA_CHOICES), default="motor",
+              show_default=True,
+              help="Inertia in tau_m: the motor's (the thesis's tau) or the axis total Jt.")
+@json_option
+@out_options
+def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
+            kd: float | None, kff: float | None, delay: bool, pade_order: int, inertia: str,
+            as_json: bool, out_dir: Any, overwrite: bool) -> None:
+    from feeddrive import derived, model, units
+
+    machine = load(preset, overrides)
+    drive = model.drive_model(machine, axis, kp=kp, kd=kd, kff=kff, delay=delay,
+                              pade_order=pade_order, inertia=inertia)
+    result = model.analyze(drive)
+    panel = units.gains_to_panel(drive.gains, kc_v_per_bit=derived.kc_v_per_bit(machine.dac),
+                                 umax_v=machine.dac.umax_v,
+                                 fmax_mm_min=machine.cnc.fmax_mm_min)
+    doc = {"machine": machine.name, "source": machine.source, "axis": drive.axis,
+           "panel": panel.to_dict(), "analysis": result.to_dict()}
+    if out_dir is not None:
+        _write_report(result, doc, out_dir, overwrite)
+    if as_json:
+        echo_json(doc, schema=SCHEMA, units=UNITS)
+        return
+    for line in summary_lines(doc):
+        click.echo(line)
+    if out_dir is not None:
+        click.echo(f"report written to {out_dir}")
+
+
+def _write_report(result: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from feeddrive.plot_model import plot_bode, plot_step
+
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
+        plot_bode(result, ax=axes)
+        save_figure(fig, tmp / "bode.png")
+        fig, ax = plt.subplots(figsize=(7, 4))
+        plot_step(result, ax=ax)
+        save_figure(fig, tmp / "step.png")
+        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
+        md = ["# Position-loop analysis", "", "```", *summary_lines(doc), "```", "",
+              "![Bode plot](bode.png)", "", "![Step response](step.png)", ""]
+        atomic_write(tmp / "report.md", "\n".join(md))

@@ -1,0 +1,118 @@
+"""``feeddrive machine``: list the machine presets and show one axis's constants."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import (
+    axis_option,
+    controller_options,
+    load,
+    preset_options,
+)
+from metro.clikit import echo_json, json_option
+
+SCHEMA_SHOW = "feeddrive.machine-show/1"
+SCHEMA_LIST = "feeddrive.machine-list/1"
+
+# units of the JSON keys whose names do not carry them
+SHOW_UNITS = {
+    "ka": "1", "alpha": "1", "kp": "bit/mm", "kp_for_feed": "bit/mm",
+    "kd": "Kd*Kc V per (1 mm / 10 ms)", "kff": "bit/V", "damping_ratio": "1",
+    "ff_percent": "% of 1/(K1 Kg)",
+}
+
+
+@click.group(name="machine", help="Machine presets: list them, show one axis.")
+def command() -> None:
+    """The ``machine`` group."""
+
+
+@command.command(name="list", help="List the bundled machine presets.")
+@json_option
+def list_cmd(as_json: bool) -> None:
+    from feeddrive.params import list_presets, load_machine
+
+    rows = []
+    for name in list_presets():
+        m = load_machine(name)
+        rows.append({"preset": name, "name": m.name, "axes": list(m.axis_names),
+                     "description": m.description})
+    if as_json:
+        echo_json({"presets": rows}, schema=SCHEMA_LIST, units={})
+        return
+    for r in rows:
+        click.echo(f"{r['preset']:<20} {r['name']}  (axes {', '.join(r['axes'])})")
+
+
+def show_payload(machine: Any, axis: str, *, kp: float | None, kd: float | None,
+                 kff: float | None, feed_mm_min: float | None) -> dict[str, Any]:
+    """The document ``machine show --json`` prints (keys are a contract)."""
+    from feeddrive import derived, moments
+
+    ax = machine.axis(axis)
+    consts = derived.axis_constants(machine, axis, kp=kp, kd=kd, kff=kff,
+                                    feed_mm_min=feed_mm_min).to_dict()
+    consts.pop("axis")
+    mo = moments.axis_moments(ax).to_dict()
+    gains = derived.loop_gains(machine, axis, kp=kp, kd=kd, kff=kff)
+    return {
+        "machine": {"name": machine.name, "description": machine.description,
+                    "source": machine.source},
+        "axis": ax.name,
+        "derived": consts,
+        "moments": {"rapid": mo["rapid"], "cutting": mo["cutting"],
+                    "accel_check": mo["accel_check"]},
+        "inertia": mo["inertia"],
+        "cnc": {"ts_s": machine.cnc.ts_s, "fmax_mm_min": machine.cnc.fmax_mm_min,
+                "umax_v": machine.dac.umax_v, "dac_bits": machine.dac.bits},
+        "gains": gains.to_dict(),
+        "parameters": ax.to_dict(),
+    }
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, bool):
+        return "yes" if v else "NO"
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+@command.command(name="show", help=(
+    "Show an axis's parameters, derived constants (Ub, Ka, tau, K1, Kc, Kg, BLU, Kp for a "
+    "feed, Kv, damping), resistance moments and inertia (thesis 3.9-3.44, 4.1-4.36)."))
+@preset_options
+@axis_option
+@controller_options
+@click.option("--feed", "feed_mm_min", type=float, default=None,
+              help="Feed [mm/min] for 'Kp for feed' (3.22) and v/Kv; default: the axis's "
+                   "maximum cutting feed.")
+@json_option
+def show_cmd(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
+             kd: float | None, kff: float | None, feed_mm_min: float | None,
+             as_json: bool) -> None:
+    machine = load(preset, overrides)
+    doc = show_payload(machine, axis, kp=kp, kd=kd, kff=kff, feed_mm_min=feed_mm_min)
+    if as_json:
+        echo_json(doc, schema=SCHEMA_SHOW, units=SHOW_UNITS)
+        return
+    click.echo(f"{doc['machine']['name']} ({doc['machine']['source']}), axis {doc['axis']}")
+    for section in ("cnc", "derived", "gains", "inertia"):
+        click.echo(f"\n[{section}]")
+        for k, v in doc[section].items():
+            unit = SHOW_UNITS.get(k, "")
+            click.echo(f"  {k:<28} {_fmt(v)}{'  [' + unit + ']' if unit else ''}")
+    click.echo("\n[moments]")
+    click.echo(f"  {'':<14}{'static_nm':>12}{'dynamic_nm':>12}{'total_nm':>12}"
+               f"{'accel_rad_s2':>14}")
+    for duty in ("rapid", "cutting"):
+        d = doc["moments"][duty]
+        click.echo(f"  {duty:<14}{d['static_nm']:>12.4f}{d['dynamic_nm']:>12.4f}"
+                   f"{d['total_nm']:>12.4f}{d['accel_rad_s2']:>14.4f}")
+    chk = doc["moments"]["accel_check"]
+    click.echo(f"\n[accel_check] eps_max = M/Jt = {chk['max_accel_rad_s2']:.4f} rad/s^2 -> "
+               f"{chk['max_accel_m_s2']:.4f} m/s^2 (required {chk['required_accel_m_s2']:g}): "
+               f"{'ok' if chk['ok'] else 'NOT REACHABLE'}")

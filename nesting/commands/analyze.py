@@ -1,0 +1,113 @@
+"""``nesting analyze PLAN``: material utilisation and geometry of a DXF or image plan."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from nesting.commands._options import load_plan, plan_options
+
+
+def summary_lines(u: Any) -> list[str]:
+    """Short human summary of a utilisation result (stdout without --json)."""
+    d = u.to_dict()
+    s = d["sheet"]
+    lines = [f"{d['source']}: g = {d['utilisation_percent']:.3f} %",
+             f"  sheet {s['width_mm']:g} x {s['height_mm']:g} mm, S = {s['area_mm2']:.1f} mm2 "
+             f"({s['source']})",
+             f"  P = {d['parts_area_mm2']:.1f} mm2, G = {d['holes_area_mm2']:.1f} mm2, "
+             f"AP = {d['used_area_mm2']:.1f} mm2",
+             f"  {d['part_count']} parts, {d['hole_count']} holes, cut length "
+             f"{d['cut_length_mm']:.1f} mm, {d['pierce_count']} pierces"]
+    if d["scale_px_per_mm"] is not None:
+        lines.append(f"  scale {d['scale_px_per_mm']:.4f} px/mm ({d['scale']['method']})")
+    fr = d["largest_free_rectangle"]
+    if fr:
+        lines.append(f"  largest free rectangle {fr['width_mm']:.1f} x {fr['height_mm']:.1f} mm")
+    return lines
+
+
+def warn_problems(plan: Any) -> None:
+    """Reader notes and ignored items as warnings on stderr."""
+    for p in plan.problems:
+        where = f" ({p.where})" if p.where else ""
+        click.echo(f"nesting: warning: {plan.source}: {p.code}: {p.message}{where}", err=True)
+    if plan.ignored:
+        click.echo(f"nesting: warning: {plan.source}: {len(plan.ignored)} item(s) left out "
+                   "(text, small blobs, open contours; see the report)", err=True)
+
+
+def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
+                 schema: str, quote: Any = None) -> None:
+    """Write report.md, report.json and the plots into ``out_dir``."""
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from nesting.plot import plot_utilisation
+    from nesting.report import UNITS, report_markdown
+
+    units = dict(UNITS)
+    if quote is not None:
+        units["money"] = quote.currency
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        images = {}
+        fig, ax = plt.subplots(figsize=(9, 6.5))
+        plot_utilisation(u, ax=ax)
+        save_figure(fig, tmp / "plan.png")
+        images["plan, parts and free rectangle"] = "plan.png"
+        if u.plan.kind == "image":
+            from nesting import raster
+
+            overlay = getattr(raster, "plot_overlay", None)  # nest-raster's overlay, if present
+            if overlay is not None:
+                fig, ax = plt.subplots(figsize=(9, 6.5))
+                overlay(u.plan, ax=ax)
+                save_figure(fig, tmp / "overlay.png")
+                images["segmentation overlay"] = "overlay.png"
+        if quote is not None:
+            from nesting.quote import plot_quote
+
+            fig, ax = plt.subplots(figsize=(7, 4))
+            plot_quote(quote, ax=ax)
+            save_figure(fig, tmp / "quote.png")
+            images["price split"] = "quote.png"
+        atomic_write(tmp / "report.json", json_document(doc, schema=schema, units=units))
+        atomic_write(tmp / "report.md", report_markdown(doc, images=images))
+
+
+@click.command(name="analyze", epilog=EXIT_CODES_HELP)
+@click.argument("plan", type=click.Path(dir_okay=False, path_type=Path))
+@plan_options
+@click.option("--no-remnant", is_flag=True, help="Skip the largest-free-rectangle search.")
+@json_option
+@out_options
+def command(plan: Path, plan_opts: Any, no_remnant: bool, as_json: bool, out_dir: Path | None,
+            overwrite: bool) -> None:
+    """Material utilisation of PLAN (a DXF or an image of a nesting plan).
+
+    g = (sum of part outer areas - sum of their holes' areas) / sheet area x 100 %; a part
+    inside another part's hole is a part; the sheet is the full sheet.
+
+    Example: nesting analyze plan.dxf --json
+    """
+    from nesting.report import SCHEMA_ANALYZE, UNITS, report_payload
+    from nesting.utilisation import utilisation
+
+    p = load_plan(plan, plan_opts)
+    u = utilisation(p, remnant=not no_remnant)
+    doc = report_payload(u)
+    warn_problems(p)
+    if out_dir is not None:
+        write_report(out_dir, overwrite, u, doc, SCHEMA_ANALYZE)
+    if as_json:
+        echo_json(doc, schema=SCHEMA_ANALYZE, units=UNITS)
+    else:
+        for line in summary_lines(u):
+            click.echo(line)
+        if out_dir is not None:
+            click.echo(f"  report written to {out_dir}")

@@ -1,0 +1,270 @@
+"""Classification of closed contours into sheet, parts and holes.
+
+By containment depth (even-odd): the outermost contour is the sheet (depth 0, unless the
+sheet comes from ``--sheet WxH``), contours directly inside it are parts (depth 1), contours
+inside a part are its holes (depth 2), contours inside a hole are parts again (depth 3), and
+so on. A part lying inside another part's hole is a part of its own.
+
+By layers when the user names them: ``sheet_layer`` (the largest closed contour on it is the
+sheet), ``part_layers`` (only contours on these layers are parts or holes, with the even-odd
+rule inside the sheet), ``ignore_layers`` (left out, counted as ignored).
+
+Sheet from an option: when ``sheet_size`` is given and the drawing has one outermost contour
+whose bounding box is that size (within ``size_tolerance_mm``), that contour is the sheet;
+otherwise every outermost contour is a part and the sheet is the ``W x H`` rectangle placed at
+the lower-left corner of the parts' bounding box (the plan must fit in it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from nesting.errors import InputError
+from nesting.plan import Ignored, Part, Problem, Sheet, reading_order
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Loop:
+    """One closed contour in mm.
+
+    Parameters
+    ----------
+    polygon : shapely.geometry.Polygon
+        The flattened contour (no interiors).
+    area_mm2 : float or None
+        True enclosed area when known better than the polygon's (arcs); default polygon area.
+    length_mm : float or None
+        True contour length; default the polygon's.
+    layer : str or None
+    where : str
+        Location for messages (entity handles).
+    """
+
+    polygon: Polygon
+    area_mm2: float | None = None
+    length_mm: float | None = None
+    layer: str | None = None
+    where: str = ""
+
+    @property
+    def area(self) -> float:
+        """Enclosed area (mm^2)."""
+        return float(self.polygon.area) if self.area_mm2 is None else float(self.area_mm2)
+
+    @property
+    def length(self) -> float:
+        """Contour length (mm)."""
+        if self.length_mm is None:
+            return float(self.polygon.exterior.length)
+        return float(self.length_mm)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Classification:
+    """Result of :func:`classify`: the sheet, the parts and what was left out."""
+
+    sheet: Sheet
+    parts: tuple[Part, ...]
+    ignored: tuple[Ignored, ...]
+    problems: tuple[Problem, ...]
+
+
+def _layer_set(layers: Iterable[str] | None) -> set[str] | None:
+    if layers is None:
+        return None
+    return {s.upper() for s in layers}
+
+
+def _ignored(kind: str, loop: Loop, detail: str) -> Ignored:
+    c = loop.polygon.centroid
+    return Ignored(kind=kind, x_mm=float(c.x), y_mm=float(c.y), area_mm2=loop.area, detail=detail)
+
+
+def _dedupe(loops: list[Loop], tol: float) -> tuple[list[Loop], int]:
+    """Drop contours that repeat another (same bounding box and area within ``tol``)."""
+    seen: dict[tuple, int] = {}
+    keep = []
+    dup = 0
+    q = max(tol, 1e-9)
+    for loop in loops:
+        b = loop.polygon.bounds
+        key = (*(round(v / q) for v in b), f"{loop.area:.9g}")
+        if key in seen:
+            dup += 1
+            continue
+        seen[key] = 1
+        keep.append(loop)
+    return keep, dup
+
+
+def _depths(polys: Sequence[Polygon], areas: np.ndarray) -> tuple[np.ndarray, np.ndarray, set]:
+    """Containment depth and parent index of each polygon, and pairs of crossing contours."""
+    n = len(polys)
+    parent = np.full(n, -1)
+    depth = np.zeros(n, dtype=int)
+    if n == 0:
+        return depth, parent, set()
+    arr = np.empty(n, dtype=object)
+    arr[:] = list(polys)
+    tree = shapely.STRtree(arr)
+    inner, outer = tree.query(arr, predicate="within")
+    keep = inner != outer
+    inner, outer = inner[keep], outer[keep]
+    # the parent is the smallest container
+    best = np.full(n, np.inf)
+    for i, o in zip(inner.tolist(), outer.tolist(), strict=True):
+        depth[i] += 1
+        if areas[o] < best[i]:
+            best[i] = areas[o]
+            parent[i] = o
+    crossing = set()
+    a, b = tree.query(arr, predicate="overlaps")
+    for i, j in zip(a.tolist(), b.tolist(), strict=True):
+        if i < j:
+            crossing.add((i, j))
+    return depth, parent, crossing
+
+
+def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = None,
+             sheet_layer: str | None = None, part_layers: Iterable[str] | None = None,
+             ignore_layers: Iterable[str] | None = None, size_tolerance_mm: float = 0.5,
+             duplicate_tolerance_mm: float = 1e-6, source: str = "plan") -> Classification:
+    """Sort closed contours into the sheet, parts (with their holes) and ignored ones.
+
+    Parameters
+    ----------
+    loops : sequence of Loop
+    sheet_size : (width_mm, height_mm) or None
+        Sheet size given by the user (``--sheet WxH``).
+    sheet_layer, part_layers, ignore_layers
+        Layer names (case-insensitive), see the module docstring.
+    size_tolerance_mm : float
+        How close an outermost contour's bounding box must be to ``sheet_size`` to be taken
+        as the drawn sheet outline.
+    duplicate_tolerance_mm : float
+        Contours with the same bounding box and area within this are drawn twice; one is kept.
+    source : str
+        File name for messages.
+
+    Returns
+    -------
+    Classification
+
+    Raises
+    ------
+    InputError
+        No sheet can be found (several outermost contours and no ``sheet_size``), the sheet
+        layer has no closed contour, or the parts do not fit on the given sheet.
+    """
+    problems: list[Problem] = []
+    ignored: list[Ignored] = []
+    ign = _layer_set(ignore_layers)
+    parts_l = _layer_set(part_layers)
+    sheet_l = sheet_layer.upper() if sheet_layer else None
+    pool: list[Loop] = []
+    sheet_candidates: list[Loop] = []
+    for loop in loops:
+        lay = (loop.layer or "").upper()
+        if sheet_l is not None and lay == sheet_l:
+            sheet_candidates.append(loop)
+        elif ign is not None and lay in ign:
+            ignored.append(_ignored("layer", loop, f"layer {loop.layer}"))
+        elif parts_l is not None and lay not in parts_l:
+            ignored.append(_ignored("layer", loop, f"layer {loop.layer} not in --part-layers"))
+        else:
+            pool.append(loop)
+    pool, dup = _dedupe(pool, duplicate_tolerance_mm)
+    if dup:
+        problems.append(Problem(code="duplicate_contour_removed",
+                                message=f"{dup} closed contour(s) drawn twice; one copy kept"))
+
+    sheet: Sheet | None = None
+    if sheet_l is not None:
+        if not sheet_candidates:
+            raise InputError(f"{source}: no closed contour on sheet layer {sheet_layer!r}")
+        sheet_candidates.sort(key=lambda lp: -lp.area)
+        s_loop = sheet_candidates[0]
+        for extra in sheet_candidates[1:]:
+            ignored.append(_ignored("layer", extra, f"extra contour on sheet layer {sheet_layer}"))
+        sheet = Sheet(outline=s_loop.polygon, source="layer", area_mm2_measured=s_loop.area_mm2)
+        inside = []
+        prepared = s_loop.polygon
+        shapely.prepare(prepared)
+        for loop in pool:
+            if prepared.covers(loop.polygon):
+                inside.append(loop)
+            else:
+                ignored.append(_ignored("outside_sheet", loop, "not inside the sheet outline"))
+        pool = inside
+
+    polys = [lp.polygon for lp in pool]
+    areas = np.array([lp.area for lp in pool], dtype=float)
+    depth, parent, crossing = _depths(polys, areas)
+    for i, j in sorted(crossing):
+        c = polys[i].intersection(polys[j]).representative_point()
+        where = f"x={c.x:.3f} y={c.y:.3f} ({pool[i].where}; {pool[j].where})"
+        problems.append(Problem(code="overlap", message="two contours cross each other",
+                                where=where))
+
+    offset = 0  # depth of the first part level
+    if sheet is None:
+        top = np.flatnonzero(depth == 0)
+        if sheet_size is not None:
+            w, h = sheet_size
+            if len(top) == 1:
+                b = polys[top[0]].bounds
+                if (abs(b[2] - b[0] - w) <= size_tolerance_mm
+                        and abs(b[3] - b[1] - h) <= size_tolerance_mm):
+                    sheet = Sheet(outline=polys[top[0]], source="outline", width_mm=float(w),
+                                  height_mm=float(h), area_mm2_measured=pool[top[0]].area_mm2)
+                    offset = 1
+            if sheet is None:
+                if not pool:
+                    raise InputError(f"{source}: no closed contours found")
+                minx, miny, maxx, maxy = shapely.total_bounds(np.array(polys, dtype=object))
+                if maxx - minx > w + size_tolerance_mm or maxy - miny > h + size_tolerance_mm:
+                    raise InputError(
+                        f"{source}: the parts span {maxx - minx:.3f} x {maxy - miny:.3f} mm, "
+                        f"more than the sheet --sheet {w:g}x{h:g}")
+                sheet = Sheet.rectangle(float(w), float(h), origin=(float(minx), float(miny)))
+        else:
+            if len(top) == 0:
+                raise InputError(f"{source}: no closed contours found")
+            if len(top) > 1:
+                raise InputError(
+                    f"{source}: no sheet outline: {len(top)} outermost contours; give the sheet "
+                    "size with --sheet WxH or its layer with --sheet-layer")
+            s_loop = pool[top[0]]
+            sheet = Sheet(outline=s_loop.polygon, source="outline",
+                          area_mm2_measured=s_loop.area_mm2)
+            offset = 1
+
+    rel = depth - offset
+    part_idx = [i for i in range(len(pool)) if rel[i] >= 0 and rel[i] % 2 == 0]
+    holes_of: dict[int, list[int]] = {i: [] for i in part_idx}
+    for i in range(len(pool)):
+        if rel[i] >= 1 and rel[i] % 2 == 1 and parent[i] in holes_of:
+            holes_of[int(parent[i])].append(i)
+    order = reading_order([polys[i] for i in part_idx])
+    parts = []
+    for new_id, k in enumerate(order, start=1):
+        i = part_idx[k]
+        hs = holes_of[i]
+        outer = pool[i]
+        exact = outer.area_mm2 is not None or any(pool[j].area_mm2 is not None for j in hs)
+        length = outer.length + math.fsum(pool[j].length for j in hs)
+        parts.append(Part(
+            id=new_id, outer=outer.polygon, holes=tuple(polys[j] for j in hs),
+            depth=int(rel[i]) + 1, layer=outer.layer,
+            outer_area_mm2_measured=outer.area if exact else None,
+            hole_areas_mm2_measured=tuple(pool[j].area for j in hs) if exact else None,
+            perimeter_mm_measured=length if (exact or outer.length_mm is not None) else None,
+        ))
+    return Classification(sheet=sheet, parts=tuple(parts), ignored=tuple(ignored),
+                          problems=tuple(problems))

@@ -1,0 +1,71 @@
+"""``feeddrive analyze`` through click's CliRunner."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from click.testing import CliRunner
+
+from feeddrive.cli import cli
+
+
+def run(*args):
+    return CliRunner().invoke(cli, ["analyze", *args])
+
+
+def test_json_poles_damping_margins():
+    result = run("--preset", "mazak-stx48", "--axis", "x", "--kp", "20480", "--json")
+    assert result.exit_code == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["schema"] == "feeddrive.analyze/1"
+    a = doc["analysis"]
+    kv, tau = a["model"]["kv_per_s"], a["model"]["tau_s"]
+    # closed form of the second-order loop: zeta = 1 / (2 sqrt(Kv tau)), wn = sqrt(Kv/tau)
+    assert a["damping_ratio"] == pytest.approx(1 / (2 * math.sqrt(kv * tau)), rel=1e-9)
+    assert a["natural_frequency_rad_s"] == pytest.approx(math.sqrt(kv / tau), rel=1e-9)
+    assert len(a["poles"]) == 2 and a["stable"] is True
+    assert a["gain_margin"] is None  # infinite -> null in strict JSON
+    assert 0 < a["phase_margin_deg"] < 90 and a["bandwidth_rad_s"] > 0
+    assert doc["panel"] == {"kp": pytest.approx(20480.0), "kd": 0.0, "kff": 0.0}
+
+
+def test_delay_gives_finite_gain_margin():
+    doc = json.loads(run("--kp", "20480", "--delay", "--json").stdout)
+    a = doc["analysis"]
+    assert a["model"]["delay_s"] == 0.001 and math.isfinite(a["gain_margin_db"])
+    assert len(a["poles"]) == 5  # 2 + Pade order 3
+
+
+def test_text_output():
+    result = run("--kp", "2730.7", "--kd", "1")
+    assert result.exit_code == 0
+    for text in ("Kv = 43.67 1/s", "closed-loop poles", "phase margin", "bandwidth"):
+        assert text in result.stdout
+
+
+def test_out_writes_report(tmp_path):
+    out = tmp_path / "rep"
+    result = run("--kp", "20480", "--out", str(out))
+    assert result.exit_code == 0, result.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["bode.png", "report.json", "report.md",
+                                                     "step.png"]
+    doc = json.loads((out / "report.json").read_text())
+    assert doc["schema"] == "feeddrive.analyze/1"
+    assert "phase margin" in (out / "report.md").read_text()
+    again = run("--kp", "20480", "--out", str(out))
+    assert again.exit_code == 2 and "pass --overwrite" in again.stderr
+    assert run("--kp", "20480", "--out", str(out), "--overwrite").exit_code == 0
+
+
+def test_bad_inertia_lists_choices():
+    result = run("--inertia", "rotor")
+    assert result.exit_code == 2
+    assert "'motor', 'total'" in result.stderr
+
+
+def test_bad_preset_exit_3():
+    result = run("--preset", "nope.toml")
+    assert result.exit_code == 3
+    assert result.stderr.strip() == "feeddrive: error: nope.toml: no such machine file"
