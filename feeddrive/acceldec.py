@@ -164,6 +164,31 @@ def filter_after_interpolation(
     return f(signal, time_constant_s=time_constant_s, ts_s=ts_s)
 
 
+def filter_response(*, kind: str, time_constant_s: float, ts_s: float,
+                    omega_rad_s: float) -> complex:
+    """Frequency response of the discrete acc/dec filter at ``w`` (``z = exp(jwTs)``).
+
+    ``exponential``: ``(1 - p) / (1 - p/z)``, ``p = exp(-Ts/T1)``; ``linear``:
+    ``(1/m) sum_{k<m} z^-k``, ``m = T1/Ts``; ``none``: 1.
+    """
+    _check_kind(kind)
+    if kind == "none":
+        return 1.0 + 0.0j
+    ts = _positive("ts_s", ts_s)
+    t1 = _positive("time_constant_s", time_constant_s)
+    z = complex(math.cos(omega_rad_s * ts), math.sin(omega_rad_s * ts))
+    if kind == "exponential":
+        p = math.exp(-ts / t1)
+        return (1.0 - p) / (1.0 - p / z)
+    m = round(t1 / ts)
+    if m < 1 or abs(m * ts - t1) > 1e-6 * t1:
+        raise InputError(
+            f"time_constant_s: the linear filter needs a whole multiple of ts_s "
+            f"({ts:g} s), got {t1:g} s"
+        )
+    return complex(np.mean(z ** -np.arange(m)))
+
+
 def radius_reduction_mm(
     *, kind: str, feed_mm_min: float, radius_mm: float, t1_s: float, t2_s: float = 0.0
 ) -> float:

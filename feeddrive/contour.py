@@ -23,12 +23,13 @@ Sign conventions (``convention=``)
 Speed
 -----
 Fully vectorised with numpy: one pass over the points per candidate element.
-Without hints every element is a candidate (cost ``N x M``: right for a circle or a
+Without hints every element is a candidate (cost ``N x M`` bounding-box tests, exact
+distances only where the box is nearer than the best so far: right for a circle or a
 contour of a few dozen elements). With ``segment=`` (the element each sample was
 interpolated on, e.g. the ``segment`` column of ``predicted.csv``), only the elements
 within ``window`` of it are candidates (cost ``N x (2 window + 1)``), wrapping around
 on closed paths. A 10^6-sample circle takes a few tens of ms
-(``benchmarks/bench_contour.py``).
+(``benchmarks/bench_contour.py``); time-ordered hints use contiguous runs (no copies).
 
 Example
 -------
@@ -83,13 +84,33 @@ class _Packed:
     sy: NDArray[np.float64]
     ex: NDArray[np.float64]
     ey: NDArray[np.float64]
+    # bounding boxes of the elements (for pruning)
+    xmin: NDArray[np.float64]
+    xmax: NDArray[np.float64]
+    ymin: NDArray[np.float64]
+    ymax: NDArray[np.float64]
     closed: bool
+
+
+def _extreme_points(e: Element) -> tuple[list[float], list[float]]:
+    """x and y of the end points and of the arc's axis extremes within its sweep."""
+    xs, ys = [e.start_mm[0], e.end_mm[0]], [e.start_mm[1], e.end_mm[1]]
+    if isinstance(e, Line):
+        return xs, ys
+    sweep = abs(e.sweep_rad)
+    for q in range(4):
+        ang = q * math.pi / 2.0
+        if sweep >= _TWO_PI or (e.sign * (ang - e.start_angle_rad)) % _TWO_PI <= sweep:
+            xs.append(e.centre_mm[0] + e.radius_mm * math.cos(ang))
+            ys.append(e.centre_mm[1] + e.radius_mm * math.sin(ang))
+    return xs, ys
 
 
 def _pack(elements: tuple[Element, ...]) -> _Packed:
     m = len(elements)
     z = {k: np.zeros(m) for k in ("ax", "ay", "ux", "uy", "length", "cx", "cy", "r", "a0",
-                                   "sweep", "sense", "sx", "sy", "ex", "ey")}
+                                   "sweep", "sense", "sx", "sy", "ex", "ey", "xmin", "xmax",
+                                   "ymin", "ymax")}
     is_arc = np.zeros(m, dtype=bool)
     for i, e in enumerate(elements):
         if isinstance(e, Line):
@@ -106,6 +127,9 @@ def _pack(elements: tuple[Element, ...]) -> _Packed:
             z["sense"][i] = e.sign
             z["sx"][i], z["sy"][i] = e.start_mm
             z["ex"][i], z["ey"][i] = e.end_mm
+        xs, ys = _extreme_points(e)
+        z["xmin"][i], z["xmax"][i] = min(xs), max(xs)
+        z["ymin"][i], z["ymax"][i] = min(ys), max(ys)
     first, last = elements[0].start_mm, elements[-1].end_mm
     closed = m > 1 and math.hypot(first[0] - last[0], first[1] - last[1]) < 1e-9
     return _Packed(is_arc=is_arc, closed=closed, **z)
@@ -270,14 +294,18 @@ def contour_error(
     which = np.zeros(n, dtype=np.int64)
 
     if segment is None or m == 1:
-        for i in range(m):
-            d = _signed(px, py, i, pk)
-            if i == 0:
-                signed = d
+        signed = _signed(px, py, 0, pk)
+        for i in range(1, m):
+            # prune with the bounding box: its distance is a lower bound of the element's
+            gx = np.maximum(np.maximum(pk.xmin[i] - px, px - pk.xmax[i]), 0.0)
+            gy = np.maximum(np.maximum(pk.ymin[i] - py, py - pk.ymax[i]), 0.0)
+            cand = np.flatnonzero(gx * gx + gy * gy < signed * signed)
+            if cand.size == 0:
                 continue
-            better = np.abs(d) < np.abs(signed)
-            signed = np.where(better, d, signed)
-            which[better] = i
+            d = _signed(px[cand], py[cand], i, pk)
+            better = np.abs(d) < np.abs(signed[cand])
+            signed[cand[better]] = d[better]
+            which[cand[better]] = i
     else:
         hint = np.asarray(segment)
         if hint.shape != (n,) or not np.issubdtype(hint.dtype, np.integer):
@@ -288,12 +316,24 @@ def contour_error(
             raise InputError(f"window: must be >= 0, got {window}")
         w = min(int(window), (m - 1) // 2 if pk.closed else m - 1)
         # group the points by hinted element (a stable sort: O(N) when time-ordered)
-        order = np.arange(n) if np.all(hint[1:] >= hint[:-1]) else \
-            np.argsort(hint, kind="stable")
+        ordered = bool(np.all(hint[1:] >= hint[:-1]))
+        order = np.arange(n) if ordered else np.argsort(hint, kind="stable")
         starts = np.searchsorted(hint[order], np.arange(m + 1))
         for i in range(m):
             neigh = [(i + o) % m for o in range(-w, w + 1)] if pk.closed else \
                 [j for j in range(i - w, i + w + 1) if 0 <= j < m]
+            if ordered:
+                # time-ordered hints: the candidates are contiguous runs (views, no copies)
+                runs = _runs(sorted(set(neigh)))
+                for lo, hi in runs:
+                    a, b = int(starts[lo]), int(starts[hi + 1])
+                    if a < b:
+                        d = _signed(px[a:b], py[a:b], i, pk)
+                        cur = signed[a:b]
+                        better = np.abs(d) < np.abs(cur)
+                        cur[better] = d[better]
+                        which[a:b][better] = i
+                continue
             idx = np.concatenate([order[starts[j]:starts[j + 1]] for j in neigh])
             if idx.size == 0:
                 continue
@@ -306,6 +346,17 @@ def contour_error(
     signed = signed + 0.0  # no negative zeros in reports
     return ContourError(error_mm=signed, element=which, convention=convention,
                         material_side=material_side, n_elements=m)
+
+
+def _runs(values: list[int]) -> list[tuple[int, int]]:
+    """Maximal runs of consecutive integers in a sorted list, as (first, last) pairs."""
+    runs: list[tuple[int, int]] = []
+    for v in values:
+        if runs and v == runs[-1][1] + 1:
+            runs[-1] = (runs[-1][0], v)
+        else:
+            runs.append((v, v))
+    return runs
 
 
 def distance_to_segment(points: ArrayLike, start_mm: ArrayLike,

@@ -789,10 +789,13 @@ def read_gcode(path: str | os.PathLike, **options: object) -> Program:
     Raises
     ------
     InputError
-        Unreadable file (not UTF-8 or Latin-1 text) or unsupported G-code.
+        Missing or unreadable file, binary data, or unsupported G-code.
     """
     path = FilePath(path)
-    data = path.read_bytes()
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror or exc})") from exc
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError:

@@ -199,6 +199,7 @@ class AxisLoad(_Checked):
     cutting_accel_m_s2: float = _f("positive", "m/s^2", "cutting acceleration a_AT")
     cutting_force_n: float = _f("nonnegative", "N", "technological force in cutting F_rt",
                                 default=0.0)
+    travel_mm: float = _f("positive", "mm", "stroke of the axis, from 0 (table 5.1)")
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -121,6 +121,8 @@ def compute_metrics(*, ts_s: float, reference_mm: NDArray, position_mm: NDArray,
                     ) -> SimulationMetrics:
     """Metrics from signals of shape (B, A, K); see :class:`SimulationMetrics`."""
     k = reference_mm.shape[-1]
+    # reference_mm may have B = 1 (shared by all sets): reference-only quantities are
+    # computed once, the rest broadcasts
     err = reference_mm - position_mm
     r_final = reference_mm[..., -1]
     r_start = reference_mm[..., 0]
@@ -129,7 +131,8 @@ def compute_metrics(*, ts_s: float, reference_mm: NDArray, position_mm: NDArray,
     overshoot = np.where(direction != 0, np.maximum(over, 0.0), 0.0) * 1000.0
     moving = np.abs(np.diff(reference_mm, axis=-1)) > 0
     any_moving = moving.any(axis=-1)
-    k_end = np.where(any_moving, k - np.argmax(moving[..., ::-1], axis=-1), 0)
+    k_end = np.broadcast_to(np.where(any_moving, k - np.argmax(moving[..., ::-1], axis=-1), 0),
+                            position_mm.shape[:-1])
     outside = np.abs(position_mm - r_final[..., None]) * 1000.0 > settle_band_um
     any_out = outside.any(axis=-1)
     last_out = np.where(any_out, k - 1 - np.argmax(outside[..., ::-1], axis=-1), -1)

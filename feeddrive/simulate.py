@@ -4,7 +4,7 @@ Public API (other tools — circle/corner studies, G-code programs, tuning — u
 
 ``simulate(drives, reference_mm, *, ts_s, velocity_mm_s=None, nonlinear=None,
 ideal=False, substeps=4, delay_samples=0, settle_band_um=10.0, on_diverge="raise",
-progress=False) -> SimulationResult``
+progress=False, engine="auto") -> SimulationResult``
 
 - ``drives``: :class:`feeddrive.plant.DriveArrays`, constants of shape (B, A) —
   B parameter sets x A axes. Build it with :func:`drives_from_machine` (from the
@@ -36,14 +36,24 @@ The loop (every ``ts_s``, all B x A channels at once as numpy arrays):
 3. DAC: ``u = Kc round(u / Kc)`` clipped to the codes ``-2^(n-1) .. 2^(n-1) - 1``
    (``Kc = Umax / 2^(n-1)``), held for one period (zero-order hold), optionally
    ``delay_samples`` periods late (computation delay);
-4. analog part over ``substeps`` exact sub-steps (see :mod:`feeddrive.plant`).
+4. analog part over the period, exactly (see :mod:`feeddrive.plant` for the
+   discretisation and :mod:`feeddrive.stepper` for the scheme): one exact step per
+   period; only periods in which a channel changes mode (current clamp engages or
+   releases, the speed goes through zero) are redone with ``substeps`` exact
+   sub-steps (every period when ``L > 0``).
 
 Friction with stiction: a shaft at rest stays at rest while the drive torque
 ``|Kt i|`` does not exceed the friction torque (Coulomb + preload + technological);
 a moving shaft feels ``friction sign(w)``; when the speed changes sign within a
 sub-step it is set to zero (stuck) and the next sub-step decides whether it breaks
-away. Sub-steps matter only for friction and the current clamp; without them one
-step per period is already exact, so ``substeps`` is then ignored.
+away. Without friction and clamp the result is the exact ZOH response and
+``substeps`` is ignored. Recorded current and acceleration are the values just after
+each sample instant (with ``L = 0`` the current jumps with the DAC voltage); peak
+current and acceleration range cover the whole period.
+
+Engines: for up to 4 channels with ``L = 0`` a pure-Python loop
+(:mod:`feeddrive.scalar_loop`) runs the same operations several times faster than
+numpy; ``engine="vector"`` forces the numpy loop.
 
 Example
 -------
@@ -70,8 +80,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from feeddrive.errors import ComputationError, InputError
-from feeddrive.plant import DriveArrays, propagators
+from feeddrive.plant import DriveArrays
 from feeddrive.simresult import Nonlinearities, SimulationResult, compute_metrics
+from feeddrive.stepper import AnalogStepper
 
 __all__ = ["simulate", "drives_from_machine", "Nonlinearities", "DriveArrays",
            "SimulationResult"]
@@ -79,6 +90,8 @@ __all__ = ["simulate", "drives_from_machine", "Nonlinearities", "DriveArrays",
 log = logging.getLogger(__name__)
 
 _ON_DIVERGE = ("raise", "mark")
+_ENGINES = ("auto", "vector", "scalar")
+_SCALAR_MAX_CHANNELS = 4
 _CHECK_EVERY = 16
 
 
@@ -102,14 +115,26 @@ def _shape_reference(name: str, value: ArrayLike, b: int, a: int) -> np.ndarray:
     return np.broadcast_to(arr, (b, a, arr.shape[-1]))
 
 
+def _diverged_error(idx: int, na: int, axes: tuple[str, ...], bound_m: float,
+                    t_s: float) -> ComputationError:
+    bset, bax = divmod(idx, na)
+    return ComputationError(
+        f"simulation diverged: parameter set {bset}, axis {axes[bax]}: following error above "
+        f"{bound_m * 1000:.0f} mm at t = {t_s:.4g} s (the position loop is unstable; lower kp "
+        "or kd)")
+
+
 def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
              velocity_mm_s: ArrayLike | None = None, nonlinear: Nonlinearities | None = None,
              ideal: bool = False, substeps: int = 4, delay_samples: int = 0,
              settle_band_um: float = 10.0, on_diverge: str = "raise",
-             progress: bool = False) -> SimulationResult:
+             progress: bool = False, engine: str = "auto") -> SimulationResult:
     """Simulate the sampled-data position loops of B parameter sets x A axes.
 
-    See the module docstring for the model, the shapes and the units.
+    See the module docstring for the model, the shapes and the units. ``engine``:
+    ``"vector"`` (numpy over all channels), ``"scalar"`` (Python floats channel by
+    channel, :mod:`feeddrive.scalar_loop`; ``L = 0`` only) or ``"auto"`` (scalar for up
+    to 4 channels with ``L = 0``). Both run the same algorithm.
 
     Raises
     ------
@@ -130,6 +155,8 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         raise InputError(f"substeps: expected an integer >= 1, got {substeps!r}")
     if int(delay_samples) != delay_samples or delay_samples < 0:
         raise InputError(f"delay_samples: expected an integer >= 0, got {delay_samples!r}")
+    if engine not in _ENGINES:
+        raise InputError(f"engine: expected one of {', '.join(_ENGINES)}, got {engine!r}")
     nl = Nonlinearities.none() if ideal else (nonlinear or Nonlinearities())
     nb, na = drives.ka.shape
     ref = _shape_reference("reference_mm", reference_mm, nb, na)
@@ -144,9 +171,8 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     n = nb * na
     r = np.ascontiguousarray(ref.reshape(n, k_n).T) / 1000.0      # (K, N) metres
     v = np.ascontiguousarray(vel.reshape(n, k_n).T) / 1000.0
-    nonlin_analog = nl.friction or nl.current_limit
-    ns = int(substeps) if nonlin_analog else 1
-    prop = propagators(drives, ts_s / ns)
+    stepper = AnalogStepper(drives, ts_s, substeps=int(substeps),
+                            current_limit=nl.current_limit, friction=nl.friction)
 
     def flat(name: str) -> np.ndarray:
         return np.ascontiguousarray(getattr(drives, name).ravel())
@@ -154,16 +180,14 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     kp, kd, kff = flat("kp_v_per_m"), flat("kd_v_s_per_m"), flat("kff_v_s_per_m")
     blu, kc, umax = flat("blu_m"), flat("kc_v_per_bit"), flat("umax_v")
     code_max = 2.0 ** (flat("dac_bits") - 1)
-    imax, kt, bv, jt, kg = (flat("imax_a"), flat("kt_nm_per_a"), flat("b_nm_s_per_rad"),
-                            flat("j_kgm2"), flat("kg_m_per_rad"))
-    tf = flat("friction_nm") if nl.friction else np.zeros(n)
-    has_l = prop.has_l
-    any_l = bool(has_l.any())
+    kg = flat("kg_m_per_rad")
+    use_kd, use_kff = bool(np.any(kd)), bool(np.any(kff))
+    imax_lim = flat("imax_a") * (1.0 - 1e-12)
+    kd_ts = kd / ts_s
     span = np.max(ref, axis=-1) - np.min(ref, axis=-1)
     bound = np.maximum(1.0, 10.0 * span.reshape(n) / 1000.0)
 
-    # records (K, N); state as separate contiguous arrays x, w, i (struct of arrays:
-    # column slices of an (N, 3) array would be strided and cost ~2x per operation)
+    # records (K, N); the state as separate contiguous arrays x [m], w [rad/s], i [A]
     rec_x, rec_w, rec_i, rec_u, rec_a = (np.empty((k_n, n)) for _ in range(5))
     x = r[0].copy()
     w = np.zeros(n)
@@ -177,31 +201,48 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     diverged_k = np.full(n, k_n, dtype=np.int64)
     pipeline = collections.deque(np.zeros(n) for _ in range(int(delay_samples)))
     e_prev = None
-    # propagator entries (N,) per (row, column); columns x, w, i, u0, Ml; x' = x + ...
-    fr, cl = prop.free, prop.clamped
-    cols = ((0, 1), (0, 2), (0, 3), (0, 4), (1, 1), (1, 2), (1, 3), (1, 4),
-            (2, 1), (2, 2), (2, 3), (2, 4))
-    coef_free = [np.ascontiguousarray(fr[:, a, b]) for a, b in cols]
-    coef_clamp = [np.ascontiguousarray(cl[:, a, b]) for a, b in cols]
-    ci_w, ci_u = prop.current[:, 1].copy(), prop.current[:, 3].copy()
-    di_w, di_i, di_u = prop.didt[:, 1].copy(), prop.didt[:, 2].copy(), prop.didt[:, 3].copy()
-    kg_j = kg / jt
-    imax_lim = imax * (1.0 - 1e-12)
-    ml = np.zeros(n)
 
+    has_l = bool(np.any(drives.l_h > 0))
+    if engine == "scalar" and has_l:
+        raise InputError("engine: 'scalar' needs l_h = 0 on every axis; use 'vector'")
+    if engine == "scalar" or (engine == "auto" and not has_l and n <= _SCALAR_MAX_CHANNELS):
+        from feeddrive.scalar_loop import run_scalar
+
+        gains = {"kp": kp, "kd_ts": kd_ts if use_kd else np.zeros(n),
+                 "kff": kff if use_kff else np.zeros(n), "blu": blu, "kc": kc, "umax": umax,
+                 "code_max": code_max}
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = run_scalar(r=r, v=v, stepper=stepper, nl=nl, gains=gains, ts_s=ts_s,
+                             delay=int(delay_samples), bound=bound, check_every=_CHECK_EVERY,
+                             rec={"x": rec_x, "w": rec_w, "i": rec_i, "u": rec_u, "a": rec_a})
+        bad_k = out["bad_k"]
+        if on_diverge == "raise" and np.any(bad_k < k_n):
+            first = int(bad_k.min())
+            idx = int(np.flatnonzero(bad_k == first)[0])
+            raise _diverged_error(idx, na, drives.axes, bound[idx], first * ts_s)
+        peak_i, limited, a_lo, a_hi = out["peak_i"], out["limited"], out["a_lo"], out["a_hi"]
+        diverged_k = out["diverged_k"]
+        diverged = diverged_k < k_n
+        k_n_loop = 0
+    else:
+        k_n_loop = k_n
     bar = None
-    if progress:
+    if progress and k_n_loop:
         from tqdm import tqdm
 
         bar = tqdm(total=k_n, file=sys.stderr, unit="step", leave=False)
     try:
         with np.errstate(over="ignore", invalid="ignore"):
-            for k in range(k_n):
+            for k in range(k_n_loop):
                 xm = blu * np.round(x / blu) if nl.encoder_quantisation else x
                 e = r[k] - xm
                 if e_prev is None:
                     e_prev = e
-                u = kp * e + kd * ((e - e_prev) / ts_s) + kff * v[k]
+                u = kp * e
+                if use_kd:
+                    u = u + kd_ts * (e - e_prev)
+                if use_kff:
+                    u = u + kff * v[k]
                 e_prev = e
                 if nl.dac_quantisation:
                     code = np.round(u / kc)
@@ -216,70 +257,27 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
                 rec_x[k] = x
                 rec_w[k] = w
                 rec_u[k] = u
-                i_u = ci_u * u
-                for s in range(ns):
-                    u0 = u
-                    coef = coef_free
-                    i_now = cur if any_l else ci_w * w + i_u
-                    if nl.current_limit:
-                        if any_l:
-                            didt = di_w * w + di_i * cur + di_u * u
-                            at_lim = (np.abs(cur) >= imax_lim) & (didt * cur > 0)
-                            clamp = np.where(has_l, at_lim, np.abs(i_now) > imax)
-                        else:
-                            clamp = np.abs(i_now) > imax
-                        if clamp.any():
-                            ilim = np.sign(i_now) * imax
-                            i_now = np.where(clamp, ilim, i_now)
-                            u0 = np.where(clamp, ilim, u)
-                            limited |= clamp
-                            coef = [np.where(clamp, c, f) for c, f in zip(coef_clamp, coef_free,
-                                                                        strict=True)]
-                    if nl.friction:
-                        td = kt * i_now - bv * w
-                        hold = stuck & (np.abs(td) <= tf)
-                        ml = np.where(hold, td, tf * np.sign(np.where(stuck, td, w)))
-                        acc = kg_j * (td - ml)
-                    else:
-                        acc = kg_j * (kt * i_now - bv * w)
-                    if s == 0:
-                        rec_i[k] = i_now
-                        rec_a[k] = acc
-                    if ns > 1:
-                        np.maximum(peak_i, np.abs(i_now), out=peak_i)
-                        np.minimum(a_lo, acc, out=a_lo)
-                        np.maximum(a_hi, acc, out=a_hi)
-                    p01, p02, g0, h0, p11, p12, g1, h1, p21, p22, g2, h2 = coef
-                    x_new = x + p01 * w + g0 * u0
-                    w_new = p11 * w + g1 * u0
-                    if any_l:
-                        x_new += p02 * cur
-                        w_new += p12 * cur
-                        cur = p21 * w + p22 * cur + g2 * u0
-                    if nl.friction:
-                        x_new += h0 * ml
-                        w_new += h1 * ml
-                        if any_l:
-                            cur += h2 * ml
-                        stop = hold | (w * w_new < 0)
-                        x_new = np.where(hold, x, x_new)
-                        w_new = np.where(stop, 0.0, w_new)
-                        stuck = stop
-                    if nl.current_limit and any_l:
-                        np.clip(cur, -imax, imax, out=cur)
-                    x, w = x_new, w_new
+                x, w, cur, stuck, i0, a0, i1, a1, extra = stepper.step(x, w, cur, stuck, u)
+                rec_i[k] = i0
+                rec_a[k] = a0
+                np.maximum(peak_i, np.abs(i1), out=peak_i)
+                np.minimum(a_lo, a1, out=a_lo)
+                np.maximum(a_hi, a1, out=a_hi)
+                if nl.current_limit:
+                    limited |= np.abs(i1) >= imax_lim
+                if extra is not None:
+                    idx_e, ipk, alo, ahi, cls = extra
+                    peak_i[idx_e] = np.maximum(peak_i[idx_e], ipk)
+                    a_lo[idx_e] = np.minimum(a_lo[idx_e], alo)
+                    a_hi[idx_e] = np.maximum(a_hi[idx_e], ahi)
+                    limited[idx_e] |= cls
                 if k % _CHECK_EVERY == _CHECK_EVERY - 1 or k == k_n - 1:
                     bad = ~(np.abs(r[k] - x) <= bound) | ~np.isfinite(w)
                     bad &= ~diverged
                     if bad.any():
                         idx = int(np.flatnonzero(bad)[0])
                         if on_diverge == "raise":
-                            bset, bax = divmod(idx, na)
-                            raise ComputationError(
-                                f"simulation diverged: parameter set {bset}, axis "
-                                f"{drives.axes[bax]}: following error above "
-                                f"{bound[idx] * 1000:.0f} mm at t = {k * ts_s:.4g} s (the "
-                                "position loop is unstable; lower kp or kd)")
+                            raise _diverged_error(idx, na, drives.axes, bound[idx], k * ts_s)
                         diverged |= bad
                         diverged_k = np.where(bad, max(0, k - _CHECK_EVERY + 1), diverged_k)
                     if diverged.any():
@@ -291,25 +289,30 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     finally:
         if bar is not None:
             bar.close()
+    if k_n_loop:  # extremes at the starts of the (monotone) periods, reduced once
+        peak_i = np.maximum(peak_i, np.abs(rec_i).max(0))
+        a_lo = np.minimum(a_lo, rec_a.min(0))
+        a_hi = np.maximum(a_hi, rec_a.max(0))
+        if nl.current_limit:
+            limited |= (np.abs(rec_i) >= imax_lim).any(0)
 
-    if ns == 1:
-        peak_i = np.max(np.abs(rec_i), axis=0)
-        a_lo, a_hi = np.min(rec_a, axis=0), np.max(rec_a, axis=0)
     kidx = np.arange(k_n)[:, None]
     dead = kidx >= diverged_k[None, :]
     for arr in (rec_x, rec_w, rec_i, rec_u, rec_a):
         arr[dead] = 0.0
 
     def shaped(arr: np.ndarray) -> np.ndarray:
-        return np.ascontiguousarray(arr.T).reshape(nb, na, k_n)
+        # (K, N) -> (B, A, K) as a view (a copy would double the memory of a big batch)
+        return arr.T.reshape(nb, na, k_n)
 
     x_mm = shaped(rec_x) * 1000.0
-    ref_mm = np.array(ref)
+    ref_mm = ref  # a read-only broadcast view when all sets share the reference
     if diverged.any():
         ref_mm = np.where(shaped(dead.astype(float)) > 0, 0.0, ref_mm)
     dv = diverged.reshape(nb, na)
     metrics = compute_metrics(
-        ts_s=ts_s, reference_mm=ref_mm, position_mm=x_mm,
+        ts_s=ts_s, reference_mm=ref_mm[:1] if ref_mm.strides[0] == 0 else ref_mm,
+        position_mm=x_mm,
         peak_current_a=peak_i.reshape(nb, na), current_limited=limited.reshape(nb, na),
         accel_min=a_lo.reshape(nb, na), accel_max=a_hi.reshape(nb, na),
         settle_band_um=settle_band_um, diverged=dv)
@@ -318,11 +321,11 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         reference_mm=ref_mm, position_mm=x_mm,
         following_error_um=(ref_mm - x_mm) * 1000.0,
         velocity_mm_s=shaped(rec_w * kg[None, :]) * 1000.0,
-        reference_velocity_mm_s=np.array(vel),
+        reference_velocity_mm_s=vel,
         acceleration_m_s2=shaped(rec_a), current_a=shaped(rec_i), command_v=shaped(rec_u),
         metrics=metrics, diverged=dv,
         diverged_at_s=np.where(dv, diverged_k.reshape(nb, na) * ts_s, np.nan),
-        nonlinear=nl, ts_s=ts_s, substeps=ns, delay_samples=int(delay_samples),
+        nonlinear=nl, ts_s=ts_s, substeps=stepper.ns, delay_samples=int(delay_samples),
         labels=drives.labels,
     )
 

@@ -49,8 +49,7 @@ from metro.roundness import RadialProfile
 __all__ = ["DIRECTIONS", "Diagnosis", "diagnose", "diagnose_pair", "ellipse_axis_deg"]
 
 DIRECTIONS = ("ccw", "cw")
-_SPIKE_HALF_DEG = 3.0
-_STEP_WINDOW_DEG = 12.0
+_STEP_WINDOW_DEG = 20.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -124,54 +123,138 @@ def _two_lobe(h: Harmonics, radius_mm: float, direction: str | None,
                       details={"major_axis_deg": axis, "amplitude_um": a_um})]
 
 
-def _reversals(profile: RadialProfile, threshold_um: float) -> list[Diagnosis]:
+_SPIKE_WIDTHS_DEG = (1.0, 2.0, 4.0)
+
+
+def _local_fit(deg: np.ndarray, e: np.ndarray, c: float, side: int
+               ) -> dict[str, Any] | None:
+    """Step and spike about angle ``c`` from a local least-squares model.
+
+    Over ``_STEP_WINDOW_DEG`` each side, two fits: the step ``s`` from
+    ``c0 + c1 x + c2 x^2 + c3 x^3 + s H(x)`` (``H`` the unit step) and the spike ``p``
+    from ``c0 + c1 x + c2 x^2 + p T(x)`` with the template ``T = exp(-|x| / w)`` on the
+    side the tool moves to (``side`` +1 for CCW, -1 for CW, 0 unknown: both sides), for
+    each width ``w`` (1, 2, 4 degrees): ``spikes[w] = (p, se)``. Standard errors are for
+    unit point noise.
+    """
+    x = (deg - c + 180.0) % 360.0 - 180.0
+    sel = np.abs(x) <= _STEP_WINDOW_DEG
+    xs = x[sel]
+    if (xs < -1).sum() < 4 or (xs > 1).sum() < 4:
+        return None
+    xr = np.radians(xs)
+
+    def solve(design: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        gram = design.T @ design
+        if np.linalg.cond(gram) > 1e12:
+            return None
+        inv = np.linalg.inv(gram)
+        return inv @ (design.T @ e[sel]), inv
+
+    step_fit = solve(np.c_[np.ones(xs.size), xr, xr**2, xr**3, (xs > 0).astype(float)])
+    if step_fit is None:
+        return None
+    best: dict[str, Any] = {"step": float(step_fit[0][4]),
+                            "se_step": float(np.sqrt(step_fit[1][4, 4])), "spikes": {}}
+    for w in _SPIKE_WIDTHS_DEG:
+        t = np.exp(-np.abs(xs) / w)
+        if side > 0:
+            t = np.where(xs >= 0, t, 0.0)
+        elif side < 0:
+            t = np.where(xs <= 0, t, 0.0)
+        fit = solve(np.c_[np.ones(xs.size), xr, xr**2, t])
+        if fit is None:
+            continue
+        best["spikes"][w] = (float(fit[0][3]), float(np.sqrt(fit[1][3, 3])))
+    return best
+
+
+def _combine(values: list[float], ses: list[float]) -> tuple[float, float]:
+    w = 1.0 / np.square(ses)
+    return float(np.sum(w * np.asarray(values)) / np.sum(w)), float(1.0 / np.sqrt(np.sum(w)))
+
+
+def _reversals(profile: RadialProfile, threshold_um: float, direction: str | None
+               ) -> list[Diagnosis]:
     """Steps and spikes where an axis reverses (X at 0 and 180, Y at 90 and 270 degrees).
 
-    About each crossing a local model ``c0 + c1 x + c2 x^2 + c3 x^3 + s H(x)`` (``H`` the unit
-    step) is fitted to the deviation over +-15 degrees, leaving out +-3 degrees at the
-    crossing: ``s`` is the step; the spike is the largest departure inside the left-out
-    window from the model's mid level. The noise ``sigma`` is estimated from the first
-    differences (robust to steps and to the smooth shape).
+    About each crossing :func:`_local_fit` estimates a step (backlash) and a spike
+    (reversal spike, decaying in the direction of motion). The point noise ``sigma``
+    comes from first differences. The same estimates at the four diagonals (45, 135,
+    225, 315 degrees, where no axis reverses) are the control. A step is reported when
+    it exceeds 5 standard errors, 3 times the controls' RMS and ``threshold_um``. Spikes
+    of one sign at all four crossings are combined (weighted mean): reported when the
+    mean exceeds 5 standard errors and ``threshold_um`` and the controls' mean is not
+    significant; a single crossing's spike is reported when it alone passes those tests.
     """
     a, e = profile.angle_rad, profile.deviation_mm * 1e3
     if a.size < 16:
         return []
+    side = {None: 0, "ccw": 1, "cw": -1}[direction]
     sigma = 1.4826 * float(np.median(np.abs(np.diff(e) - np.median(np.diff(e))))) / np.sqrt(2)
+    sigma = max(sigma, 1e-9)
     deg = np.degrees(a)
-    out = []
+    ctrl = [f for f in (_local_fit(deg, e, c, side) for c in (45.0, 135.0, 225.0, 315.0)) if f]
+    ctrl_step = float(np.sqrt(np.mean([f["step"] ** 2 for f in ctrl]))) if ctrl else 0.0
+    fits = {}
     for c, axis in ((0.0, "X"), (90.0, "Y"), (180.0, "X"), (270.0, "Y")):
-        x = (deg - c + 180.0) % 360.0 - 180.0
-        spike = np.abs(x) <= _SPIKE_HALF_DEG
-        side = (np.abs(x) > _SPIKE_HALF_DEG) & (np.abs(x) <= _SPIKE_HALF_DEG + _STEP_WINDOW_DEG)
-        if (side & (x < 0)).sum() < 4 or (side & (x > 0)).sum() < 4 or not spike.any():
-            continue
-        xs = np.radians(x[side])
-        design = np.c_[np.ones(xs.size), xs, xs * xs, xs ** 3, (xs > 0).astype(float)]
-        coef, *_ = np.linalg.lstsq(design, e[side], rcond=None)
-        step = float(coef[4])
-        se_step = sigma * float(np.sqrt(np.linalg.inv(design.T @ design)[4, 4]))
-        xp = np.radians(x[spike])
-        level = coef[0] + coef[1] * xp + coef[2] * xp * xp + coef[3] * xp ** 3 + 0.5 * step
-        dev = e[spike] - level
-        j = int(np.argmax(np.abs(dev)))
-        peak = float(dev[j])
-        where = f"at {c:.0f} degrees (the {axis} axis reverses there)"
-        if abs(peak) > max(5.0 * sigma + 0.5 * abs(step), threshold_um):
-            out.append(Diagnosis(
-                kind="reversal_spike", size=abs(peak), unit="µm",
-                evidence=(f"{'outward' if peak > 0 else 'inward'} spike of {peak:+.2f} µm "
-                          f"{where}, {abs(peak) / max(sigma, 1e-12):.0f} times the point noise "
-                          f"{sigma:.2f} µm"),
-                details={"angle_deg": float(deg[spike][j]), "axis": axis, "signed_um": peak,
-                         "noise_um": sigma}))
-        if abs(step) > max(5.0 * se_step, threshold_um):
+        f = _local_fit(deg, e, c, side)
+        if f is not None:
+            fits[c] = (axis, f)
+    out = []
+    for c, (axis, f) in fits.items():
+        step, se = f["step"], sigma * f["se_step"]
+        if abs(step) > max(5.0 * se, 3.0 * ctrl_step, threshold_um):
             out.append(Diagnosis(
                 kind="backlash_step", size=abs(step), unit="µm",
-                evidence=(f"step of {step:+.2f} µm {where} (local fit over "
-                          f"{_STEP_WINDOW_DEG:.0f} degrees each side, standard error "
-                          f"{se_step:.2f} µm)"),
+                evidence=(f"step of {step:+.2f} µm at {c:.0f} degrees (the {axis} axis reverses "
+                          f"there): local fit over {_STEP_WINDOW_DEG:.0f} degrees each side, "
+                          f"standard error {se:.2f} µm; at the diagonals the same estimate is "
+                          f"{ctrl_step:.2f} µm RMS"),
                 details={"angle_deg": c, "axis": axis, "signed_um": step,
-                         "standard_error_um": se_step}))
+                         "standard_error_um": se, "control_um": ctrl_step}))
+    if not fits:
+        return out
+    # one spike width for all crossings: the one whose combined estimate is most significant
+    widths = [w for w in _SPIKE_WIDTHS_DEG if all(w in f["spikes"] for _, f in fits.values())]
+    if not widths:
+        return out
+
+    def combined(w: float) -> tuple[float, float]:
+        return _combine([f["spikes"][w][0] for _, f in fits.values()],
+                        [sigma * f["spikes"][w][1] for _, f in fits.values()])
+
+    w_best = max(widths, key=lambda w: abs(combined(w)[0]) / combined(w)[1])
+    amps = [f["spikes"][w_best][0] for _, f in fits.values()]
+    ses = [sigma * f["spikes"][w_best][1] for _, f in fits.values()]
+    mean, se_mean = combined(w_best)
+    ctrl_fits = [f for f in ctrl if w_best in f["spikes"]]
+    ctrl_mean, ctrl_se = (_combine([f["spikes"][w_best][0] for f in ctrl_fits],
+                                   [sigma * f["spikes"][w_best][1] for f in ctrl_fits])
+                          if ctrl_fits else (0.0, 1.0))
+    ctrl_ok = abs(ctrl_mean) < 3.0 * ctrl_se
+    per = ", ".join(f"{c:.0f}°: {v:+.2f}" for c, v in zip(fits, amps, strict=True))
+    same_sign = len(fits) == 4 and (all(v > 0 for v in amps) or all(v < 0 for v in amps))
+    if same_sign and ctrl_ok and abs(mean) > max(5.0 * se_mean, threshold_um):
+        out.append(Diagnosis(
+            kind="reversal_spike", size=abs(mean), unit="µm",
+            evidence=(f"{'outward' if mean > 0 else 'inward'} spikes at all four quadrant "
+                      f"crossings ({per} µm), weighted mean {mean:+.2f} µm = "
+                      f"{abs(mean) / se_mean:.0f} standard errors (point noise {sigma:.2f} µm); "
+                      f"the diagonals show {ctrl_mean:+.2f} ± {ctrl_se:.2f} µm"),
+            details={"axis": "X and Y", "per_crossing_um": amps, "standard_error_um": se_mean,
+                     "control_um": ctrl_mean, "width_deg": w_best}))
+        return out
+    for (c, (axis, _)), amp, se in zip(fits.items(), amps, ses, strict=True):
+        if ctrl_ok and abs(amp) > max(5.0 * se, threshold_um):
+            out.append(Diagnosis(
+                kind="reversal_spike", size=abs(amp), unit="µm",
+                evidence=(f"{'outward' if amp > 0 else 'inward'} spike of {amp:+.2f} µm at "
+                          f"{c:.0f} degrees (the {axis} axis reverses there), "
+                          f"{abs(amp) / se:.0f} standard errors (point noise {sigma:.2f} µm); "
+                          f"the diagonals show {ctrl_mean:+.2f} ± {ctrl_se:.2f} µm"),
+                details={"angle_deg": c, "axis": axis, "signed_um": amp,
+                         "standard_error_um": se, "width_deg": w_best}))
     return out
 
 
@@ -215,7 +298,7 @@ def diagnose(profile: RadialProfile, *, direction: str | None = None,
     sigma_a = h.residual_rms_um * np.sqrt(2.0 / max(h.n_points, 1))
     out = _two_lobe(h, profile.radius_mm, direction, feed_mm_min,
                     max(threshold_um, 4.0 * sigma_a))
-    out += _reversals(profile, threshold_um)
+    out += _reversals(profile, threshold_um, direction)
     if center_offset_xy_um is not None:
         off = np.asarray(center_offset_xy_um, dtype=float).reshape(2)
         size = float(np.hypot(*off))

@@ -9,7 +9,8 @@ transmission for the ``k``-th harmonic is exactly
 
 50 % at ``k = UPR`` (ISO 12181-2 filters: 15, 50, 150, 500, 1500 UPR). The filter is
 applied to the discrete Fourier transform of the profile. Points equally spaced in angle
-are filtered exactly; otherwise the profile is interpolated (periodic cubic spline) onto a
+are filtered exactly; otherwise the profile — the closed polyline through the points, an
+interpolation that cannot overshoot between close noisy points — is sampled onto a
 fine uniform grid, filtered, and read back at the measured angles.
 
 References
@@ -105,15 +106,9 @@ def gaussian_filter_profile(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, up
         spec = np.fft.rfft(e)
         k = np.arange(spec.size)
         return np.fft.irfft(spec * transmission(k, upr), n=e.size)
-    from scipy.interpolate import CubicSpline
-
-    if np.any(np.diff(a) <= 0):
-        raise InputError("filter: angles must be distinct (repeated angle in the profile)")
     grid = np.linspace(0.0, 2 * np.pi, _GRID, endpoint=False)
-    spline = CubicSpline(np.r_[a, a[0] + 2 * np.pi], np.r_[e, e[0]], bc_type="periodic")
-    g = spline(np.where(grid < a[0], grid + 2 * np.pi, grid))
+    g = np.interp(grid, np.r_[a[-1] - 2 * np.pi, a, a[0] + 2 * np.pi], np.r_[e[-1], e, e[0]])
     spec = np.fft.rfft(g)
     k = np.arange(spec.size)
     g_f = np.fft.irfft(spec * transmission(k, upr), n=_GRID)
-    back = CubicSpline(np.r_[grid, 2 * np.pi], np.r_[g_f, g_f[0]], bc_type="periodic")
-    return back(a)
+    return np.interp(a, np.r_[grid, 2 * np.pi], np.r_[g_f, g_f[0]])

@@ -92,12 +92,12 @@ class PlaneFit:
                 "tilt_deg": self.tilt_deg}
 
 
-def _check_points(points_3d: ArrayLike) -> NDArray[np.float64]:
+def _check_points(points_3d: ArrayLike, min_points: int = 3) -> NDArray[np.float64]:
     p = np.asarray(points_3d, dtype=float)
     if p.ndim != 2 or p.shape[1] != 3:
         raise InputError(f"expected 3-D points of shape (N, 3), got shape {p.shape}")
-    if p.shape[0] < 3:
-        raise InputError(f"fewer than 3 points ({p.shape[0]}): no plane")
+    if p.shape[0] < min_points:
+        raise InputError(f"fewer than {min_points} points ({p.shape[0]}): no plane")
     if not np.all(np.isfinite(p)):
         raise InputError("points contain NaN or infinite coordinates")
     return p
@@ -118,7 +118,7 @@ def named_plane(name: str, points_3d: ArrayLike) -> PlaneFit:
     """The coordinate plane ``name`` (xy, yz, zx, xz) through the points' mean height."""
     if name not in _NAMED:
         raise InputError(f"plane: unknown plane {name!r}; expected one of {', '.join(PLANES)}")
-    p = _check_points(points_3d)
+    p = _check_points(points_3d, min_points=1)
     (iu, iv), normal = _NAMED[name]
     normal = np.array(normal)
     k = int(np.argmax(np.abs(normal)))

@@ -127,6 +127,7 @@ def radial_profile(points: ArrayLike, *, center_mm: ArrayLike, radius_mm: float,
     c = np.asarray(center_mm, dtype=float).reshape(2)
     dx, dy = pts[:, 0] - c[0], pts[:, 1] - c[1]
     ang = np.mod(np.arctan2(dy, dx), 2 * np.pi)
+    ang[ang >= 2 * np.pi] = 0.0  # mod of a tiny negative angle rounds to 2 pi
     order = np.argsort(ang, kind="stable")
     return RadialProfile(angle_rad=ang[order], deviation_mm=(np.hypot(dx, dy) - radius_mm)[order],
                          center_mm=c, radius_mm=float(radius_mm), reference=reference,

@@ -186,6 +186,9 @@ def parametric(point_at: Callable[[NDArray[np.float64]], NDArray[np.float64]],
 
 
 def shoelace(points: NDArray[np.float64]) -> float:
-    """Signed area of a closed polyline (CCW positive); the last point may repeat the first."""
-    x, y = points[:, 0], points[:, 1]
+    """Signed area of a closed polyline (CCW positive); the last point may repeat the first.
+
+    Computed about the first point, so that a contour far from the origin loses no digits.
+    """
+    x, y = points[:, 0] - points[0, 0], points[:, 1] - points[0, 1]
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))

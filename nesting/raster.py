@@ -37,9 +37,12 @@ Public entry point::
 * **Touching parts.** In a filled plan parts that touch merge into one dark region and are
   reported as one part: the utilisation is unaffected, the part count is lower. In a line
   drawing each closed outline stays its own region (a shared edge's stroke is split at its
-  centre), so touching parts are counted separately. A part whose outline touches the
-  *sheet* outline of a line drawing is not inside the sheet region and is left out (it is
-  reported as a problem ``touches_sheet_outline``).
+  centre), so touching parts are counted separately -- but a pocket of free sheet closed
+  off by touching parts cannot be told from a part and is counted as one (problem
+  ``touching_outlines``: check the overlay). A part whose outline touches the *sheet*
+  outline of a line drawing is not inside the sheet region and is left out (problem
+  ``touches_sheet_outline``). Layouts with zero spacing (sparrow) are exact as filled plans
+  with a margin between the parts and the sheet's frame, and exact as DXF.
 
 Example
 -------
@@ -79,6 +82,7 @@ DEFAULT_MIN_BLOB_MM2 = 10.0
 """Regions smaller than this (mm^2) are left out as blobs (a 3.5 mm hole is ~10 mm^2)."""
 
 MAX_ANISOTROPY_PERCENT = 3.0
+_SIMPLIFY_PX = 0.6  # polygon simplification: removes the pixel staircase (cut length ~1 %)
 SHEET_MISMATCH_PERCENT = 2.0
 
 
@@ -185,7 +189,7 @@ def _region_polygon(region: Region) -> Polygon:
         if isinstance(buf, Polygon) and not buf.is_empty and buf.area > 0:
             poly = buf
     poly = Polygon(poly.exterior.coords)
-    simple = poly.simplify(0.35)
+    simple = poly.simplify(_SIMPLIFY_PX)
     return simple if isinstance(simple, Polygon) and simple.area > 0 else poly
 
 
@@ -258,7 +262,7 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
     scale = _choose_scale(header=header, px_per_mm=px_per_mm, reference=reference,
                           sheet_mm=sheet_wh, dpi_scale=dpi_scale, name=name)
     prepared = prepare(grey, style=style, name=name)
-    style_, _levels, _dark, tree = prepared
+    style_, _levels, _dark, tree, _hist = prepared
     rows, cols = grey.shape
     sheet_i = find_sheet(tree, (rows, cols), style_)
     if sheet_i is None and style_ == "line" and (scale is None or sheet_wh is None):
@@ -269,7 +273,7 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
     if scale is None:
         seg0 = segment(grey, style=style_, min_blob_px=1e300, name=name, sheet_index=sheet_i,
                        prepared=prepared)
-        scale = _scale_from_sheet(seg0, sheet_wh, name)
+        scale = _scale_from_sheet(seg0, sheet_wh, name, grey)
     sx = scale.px_per_mm_x or scale.px_per_mm
     sy = scale.px_per_mm_y or scale.px_per_mm
     seg = segment(grey, style=style_, min_blob_px=min_blob_mm2 * sx * sy, name=name,
@@ -281,7 +285,7 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
         tf = _Transform(sx=sx, sy=sy, x0=minx, y0=maxy)
         outline = tf.poly(sheet_px)
         area = tf.area(seg.sheet.area_px)
-        w_mm, h_mm = _sheet_size_px(seg, sheet_px)
+        w_mm, h_mm = _sheet_size_px(seg, sheet_px, grey)
         w_mm, h_mm = w_mm / sx, h_mm / sy
         if sheet_wh is not None and scale.method != "sheet":
             for label, got, want in (("width", w_mm, sheet_wh[0]), ("height", h_mm, sheet_wh[1])):
@@ -305,6 +309,15 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
     ignored = _ignored(seg, tf)
     if seg.sheet is not None and style_ == "line":
         problems.extend(_touching_sheet(tree, seg, tf, min_blob_mm2 * sx * sy, name))
+    if seg.sheet is not None and style_ == "filled":
+        problems.extend(_notched_sheet(tree, seg, name))
+    if seg.touching_regions:
+        problems.append(Problem(
+            code="touching_outlines",
+            message=f"{seg.touching_regions} closed regions share outline strokes (touching "
+                    "parts); in a line drawing a pocket of free sheet enclosed by touching "
+                    "parts is counted as a part: check the overlay, or use a filled plan or "
+                    "the DXF", where=name))
     info = {"style": style_, "image_width_px": cols, "image_height_px": rows,
             "stroke_px": round(seg.stroke_px, 3), "paper_level": seg.levels.paper,
             "ink_level": seg.levels.ink, "px_origin": [tf.x0, tf.y0],
@@ -316,25 +329,63 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
                 problems=tuple(problems), scale=scale, source_units="px", info=info)
 
 
-def _sheet_size_px(seg: Segmentation, sheet_px: Polygon) -> tuple[float, float]:
-    """Sheet width and height in px: bounding box, refined by the measured area if a rectangle."""
+def _stroke_centres(c: NDArray[np.float64], lo: float, hi: float, reach: int,
+                    axis: int) -> float | None:
+    """Median over the middle lines of the ink-weighted centre of the stroke near ``lo``/``hi``.
+
+    ``c`` is the ink coverage (rows along ``axis``); returns ``hi - lo`` between the two
+    stroke centres, or None when a strip holds no ink.
+    """
+    n = c.shape[1 - axis]
+    out = []
+    for edge in (lo, hi):
+        a, b = max(int(np.floor(edge - reach)), 0), min(int(np.ceil(edge + reach)), n)
+        strip = c[:, a:b] if axis == 0 else c[a:b, :].T
+        w = strip.sum(axis=1)
+        ok = w > 0.5
+        if ok.sum() < 3:
+            return None
+        pos = (strip[ok] * (np.arange(a, b) + 0.5)).sum(axis=1) / w[ok]
+        out.append(float(np.median(pos)))
+    return out[1] - out[0]
+
+
+def _sheet_size_px(seg: Segmentation, sheet_px: Polygon,
+                   grey: NDArray | None = None) -> tuple[float, float]:
+    """Sheet width and height in px.
+
+    Line drawing of an axis-parallel rectangle: distance between the stroke centres of
+    opposite sides (median over the middle 80 % of the sides). Otherwise the bounding box,
+    scaled to the measured area when it is a rectangle.
+    """
     minx, miny, maxx, maxy = sheet_px.bounds
     wb, hb = maxx - minx, maxy - miny
     ratio = seg.sheet.area_px / (wb * hb) if wb * hb > 0 else 0.0
-    if 0.97 < ratio < 1.03:
+    rect = 0.97 < ratio < 1.03
+    if rect and grey is not None and seg.style == "line":
+        lut = seg.levels.lut()
+        reach = int(np.ceil(seg.stroke_px)) + 3
+        r0, r1 = int(miny + 0.1 * hb), int(maxy - 0.1 * hb)
+        c0, c1 = int(minx + 0.1 * wb), int(maxx - 0.1 * wb)
+        w = _stroke_centres(lut[grey[r0:r1, :]], minx, maxx, reach, axis=0)
+        h = _stroke_centres(lut[grey[:, c0:c1]].T, miny, maxy, reach, axis=0)
+        if w is not None and h is not None:
+            return w, h
+    if rect:
         k = math.sqrt(ratio)
         return wb * k, hb * k
     return wb, hb
 
 
-def _scale_from_sheet(seg: Segmentation, sheet_wh: tuple[float, float], name: str) -> Scale:
+def _scale_from_sheet(seg: Segmentation, sheet_wh: tuple[float, float], name: str,
+                      grey: NDArray) -> Scale:
     if seg.sheet is None:
         if seg.style == "filled":  # the page is the sheet
             hb, wb = seg.shape
         else:
             raise InputError(f"{name}: --sheet sets the scale but no sheet outline was found")
     else:
-        wb, hb = _sheet_size_px(seg, _region_polygon(seg.sheet))
+        wb, hb = _sheet_size_px(seg, _region_polygon(seg.sheet), grey)
     sx, sy = wb / sheet_wh[0], hb / sheet_wh[1]
     mean = 0.5 * (sx + sy)
     aniso = (sx - sy) / mean * 100
@@ -397,6 +448,28 @@ def _touching_sheet(tree: Any, seg: Segmentation, tf: _Transform, min_px: float,
                                        "draw parts clear of the sheet edge",
                                where=f"{name} x={cx:.1f} y={cy:.1f}"))
     return out
+
+
+def _rectangularity(contour: NDArray[np.int32]) -> float:
+    import cv2
+
+    (_, (w, h), _) = cv2.minAreaRect(contour)
+    return float(abs(cv2.contourArea(contour)) / (w * h)) if w * h > 0 else 0.0
+
+
+def _notched_sheet(tree: Any, seg: Segmentation, name: str) -> list[Problem]:
+    """Filled plans: a rectangular frame around a notched light sheet -> parts touch the frame."""
+    frame = tree.parent[seg.sheet.index]
+    if frame < 0:
+        return []
+    outer, inner = _rectangularity(tree.contours[frame]), _rectangularity(seg.sheet.contour)
+    if outer > 0.99 and inner < 0.98:
+        return [Problem(code="parts_touch_frame",
+                        message=f"the light sheet inside a rectangular frame is notched "
+                                f"(fills {inner * 100:.1f} % of its rectangle): parts touching "
+                                "the frame merge with it and are left out; leave a margin, or "
+                                "use the DXF", where=name)]
+    return []
 
 
 def read_plan_image(path: str | os.PathLike, *, px_per_mm: float | None = None,

@@ -6,9 +6,11 @@ Method
 ------
 1. **Levels.** Otsu's threshold on the grey histogram splits paper from ink; the paper
    level is the median of the light class; the ink level is the median of the dark class
-   (filled plans) or its 10th percentile (line drawings, whose thin anti-aliased strokes
+   (filled plans) or its 2nd percentile (line drawings, whose thin anti-aliased strokes
    rarely reach full ink). The ink coverage of a pixel of grey value v is
-   ``c = clip((paper - v) / (paper - ink), 0, 1)``; a pixel is *dark* when c >= 0.5.
+   ``c = clip((paper - v) / (paper - ink), 0, 1)``; a pixel is *dark* when c >= 0.5
+   (filled plans) or c >= 0.3 (line drawings: a 1 px anti-aliased diagonal stroke has no
+   pixel at 50 % in places, and a gap would join the regions on its two sides).
 2. **Style.** Line drawings have only thin ink (1-3 px strokes); filled plans have solid
    dark parts. When more than 30 % of the dark pixels survive an erosion by 7 x 7 px, the
    plan is filled.
@@ -20,7 +22,9 @@ Method
    **filled** plan the sheet is the largest light region enclosed by a dark frame (or the
    whole page when there is none), its dark children are parts, their light children holes.
    Regions smaller than the blob limit, and dark components that enclose no region, are
-   left out and counted (text, labels, arrows, specks).
+   left out and counted (text, labels, arrows, specks). A light speck inside a part of a
+   filled plan is not a hole, but its area is taken off the part's outer area, so that the
+   net area stays the dark material's.
 4. **Areas** (independent of the line width). Z is a region's filled pixel set (region and
    everything it encloses), Ze its boundary pixels, R the pixels just outside.
 
@@ -49,6 +53,8 @@ from nesting.errors import InputError
 STYLES = ("auto", "line", "filled")
 _FILLED_FRACTION = 0.30
 _SHEET_MIN_FRACTION = 0.20
+_LINE_INK_QUANTILE = 0.02
+_LINE_DARK_COVERAGE = 0.3
 _K3 = np.ones((3, 3), np.uint8)
 
 
@@ -59,11 +65,12 @@ class Levels:
     paper: float
     ink: float
     maxval: int
+    dark_coverage: float = 0.5
 
     @property
     def threshold(self) -> float:
-        """Grey value of 50 % coverage."""
-        return 0.5 * (self.paper + self.ink)
+        """Grey value at which a pixel counts as dark (coverage ``dark_coverage``)."""
+        return self.paper - self.dark_coverage * (self.paper - self.ink)
 
     def lut(self) -> NDArray[np.float64]:
         """Coverage c for every grey value 0..maxval."""
@@ -108,6 +115,7 @@ class Segmentation:
     stroke_px: float
     frame: bool
     sheet_is_page: bool
+    touching_regions: int = 0  # line drawings: regions whose outlines share strokes
 
 
 def _otsu(hist: NDArray[np.float64]) -> int:
@@ -127,13 +135,24 @@ def _quantile(hist: NDArray[np.float64], lo: int, hi: int, q: float) -> float:
     return float(lo + np.searchsorted(cum, q * cum[-1]))
 
 
+_SUBSAMPLE_ABOVE = 4_000_000  # px: histogram and style from every other row/column above
+
+
 def histogram(grey: NDArray) -> NDArray[np.float64]:
-    """Grey-level histogram (256 or 65536 bins)."""
+    """Grey-level histogram (256 or 65536 bins), scaled to the full image.
+
+    Images above 4 Mpx are sampled on every other row and column (the levels and the total
+    ink it serves are statistics, not areas).
+    """
     import cv2
 
+    step = 2 if grey.size > _SUBSAMPLE_ABOVE else 1
+    sample = np.ascontiguousarray(grey[::step, ::step]) if step > 1 else grey
     if grey.dtype == np.uint8:
-        return cv2.calcHist([grey], [0], None, [256], [0, 256]).ravel().astype(float)
-    return np.bincount(grey.ravel(), minlength=65536).astype(float)
+        hist = cv2.calcHist([sample], [0], None, [256], [0, 256]).ravel().astype(float)
+    else:
+        hist = np.bincount(sample.ravel(), minlength=65536).astype(float)
+    return hist * (grey.size / sample.size)
 
 
 def detect_style(grey: NDArray, hist: NDArray[np.float64]) -> str:
@@ -141,11 +160,17 @@ def detect_style(grey: NDArray, hist: NDArray[np.float64]) -> str:
     import cv2
 
     t = _otsu(hist)
-    dark = (grey <= t).astype(np.uint8)
+    size = 7
+    if grey.size > _SUBSAMPLE_ABOVE:  # every other row and column: a 4 x 4 px erosion
+        grey, size = np.ascontiguousarray(grey[::2, ::2]), 4
+    if grey.dtype == np.uint8:
+        dark = cv2.threshold(grey, t, 1, cv2.THRESH_BINARY_INV)[1]
+    else:
+        dark = (grey <= t).astype(np.uint8)
     n_dark = cv2.countNonZero(dark)
     if n_dark == 0:
         return "line"
-    solid = cv2.countNonZero(cv2.erode(dark, np.ones((7, 7), np.uint8)))
+    solid = cv2.countNonZero(cv2.erode(dark, np.ones((size, size), np.uint8)))
     return "filled" if solid > _FILLED_FRACTION * n_dark else "line"
 
 
@@ -158,10 +183,11 @@ def levels_of(hist: NDArray[np.float64], style: str, *, name: str) -> Levels:
                          "expected dark outlines or parts on a light sheet")
     t = _otsu(hist)
     paper = _quantile(hist, t + 1, hist.size, 0.5)
-    ink = _quantile(hist, 0, t + 1, 0.1 if style == "line" else 0.5)
+    ink = _quantile(hist, 0, t + 1, _LINE_INK_QUANTILE if style == "line" else 0.5)
     if paper - ink < 0.1 * maxval:
         raise InputError(f"{name}: ink and paper levels too close ({ink:g} vs {paper:g})")
-    return Levels(paper=paper, ink=ink, maxval=maxval)
+    return Levels(paper=paper, ink=ink, maxval=maxval,
+                  dark_coverage=_LINE_DARK_COVERAGE if style == "line" else 0.5)
 
 
 def _crop(contour: NDArray[np.int32], pad: int, shape: tuple[int, int]
@@ -185,48 +211,80 @@ def _masks(contour: NDArray[np.int32], box: tuple[int, int, int, int], hole: boo
     return z
 
 
+_TILE = 256
+_TILED_ABOVE = 250_000  # crops larger than this (px) are processed tile by tile
+
+
+def _tiles(contour: NDArray[np.int32], box: tuple[int, int, int, int], pad: int):
+    """Windows (tile, extended tile) of a crop that meet the contour's band of width pad."""
+    import cv2
+
+    r0, r1, c0, c1 = box
+    rows, cols = r1 - r0, c1 - c0
+    if rows * cols <= _TILED_ABOVE:
+        yield (0, rows, 0, cols), (0, rows, 0, cols)
+        return
+    band = np.zeros((rows, cols), np.uint8)
+    shifted = contour - np.array([[[c0, r0]]], dtype=np.int32)
+    cv2.drawContours(band, [shifted], 0, 1, 2 * pad + 3)
+    for tr in range(0, rows, _TILE):
+        for tc in range(0, cols, _TILE):
+            t = (tr, min(tr + _TILE, rows), tc, min(tc + _TILE, cols))
+            if not band[t[0]:t[1], t[2]:t[3]].any():
+                continue
+            e = (max(t[0] - pad, 0), min(t[1] + pad, rows), max(t[2] - pad, 0),
+                 min(t[3] + pad, cols))
+            yield t, e
+
+
 def _area_filled(grey: NDArray, lut: NDArray[np.float64], contour: NDArray[np.int32],
                  hole: bool, light: bool) -> float:
     import cv2
 
     box = _crop(contour, 2, grey.shape)
-    z = _masks(contour, box, hole)
-    g = grey[box[0]:box[1], box[2]:box[3]]
-    ze = (z & ~cv2.erode(z, _K3, borderValue=0) & 1).view(bool)
-    ring = (cv2.dilate(z, _K3) & ~z & 1).view(bool)
-    cz, cr = lut[g[ze]], lut[g[ring]]
-    if light:  # coverage of light = 1 - c
-        return float(cv2.countNonZero(z) - cz.sum() + (1.0 - cr).sum())
-    return float(cv2.countNonZero(z) - (1.0 - cz).sum() + cr.sum())
+    z_all = _masks(contour, box, hole)
+    g_all = grey[box[0]:box[1], box[2]:box[3]]
+    total = float(cv2.countNonZero(z_all))
+    for t, e in _tiles(contour, box, 2):
+        z = z_all[e[0]:e[1], e[2]:e[3]]
+        g = g_all[e[0]:e[1], e[2]:e[3]]
+        w = (slice(t[0] - e[0], t[1] - e[0]), slice(t[2] - e[2], t[3] - e[2]))
+        ze = (z & ~cv2.erode(z, _K3, borderValue=0) & 1)[w].view(bool)
+        ring = (cv2.dilate(z, _K3) & ~z & 1)[w].view(bool)
+        cz, cr = lut[g[w][ze]], lut[g[w][ring]]
+        if light:  # coverage of light = 1 - c
+            total += float(-cz.sum() + (1.0 - cr).sum())
+        else:
+            total += float(-(1.0 - cz).sum() + cr.sum())
+    return total
 
 
-def _area_line(grey: NDArray, lut: NDArray[np.float64], dark_full: NDArray[np.uint8],
-               contour: NDArray[np.int32], reach: int, stroke: float) -> float:
+def _line_terms(g: NDArray, lut: NDArray[np.float64], dark: NDArray[np.uint8],
+                z: NDArray[np.uint8], reach: int, w: tuple[slice, slice]) -> float:
+    """Window ``w``'s share of ``- sum_Ze c + W_in + total_ink / 2`` (see the module doc)."""
     import cv2
 
-    box = _crop(contour, reach + 2, grey.shape)
-    z = _masks(contour, box, True)
-    r0, r1, c0, c1 = box
-    g = grey[r0:r1, c0:c1]
-    dark = dark_full[r0:r1, c0:c1]
     cur = z.copy()
+    zd = dark | z
     for _ in range(reach):
-        cur = cv2.dilate(cur, _K3) & (dark | z)
+        cur = cv2.dilate(cur, _K3) & zd
     core = cur & ~z & 1
     far = cv2.dilate(core, _K3) & ~dark & ~z & 1
     ze = z & ~cv2.erode(z, _K3, borderValue=0) & 1
-    adj_z = cv2.dilate(z, _K3) & core
-    adj_f = cv2.dilate(far, _K3) & core
-    cb, fb, zb = core.view(bool), far.view(bool), ze.view(bool)
-    c_core = lut[g[cb]]
-    total_ink = lut[g[zb]].sum() + c_core.sum() + lut[g[fb]].sum()
+    adj_z = cv2.dilate(z, _K3)[w] & core[w]
+    adj_f = cv2.dilate(far, _K3)[w] & core[w]
+    gw = g[w]
+    cb, fb, zb = core[w].view(bool), far[w].view(bool), ze[w].view(bool)
+    c_core = lut[gw[cb]]
+    c_ze = lut[gw[zb]].sum()
+    total_ink = c_ze + c_core.sum() + lut[gw[fb]].sum()
     # whiteness of core pixels on the inner side
     az, af = adj_z[cb].astype(bool), adj_f[cb].astype(bool)
     frac = np.where(az & ~af, 1.0, np.where(af & ~az, 0.0, 0.5))
     both = az & af
     if both.any():
         rr, cc = np.nonzero(cb)
-        rr, cc = rr[both], cc[both]
+        rr, cc = rr[both] + w[0].start, cc[both] + w[1].start
         s_in = np.zeros(rr.size)
         s_out = np.zeros(rr.size)
         rows, cols = z.shape
@@ -239,12 +297,29 @@ def _area_line(grey: NDArray, lut: NDArray[np.float64], dark_full: NDArray[np.ui
         tot = s_in + s_out
         frac[both] = np.where(tot > 0, s_out / np.where(tot > 0, tot, 1.0), 0.5)
     w_in = float(((1.0 - c_core) * frac).sum())
+    return float(-c_ze + w_in + 0.5 * total_ink)
+
+
+def _area_line(grey: NDArray, lut: NDArray[np.float64], dark_full: NDArray[np.uint8],
+               contour: NDArray[np.int32], reach: int, stroke: float) -> float:
+    import cv2
+
+    pad = reach + 2
+    box = _crop(contour, pad, grey.shape)
+    z_all = _masks(contour, box, True)
+    r0, r1, c0, c1 = box
+    g_all = grey[r0:r1, c0:c1]
+    dark_all = dark_full[r0:r1, c0:c1]
+    total = float(cv2.countNonZero(z_all))
+    for t, e in _tiles(contour, box, pad):
+        sl = (slice(e[0], e[1]), slice(e[2], e[3]))
+        w = (slice(t[0] - e[0], t[1] - e[0]), slice(t[2] - e[2], t[3] - e[2]))
+        total += _line_terms(g_all[sl], lut, dark_all[sl], z_all[sl], reach, w)
     # inside + half the stroke exceeds the centreline's area by pi r^2 (Steiner, r = w / 2)
-    steiner = np.pi * (0.5 * stroke) ** 2
-    return float(cv2.countNonZero(z) - lut[g[zb]].sum() + w_in + 0.5 * total_ink - steiner)
+    return total - np.pi * (0.5 * stroke) ** 2
 
 
-def stroke_width(grey: NDArray, lut: NDArray[np.float64], tree: Tree) -> float:
+def stroke_width(hist: NDArray[np.float64], lut: NDArray[np.float64], tree: Tree) -> float:
     """Mean stroke width of a line drawing in px: total ink / centreline length.
 
     Each stroke is traced twice by the dark mask's contours (once on either side), so the
@@ -255,7 +330,6 @@ def stroke_width(grey: NDArray, lut: NDArray[np.float64], tree: Tree) -> float:
     length = sum(cv2.arcLength(c, True) for c in tree.contours)
     if length <= 0:
         return 1.0
-    hist = histogram(grey)
     ink = float(hist @ lut)
     return float(np.clip(ink / (0.5 * length), 0.5, 50.0))
 
@@ -335,9 +409,10 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
     sheet_index : int or None
         -1: find the sheet; None: no sheet outline (the page is the sheet); else a contour.
     prepared : tuple or None
-        ``(style, levels, dark, tree)`` from :func:`prepare` to avoid repeating that work.
+        ``(style, levels, dark, tree, hist)`` from :func:`prepare` to avoid repeating that
+        work.
     """
-    style_, levels, dark, tree = prepared if prepared is not None else prepare(
+    style_, levels, dark, tree, hist = prepared if prepared is not None else prepare(
         grey, style=style, name=name)
     shape = grey.shape[:2]
     lut = levels.lut()
@@ -346,7 +421,7 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
     blobs: list[Blob] = []
     parts: list[Region] = []
     line = style_ == "line"
-    stroke = stroke_width(grey, lut, tree) if line else 0.0
+    stroke = stroke_width(hist, lut, tree) if line else 0.0
     reach = int(np.clip(np.ceil(stroke) + 2, 3, 16))
 
     def area_of(i: int, light: bool) -> float:
@@ -374,6 +449,8 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
                 kids = [h for h in tree.children(d) if tree.area[h] >= max(min_px, 1.0)]
                 if not kids:
                     blob(d, where_of[i], False)
+                elif len(kids) > 1:  # outlines sharing strokes: touching parts (or pockets)
+                    touching.append(len(kids))
                 for h in tree.children(d):
                     if tree.area[h] >= max(min_px, 1.0):
                         out.append(int(h))
@@ -387,6 +464,7 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
         return out
 
     where_of: dict[int, str] = {}
+    touching: list[int] = []
 
     def walk(i: int, depth: int) -> None:
         # i: a part contour (light region in a line drawing, dark outer in a filled plan)
@@ -401,8 +479,9 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
             for h in tree.children(i):
                 if tree.area[h] >= max(min_px, 1.0):
                     hole_ids.append(int(h))
-                else:
+                else:  # a light speck: not a hole, but not material either
                     blob(int(h), "part", True)
+                    region.area_px -= area_of(int(h), True)
         for h in hole_ids:
             hole = Region(index=h, kind="hole", contour=tree.contours[h], depth=depth + 1,
                           area_px=area_of(h, True), offset_px=offset(True))
@@ -440,11 +519,12 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
     for p in top:
         walk(p, 1)
     return Segmentation(style=style_, levels=levels, shape=shape, sheet=sheet, parts=parts,
-                        blobs=blobs, stroke_px=stroke, frame=frame, sheet_is_page=sheet is None)
+                        blobs=blobs, stroke_px=stroke, frame=frame, sheet_is_page=sheet is None,
+                        touching_regions=sum(touching))
 
 
 def prepare(grey: NDArray, *, style: str = "auto", name: str = "<image>") -> tuple:
-    """Levels, style, dark mask and contour tree of a grey image."""
+    """Style, levels, dark mask, contour tree and histogram of a grey image."""
     import cv2
 
     if style not in STYLES:
@@ -458,4 +538,4 @@ def prepare(grey: NDArray, *, style: str = "auto", name: str = "<image>") -> tup
         dark = (grey <= levels.threshold).astype(np.uint8)
     dark = dark.astype(np.uint8, copy=False)
     tree = contour_tree(dark)
-    return style_, levels, dark, tree
+    return style_, levels, dark, tree, hist

@@ -104,7 +104,13 @@ def _dedupe(loops: list[Loop], tol: float) -> tuple[list[Loop], int]:
 
 
 def _depths(polys: Sequence[Polygon], areas: np.ndarray) -> tuple[np.ndarray, np.ndarray, set]:
-    """Containment depth and parent index of each polygon, and pairs of crossing contours."""
+    """Containment depth and parent index of each polygon, and pairs of crossing contours.
+
+    Candidate pairs come from an STRtree (bounding boxes); a contour lies inside a larger one
+    when an interior point of it (``point_on_surface``) does -- exact for contours that do
+    not cross, and robust when they touch. Pairs whose boxes overlap without containment
+    are tested for crossing (``overlaps``).
+    """
     n = len(polys)
     parent = np.full(n, -1)
     depth = np.zeros(n, dtype=int)
@@ -112,22 +118,39 @@ def _depths(polys: Sequence[Polygon], areas: np.ndarray) -> tuple[np.ndarray, np
         return depth, parent, set()
     arr = np.empty(n, dtype=object)
     arr[:] = list(polys)
+    bounds = shapely.bounds(arr)
     tree = shapely.STRtree(arr)
-    inner, outer = tree.query(arr, predicate="within")
-    keep = inner != outer
-    inner, outer = inner[keep], outer[keep]
+    a, b = tree.query(arr)  # bounding boxes intersect
+    keep = a != b
+    a, b = a[keep], b[keep]
+    # candidate "a inside b": b larger and b's box covers a's box
+    box_in = ((bounds[b, 0] <= bounds[a, 0]) & (bounds[b, 1] <= bounds[a, 1])
+              & (bounds[b, 2] >= bounds[a, 2]) & (bounds[b, 3] >= bounds[a, 3])
+              & (areas[b] > areas[a]))
+    ia, ib = a[box_in], b[box_in]
+    shapely.prepare(arr)
+    inside = np.zeros(len(ia), dtype=bool)
+    if len(ia):
+        rep = shapely.get_coordinates(shapely.point_on_surface(arr))
+        inside = shapely.contains_xy(arr[ib], rep[ia, 0], rep[ia, 1])
+    ia, ib = ia[inside], ib[inside]
+    np.add.at(depth, ia, 1)
     # the parent is the smallest container
-    best = np.full(n, np.inf)
-    for i, o in zip(inner.tolist(), outer.tolist(), strict=True):
-        depth[i] += 1
-        if areas[o] < best[i]:
-            best[i] = areas[o]
-            parent[i] = o
+    order = np.lexsort((areas[ib], ia))
+    ia_s, ib_s = ia[order], ib[order]
+    first = np.ones(len(ia_s), dtype=bool)
+    first[1:] = ia_s[1:] != ia_s[:-1]
+    parent[ia_s[first]] = ib_s[first]
+    # crossing: boxes overlap, neither contains the other
+    contained = set(zip(ia.tolist(), ib.tolist(), strict=True))
+    other = [(i, j) for i, j in zip(a.tolist(), b.tolist(), strict=True)
+             if i < j and (i, j) not in contained and (j, i) not in contained]
     crossing = set()
-    a, b = tree.query(arr, predicate="overlaps")
-    for i, j in zip(a.tolist(), b.tolist(), strict=True):
-        if i < j:
-            crossing.add((i, j))
+    if other:
+        oi = np.array([p[0] for p in other])
+        oj = np.array([p[1] for p in other])
+        hit = shapely.overlaps(arr[oi], arr[oj])
+        crossing = {(int(i), int(j)) for i, j in zip(oi[hit], oj[hit], strict=True)}
     return depth, parent, crossing
 
 

@@ -1,7 +1,7 @@
 """The largest free axis-parallel rectangle on the sheet (the usable remnant).
 
-The free region is the sheet minus the union of the parts' outer contours (hole slugs fall
-out and are not counted as remnant). The search runs on a grid:
+The free region is the sheet minus the parts' outer contours (hole slugs fall out and are not
+counted as remnant). The search runs on a grid:
 
 * **vertex grid** (``method="vertex-grid"``) when the free region has at most ``max_lines``
   distinct x and y vertex coordinates: the grid lines are exactly those coordinates. A
@@ -9,15 +9,16 @@ out and are not counted as remnant). The search runs on a grid:
   edge, so for rectilinear layouts the result is *exact*. For slanted edges and flattened
   arcs it is the largest free rectangle whose sides lie on vertex coordinates, a lower
   bound.
-* **uniform grid** (``method="uniform-grid"``) otherwise, ``max_lines`` lines per axis; the
-  best grid rectangle is then grown side by side until each side meets the boundary (exact
-  shapely differences). A lower bound, at most one cell (``cell_mm``) short on each side
-  before growing.
+* **uniform grid** (``method="uniform-grid"``) otherwise, ``max_lines`` lines per axis, on
+  obstacles simplified and grown by ``cell_mm / 8`` (so they still cover the exact ones); the
+  best grid rectangle is then grown side by side until each side meets an exact obstacle or
+  the sheet edge. A lower bound, within about one cell per side of the optimum.
 
-A grid cell is free when its centre lies in the free region and no boundary edge passes
-through its interior (edges are clipped to each grid column exactly, so this is not a
+A grid cell is free when its centre lies in the sheet and in no obstacle and no boundary edge
+passes through its interior (edges are clipped to each grid column exactly, so this is not a
 sampling test). The largest rectangle of free cells is then found row by row with the
-histogram/stack algorithm (O(nx * ny)), heights and widths in mm.
+classic maximal-rectangle dynamic programme (O(nx * ny), vectorised), heights and widths in
+mm.
 """
 
 from __future__ import annotations
@@ -92,8 +93,8 @@ def _blocked_by_edges(rings: list[NDArray[np.float64]], xs: NDArray[np.float64],
         c1 = np.clip(np.searchsorted(xs, hi, "left") - 1, 0, nx - 1)
         counts = c1 - c0 + 1
         idx = np.repeat(np.arange(len(lo)), counts)
-        cols = np.concatenate([np.arange(a, b + 1) for a, b in zip(c0, c1, strict=True)]) \
-            if len(lo) else np.empty(0, dtype=int)
+        offsets = np.repeat(np.cumsum(counts) - counts, counts)
+        cols = np.repeat(c0, counts) + (np.arange(len(idx)) - offsets)
         pa = np.maximum(xs[cols], lo[idx])
         pb = np.minimum(xs[cols + 1], hi[idx])
         ok = pb > pa
@@ -125,39 +126,43 @@ def _mark(diff: NDArray[np.int64], cols: NDArray[np.int64], ylo: NDArray[np.floa
 
 def _largest(free: NDArray[np.bool_], widths: NDArray[np.float64],
              heights: NDArray[np.float64]) -> tuple[float, int, int, int, float]:
-    """(area, row_top, col_start, col_end_exclusive, height) of the largest free block."""
+    """(area, row_bottom, col_start, col_end_exclusive, height) of the largest free block.
+
+    Row-by-row dynamic programme (the classic maximal-rectangle algorithm), vectorised over
+    the columns: for the rectangles whose bottom row is ``j``, each column keeps the height of
+    free cells below it and the widest span ``[left, right)`` over which all those rows are
+    free. Exact on the grid, O(nx * ny).
+    """
     nx, ny = free.shape
-    h = np.zeros(nx)
-    best = (0.0, -1, 0, 0, 0.0)
+    cols = np.arange(nx)
     cumw = np.concatenate([[0.0], np.cumsum(widths)])
-    for j in range(ny):
-        h = np.where(free[:, j], h + heights[j], 0.0)
-        if not h.any():
-            continue
-        stack: list[int] = []
-        hl = h.tolist()
-        for i in range(nx + 1):
-            cur = hl[i] if i < nx else 0.0
-            while stack and hl[stack[-1]] >= cur:
-                k = stack.pop()
-                left = stack[-1] + 1 if stack else 0
-                area = hl[k] * (cumw[i] - cumw[left])
-                if area > best[0]:
-                    best = (area, j, left, i, hl[k])
-            if i < nx:
-                stack.append(i)
+    h = np.zeros(nx)
+    left = np.zeros(nx, dtype=np.int64)
+    right = np.full(nx, nx, dtype=np.int64)
+    best = (0.0, -1, 0, 0, 0.0)
+    for j in range(ny - 1, -1, -1):  # from the top row down: rectangles grow downwards
+        f = free[:, j]
+        cur_left = np.maximum.accumulate(np.where(f, 0, cols + 1))
+        cur_right = np.minimum.accumulate(np.where(f, nx, cols)[::-1])[::-1]
+        h = np.where(f, h + heights[j], 0.0)
+        left = np.where(f, np.maximum(left, cur_left), 0)
+        right = np.where(f, np.minimum(right, cur_right), nx)
+        area = h * (cumw[right] - cumw[left])
+        k = int(np.argmax(area))
+        if area[k] > best[0]:
+            best = (float(area[k]), j, int(left[k]), int(right[k]), float(h[k]))
     return best
 
 
 def largest_free_rectangle(sheet: Polygon, obstacles: Sequence[Polygon], *,
-                           max_lines: int = 400) -> FreeRectangle:
+                           max_lines: int = 256) -> FreeRectangle:
     """Largest axis-parallel rectangle in ``sheet`` that overlaps none of ``obstacles``.
 
     Parameters
     ----------
     sheet : shapely.geometry.Polygon
     obstacles : sequence of shapely.geometry.Polygon
-        Part outer contours.
+        Part outer contours (they may touch).
     max_lines : int
         Largest grid per axis; above it a uniform grid is used (see module docstring).
 
@@ -174,47 +179,66 @@ def largest_free_rectangle(sheet: Polygon, obstacles: Sequence[Polygon], *,
     """
     if max_lines < 2:
         raise InputError(f"max_lines: expected an integer >= 2, got {max_lines}")
-    obs = [o for o in obstacles if not o.is_empty]
-    free = sheet.difference(shapely.union_all(np.array(obs, dtype=object))) if obs else sheet
-    if free.is_empty or free.area <= 0:
-        b = sheet.bounds
-        return FreeRectangle(x_mm=b[0], y_mm=b[1], width_mm=0.0, height_mm=0.0,
-                             method="vertex-grid")
-    rings = _rings(free)
-    allpts = np.vstack(rings)
-    xs = np.unique(allpts[:, 0])
-    ys = np.unique(allpts[:, 1])
+    obs = np.array([o for o in obstacles if not o.is_empty], dtype=object)
+    sheet_rings = _rings(sheet)
+    coords = [np.vstack(sheet_rings)]
+    if len(obs):
+        coords.append(shapely.get_coordinates(obs))
+    allpts = np.vstack(coords)
+    xs, ys = np.unique(allpts[:, 0]), np.unique(allpts[:, 1])
+    minx, miny, maxx, maxy = sheet.bounds
+    xs = xs[(xs >= minx) & (xs <= maxx)]
+    ys = ys[(ys >= miny) & (ys <= maxy)]
     method, cell = "vertex-grid", None
+    grid_obs = obs
     if len(xs) > max_lines or len(ys) > max_lines:
-        minx, miny, maxx, maxy = free.bounds
         method = "uniform-grid"
         xs = np.linspace(minx, maxx, max_lines)
         ys = np.linspace(miny, maxy, max_lines)
         cell = float(max(xs[1] - xs[0], ys[1] - ys[0]))
+        if len(obs):
+            # coarser obstacles for the grid: simplified, then grown by the same tolerance so
+            # that they still cover the exact ones (Hausdorff distance <= tol)
+            tol = cell / 8
+            grid_obs = shapely.buffer(shapely.simplify(obs, tol), tol, quad_segs=1,
+                                      join_style="mitre")
+    rings = list(sheet_rings)
+    for g in grid_obs:
+        rings.extend(_rings(g))
     blocked = _blocked_by_edges(rings, xs, ys)
     cx = 0.5 * (xs[:-1] + xs[1:])
     cy = 0.5 * (ys[:-1] + ys[1:])
     gx, gy = np.meshgrid(cx, cy, indexing="ij")
-    shapely.prepare(free)
-    inside = shapely.contains_xy(free, gx, gy)
-    ok = inside & ~blocked
+    shapely.prepare(sheet)
+    ok = shapely.contains_xy(sheet, gx, gy) & ~blocked
+    if len(grid_obs):
+        # centres inside an obstacle: test only the cells within each obstacle's box
+        shapely.prepare(grid_obs)
+        ob = shapely.bounds(grid_obs)
+        i0 = np.searchsorted(cx, ob[:, 0], "left")
+        i1 = np.searchsorted(cx, ob[:, 2], "right")
+        j0 = np.searchsorted(cy, ob[:, 1], "left")
+        j1 = np.searchsorted(cy, ob[:, 3], "right")
+        for k in np.flatnonzero((i1 > i0) & (j1 > j0)):
+            sub = (slice(i0[k], i1[k]), slice(j0[k], j1[k]))
+            ok[sub] &= ~shapely.contains_xy(grid_obs[k], gx[sub], gy[sub])
     area, j, c0, c1, height = _largest(ok, np.diff(xs), np.diff(ys))
     if j < 0:
-        b = free.bounds
-        return FreeRectangle(x_mm=b[0], y_mm=b[1], width_mm=0.0, height_mm=0.0, method=method,
+        return FreeRectangle(x_mm=minx, y_mm=miny, width_mm=0.0, height_mm=0.0, method=method,
                              cell_mm=cell)
-    top = float(ys[j + 1])
-    x0, y0, x1, y1 = float(xs[c0]), float(top - height), float(xs[c1]), top
+    bottom = float(ys[j])
+    x0, y0, x1, y1 = float(xs[c0]), bottom, float(xs[c1]), bottom + height
     if method == "uniform-grid":
-        x0, y0, x1, y1 = _grow(free, x0, y0, x1, y1)
+        x0, y0, x1, y1 = _grow(sheet, obs, x0, y0, x1, y1)
     return FreeRectangle(x_mm=x0, y_mm=y0, width_mm=x1 - x0, height_mm=y1 - y0, method=method,
                          cell_mm=cell)
 
 
-def _grow(free: Any, x0: float, y0: float, x1: float, y1: float,
+def _grow(sheet: Polygon, obs: NDArray[Any], x0: float, y0: float, x1: float, y1: float,
           rounds: int = 3) -> tuple[float, float, float, float]:
-    """Push each side of a free rectangle out until it meets the boundary (exact, shapely)."""
-    minx, miny, maxx, maxy = free.bounds
+    """Push each side of a free rectangle out until it meets an obstacle or the sheet edge."""
+    minx, miny, maxx, maxy = sheet.bounds
+    tree = shapely.STRtree(obs) if len(obs) else None
     for _ in range(rounds):
         before = (x0, y0, x1, y1)
         for side in range(4):
@@ -228,8 +252,13 @@ def _grow(free: Any, x0: float, y0: float, x1: float, y1: float,
                 strip = shapely.box(x0, miny - 1.0, x1, y0)
             if strip.area <= 0:
                 continue
-            block = strip.difference(free)
-            parts = [g for g in getattr(block, "geoms", [block]) if g.area > 1e-9 * strip.area]
+            pieces = [strip.difference(sheet)]
+            if tree is not None:
+                cand = tree.query(strip, predicate="intersects")
+                if len(cand):
+                    pieces.extend(shapely.intersection(obs[cand], strip))
+            parts = [g for p in pieces for g in getattr(p, "geoms", [p])
+                     if g.area > 1e-9 * strip.area]
             if not parts:
                 continue
             b = np.array([g.bounds for g in parts])

@@ -3,9 +3,11 @@
 Test images for the raster reader must not be drawn with ``cv2.fillPoly``, which fattens
 shapes by about half a pixel. :func:`coverage` computes, for every pixel, the fraction of its
 area inside a set of polygons (even-odd rule): exactly in x (interval overlap) and by the
-midpoint rule over ``subrows`` sub-rows in y. :func:`render_plan` composes a line drawing
-(strokes of a known width centred on the exact boundaries) or a filled plan (parts dark on a
-light sheet, a dark frame outside the sheet) from a :class:`~nesting.plan.Plan`.
+midpoint rule over ``subrows`` sub-rows in y, with an exact correction for horizontal
+edges (which the midpoint rule would misplace by up to half a sub-row). :func:`render_plan`
+composes a line drawing (strokes of a known width centred on the exact boundaries) or a
+filled plan (parts dark on a light sheet, a dark frame outside the sheet) from a
+:class:`~nesting.plan.Plan`.
 
 Pixel convention: pixel (row r, col c) covers ``[c, c+1] x [r, r+1]`` in continuous image
 coordinates; ``x_mm = x0_mm + col / px_per_mm``, ``y_mm = y1_mm - row / px_per_mm``.
@@ -32,6 +34,7 @@ from nesting.errors import InputError
 from nesting.plan import Plan
 
 RENDER_STYLES = ("line", "filled")
+_EPS_ROW = 1.234567e-7  # px
 
 
 def _rings(polygons: Iterable[Polygon | MultiPolygon]) -> list[NDArray[np.float64]]:
@@ -68,17 +71,23 @@ def coverage(polygons: Iterable[Polygon | MultiPolygon], shape: tuple[int, int],
     """
     rows, cols = shape
     k = int(subrows)
+    polygons = list(polygons)
     sub_all, x_all = [], []
+    flat: list[NDArray[np.float64]] = []  # horizontal edges: (row, col_a, col_b)
     for ring in _rings(polygons):
         c = (ring[:, 0] - x0_mm) * px_per_mm
         r = (y1_mm - ring[:, 1]) * px_per_mm
         ca, ra, cb, rb = c[:-1], r[:-1], c[1:], r[1:]
+        horiz = (ra == rb) & (ca != cb)
+        if horiz.any():
+            flat.append(np.column_stack([ra[horiz], ca[horiz], cb[horiz]]))
         keep = ra != rb
         ca, ra, cb, rb = ca[keep], ra[keep], cb[keep], rb[keep]
         lo, hi = np.minimum(ra, rb), np.maximum(ra, rb)
-        # sub-row s has its centre at (s + 0.5) / k; an edge covers lo <= centre < hi
-        s0 = np.ceil(lo * k - 0.5).astype(np.int64)
-        s1 = np.ceil(hi * k - 0.5).astype(np.int64)
+        # sub-row s has its centre at (s + 0.5) / k + eps; an edge covers lo <= centre < hi
+        # (eps keeps edges at "round" rows, e.g. horizontal ones, off the sample centres)
+        s0 = np.ceil((lo - _EPS_ROW) * k - 0.5).astype(np.int64)
+        s1 = np.ceil((hi - _EPS_ROW) * k - 0.5).astype(np.int64)
         s0 = np.clip(s0, 0, rows * k)
         s1 = np.clip(s1, 0, rows * k)
         n = np.maximum(s1 - s0, 0)
@@ -87,7 +96,7 @@ def coverage(polygons: Iterable[Polygon | MultiPolygon], shape: tuple[int, int],
         edge = np.repeat(np.arange(len(n)), n)
         first = np.repeat(np.cumsum(n) - n, n)
         s = s0[edge] + (np.arange(edge.size) - first)
-        yc = (s + 0.5) / k
+        yc = (s + 0.5) / k + _EPS_ROW
         t = (yc - ra[edge]) / (rb[edge] - ra[edge])
         sub_all.append(s)
         x_all.append(ca[edge] + t * (cb[edge] - ca[edge]))
@@ -99,16 +108,41 @@ def coverage(polygons: Iterable[Polygon | MultiPolygon], shape: tuple[int, int],
     s, x = s[order], x[order]
     if s.size % 2 or np.any(s[0::2] != s[1::2]):
         raise InputError("coverage: polygon rings are not closed (odd number of crossings)")
-    sub, a, b = s[0::2], np.clip(x[0::2], 0, cols), np.clip(x[1::2], 0, cols)
+    sub, a, b = s[0::2], x[0::2], x[1::2]
+    weight = np.ones(sub.size)
+    if flat:
+        # a horizontal edge inside a sub-row: the midpoint rule gave the whole sub-row the
+        # state at its centre; add the exact correction (the part on the other side)
+        fr, fca, fcb = np.concatenate(flat).T
+        ok = (fr >= 0) & (fr < rows)
+        fr, fca, fcb = fr[ok], fca[ok], fcb[ok]
+        if fr.size:
+            from shapely import contains_xy
+            from shapely.ops import unary_union
+
+            region = unary_union(polygons)
+            xm = x0_mm + 0.5 * (fca + fcb) / px_per_mm
+            ym = y1_mm - fr / px_per_mm
+            d = 1e-6 / px_per_mm
+            diff = (contains_xy(region, xm, ym + d).astype(float)  # above in the image
+                    - contains_xy(region, xm, ym - d))
+            sf = np.floor(fr * k)
+            centre = (sf + 0.5) / k + _EPS_ROW
+            corr = np.where(centre > fr, (fr - sf / k) * diff, -((sf + 1) / k - fr) * diff)
+            sub = np.concatenate([sub, sf.astype(np.int64)])
+            a = np.concatenate([a, np.minimum(fca, fcb)])
+            b = np.concatenate([b, np.maximum(fca, fcb)])
+            weight = np.concatenate([weight, corr * k])
+    a, b = np.clip(a, 0, cols), np.clip(b, 0, cols)
     fa, fb = np.floor(a).astype(np.int64), np.floor(b).astype(np.int64)
-    # accumulate per pixel row (sub-rows summed): steps (+1 from floor(a), -1 from floor(b))
+    # accumulate per pixel row (sub-rows summed): steps (+w from floor(a), -w from floor(b))
     # and the fractional ends; cumulative sums along the row give the covered lengths
     n = rows * (cols + 1)
     base = (sub // k) * (cols + 1)
     idx = np.concatenate([base + fa, base + fb])
-    step = np.bincount(idx, weights=np.concatenate([np.ones(fa.size), -np.ones(fb.size)]),
+    step = np.bincount(idx, weights=np.concatenate([weight, -weight]), minlength=n)
+    frac = np.bincount(idx, weights=np.concatenate([-(a - fa) * weight, (b - fb) * weight]),
                        minlength=n)
-    frac = np.bincount(idx, weights=np.concatenate([-(a - fa), b - fb]), minlength=n)
     per_row = np.cumsum(step.reshape(rows, cols + 1), axis=1) + frac.reshape(rows, cols + 1)
     cov = per_row[:, :cols] / k
     return np.clip(cov, 0.0, 1.0)
@@ -205,10 +239,15 @@ def render_plan(plan: Plan, *, px_per_mm: float, style: str = "line", stroke_px:
     rows = int(np.ceil((maxy - miny + 2 * margin_mm + bar_room) * px_per_mm))
     shape = (rows, cols)
 
-    def cov(geoms: Iterable[Polygon | MultiPolygon]) -> NDArray[np.float64]:
-        c = coverage(list(geoms), shape, px_per_mm=px_per_mm, x0_mm=x0, y1_mm=y1,
-                     subrows=subrows)
-        return c if antialias else (c >= 0.5).astype(float)
+    def cov(geoms: Iterable[Polygon | MultiPolygon]) -> NDArray[np.float32]:
+        geoms = list(geoms)
+        out = np.empty(shape, np.float32)
+        band = max(1, 4_000_000 // max(cols, 1))  # bounded memory for large images
+        for r0 in range(0, rows, band):
+            r1 = min(rows, r0 + band)
+            out[r0:r1] = coverage(geoms, (r1 - r0, cols), px_per_mm=px_per_mm, x0_mm=x0,
+                                  y1_mm=y1 - r0 / px_per_mm, subrows=subrows)
+        return out if antialias else (out >= 0.5).astype(np.float32)
 
     half = 0.5 * stroke_px / px_per_mm
     ink_geoms: list[Polygon | MultiPolygon] = list(extra_ink)
@@ -231,7 +270,7 @@ def render_plan(plan: Plan, *, px_per_mm: float, style: str = "line", stroke_px:
     else:
         sheet = plan.sheet.outline
         frame = sheet.buffer(frame_px / px_per_mm, join_style="mitre").difference(sheet)
-        value = np.full(shape, float(paper))
+        value = np.full(shape, float(paper), np.float32)
         for geom, level in ((sheet, sheet_level), (frame, ink)):
             c = cov([geom])
             value = value * (1 - c) + level * c

@@ -32,7 +32,14 @@ def axis_option(func: Callable) -> Callable:
 
 
 def controller_options(func: Callable) -> Callable:
-    """``--kp``, ``--kd``, ``--kff`` in the thesis's panel units (eq. 3.23)."""
+    """``--kp``, ``--kd``, ``--kff`` (panel units, eq. 3.23) or ``--kv``, ``--td``,
+    ``--ff-percent`` (conventional units); resolve them with :func:`panel_settings`."""
+    func = click.option("--ff-percent", "ff_percent", type=float, default=None,
+                        help="Feed-forward in % of the ideal 1/(K1 Kg) (instead of --kff).")(func)
+    func = click.option("--td", "td_s", type=float, default=None,
+                        help="Derivative time [s] (instead of --kd).")(func)
+    func = click.option("--kv", "kv_per_s", type=float, default=None,
+                        help="Loop gain Kv [1/s] (instead of --kp).")(func)
     func = click.option("--kff", type=float, default=None,
                         help="Feed-forward constant Kff [bit/V] (3.23); default: preset.")(func)
     func = click.option("--kd", type=float, default=None,
@@ -47,3 +54,35 @@ def load(preset: str, overrides: tuple[str, ...]) -> Any:
     from feeddrive.params import load_machine
 
     return load_machine(preset, overrides=overrides)
+
+
+def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | None,
+                   kff: float | None, kv_per_s: float | None, td_s: float | None,
+                   ff_percent: float | None) -> dict[str, float | None]:
+    """Panel kp, kd, kff from the controller options (None: the preset's value).
+
+    Conventional options are converted with :mod:`feeddrive.units`; giving both forms
+    of one parameter is a usage error (exit 2).
+    """
+    for a, b, x, y in (("--kp", "--kv", kp, kv_per_s), ("--kd", "--td", kd, td_s),
+                       ("--kff", "--ff-percent", kff, ff_percent)):
+        if x is not None and y is not None:
+            raise click.UsageError(f"give {a} or {b}, not both")
+    if kv_per_s is None and td_s is None and ff_percent is None:
+        return {"kp": kp, "kd": kd, "kff": kff}
+    from feeddrive import derived, units
+
+    ax = machine.axis(axis)
+    k1 = derived.k1_rad_per_v_s(ax.motor, ax.speed_loop, machine.dac)
+    kg = derived.kg_m_per_rad(ax.transmission)
+    kc = derived.kc_v_per_bit(machine.dac)
+    if kv_per_s is not None:
+        kp = units.kv_per_s_to_kp(kv_per_s, kc_v_per_bit=kc, k1_rad_per_v_s=k1,
+                                  kg_m_per_rad=kg)
+    if td_s is not None:
+        kd = units.td_s_to_kd(td_s, kp=ax.controller.kp if kp is None else kp)
+    if ff_percent is not None:
+        kff = units.ff_percent_to_kff(ff_percent, kc_v_per_bit=kc, umax_v=machine.dac.umax_v,
+                                      fmax_mm_min=machine.cnc.fmax_mm_min, k1_rad_per_v_s=k1,
+                                      kg_m_per_rad=kg)
+    return {"kp": kp, "kd": kd, "kff": kff}

@@ -11,6 +11,7 @@ from feeddrive.commands._machine_options import (
     axis_option,
     controller_options,
     load,
+    panel_settings,
     preset_options,
 )
 from metro.clikit import echo_json, json_option, out_options
@@ -72,13 +73,16 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @json_option
 @out_options
 def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
-            kd: float | None, kff: float | None, delay: bool, pade_order: int, inertia: str,
+            kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
+            ff_percent: float | None, delay: bool, pade_order: int, inertia: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive import derived, model, units
 
     machine = load(preset, overrides)
-    drive = model.drive_model(machine, axis, kp=kp, kd=kd, kff=kff, delay=delay,
-                              pade_order=pade_order, inertia=inertia)
+    ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
+                         ff_percent=ff_percent)
+    drive = model.drive_model(machine, axis, delay=delay, pade_order=pade_order,
+                              inertia=inertia, **ctl)
     result = model.analyze(drive)
     panel = units.gains_to_panel(drive.gains, kc_v_per_bit=derived.kc_v_per_bit(machine.dac),
                                  umax_v=machine.dac.umax_v,

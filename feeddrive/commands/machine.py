@@ -10,6 +10,7 @@ from feeddrive.commands._machine_options import (
     axis_option,
     controller_options,
     load,
+    panel_settings,
     preset_options,
 )
 from metro.clikit import echo_json, json_option
@@ -92,10 +93,12 @@ def _fmt(v: Any) -> str:
                    "maximum cutting feed.")
 @json_option
 def show_cmd(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
-             kd: float | None, kff: float | None, feed_mm_min: float | None,
-             as_json: bool) -> None:
+             kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
+             ff_percent: float | None, feed_mm_min: float | None, as_json: bool) -> None:
     machine = load(preset, overrides)
-    doc = show_payload(machine, axis, kp=kp, kd=kd, kff=kff, feed_mm_min=feed_mm_min)
+    ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
+                         ff_percent=ff_percent)
+    doc = show_payload(machine, axis, feed_mm_min=feed_mm_min, **ctl)
     if as_json:
         echo_json(doc, schema=SCHEMA_SHOW, units=SHOW_UNITS)
         return

@@ -149,11 +149,24 @@ class PointCloud:
         return {"min": self.points_3d.min(axis=0).tolist(),
                 "max": self.points_3d.max(axis=0).tolist()}
 
+    def entity_summary(self) -> list[dict[str, Any]]:
+        """IGES entities read, grouped by type and form: ``entity_type``, ``form``, ``name``,
+        ``count`` (entities), ``n_points``, ``first_d_sequence``."""
+        groups: dict[tuple[int, int], dict[str, Any]] = {}
+        for e in self.entities:
+            g = groups.setdefault((e.entity_type, e.form), {
+                "entity_type": e.entity_type, "form": e.form, "name": e.name, "count": 0,
+                "n_points": 0, "first_d_sequence": e.d_sequence})
+            g["count"] += 1
+            g["n_points"] += e.n_points
+        return list(groups.values())
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe summary (no point arrays): the ``input`` block of metro's reports.
 
         Keys: ``source``, ``format``, ``units``, ``units_source``, ``n_points``,
-        ``bounding_box_mm``, ``plane``, ``entities``, ``skipped``.
+        ``bounding_box_mm``, ``plane``, ``entities`` (grouped, see :meth:`entity_summary`),
+        ``skipped``.
         """
         return {
             "source": self.source,
@@ -163,7 +176,7 @@ class PointCloud:
             "n_points": self.n_points,
             "bounding_box_mm": self.bounding_box(),
             "plane": None if self.plane is None else self.plane.to_dict(),
-            "entities": [e.to_dict() for e in self.entities],
+            "entities": self.entity_summary(),
             "skipped": [p.to_dict() for p in self.skipped],
         }
 
@@ -186,12 +199,20 @@ def build_cloud(points_3d: ArrayLike, *, curve_ids: ArrayLike | None, source: st
     if plane is not None and plane not in PLANES:
         raise InputError(f"plane: unknown plane {plane!r}; expected one of {', '.join(PLANES)}")
     fit = None
-    if plane is None and (not has_z or n < 3):
+    if plane is None and (not has_z or n < 3) or n == 0:
         uv = p3[:, :2].copy()
     else:
-        if n < 3:
+        if n < 3 and plane == "best":
             raise InputError(f"{source}: fewer than 3 points ({n}): cannot fit a plane")
-        fit = fit_plane(p3) if plane in (None, "best") else named_plane(plane, p3)
+        try:
+            fit = fit_plane(p3) if plane in (None, "best") else named_plane(plane, p3)
+        except InputError:
+            if plane is not None:
+                raise
+            fit = named_plane("xy", p3)
+            problems = [*problems, Problem(code="plane-degenerate", where="points",
+                                           message="points collinear or coincident: "
+                                                   "projected on the xy plane")]
         uv = fit.to_2d(p3)
     return PointCloud(points=uv, points_3d=p3, curve_ids=ids, source=source, format=format,
                       units=units, units_source=units_source, skipped=tuple(problems),

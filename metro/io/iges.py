@@ -370,6 +370,9 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
     if not sections["T"]:
         last = next(s for s in reversed(_SECTIONS) if sections[s])
         raise err(last, len(sections[last]), "file ends here without a T section (truncated)")
+    dlines = sections["D"]
+    if len(dlines) % 2:
+        raise err("D", len(dlines), "directory entry has only its first line (truncated)")
     pd, rd, gfields = _parse_global(sections["G"], err)
     tline = sections["T"][0][1]
     counts = {}
@@ -396,9 +399,6 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                 message=f"model space scale {scale:g} ignored "
                                         "(coordinates read as model units)"))
 
-    dlines = sections["D"]
-    if len(dlines) % 2:
-        raise err("D", len(dlines), "directory entry has only its first line (truncated)")
     plines = sections["P"]
     dir_entries: dict[int, dict] = {}
     for k in range(0, len(dlines), 2):

@@ -69,3 +69,8 @@ def test_bad_preset_exit_3():
     result = run("--preset", "nope.toml")
     assert result.exit_code == 3
     assert result.stderr.strip() == "feeddrive: error: nope.toml: no such machine file"
+
+
+def test_conventional_kv_option():
+    doc = json.loads(run("--kv", "100", "--json").stdout)
+    assert doc["analysis"]["model"]["kv_per_s"] == pytest.approx(100.0, rel=1e-12)

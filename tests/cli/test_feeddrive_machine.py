@@ -101,3 +101,36 @@ def test_show_bad_file_exit_3(tmp_path):
     assert result.exit_code == 3
     assert result.stderr.strip() == (
         "feeddrive: error: broken.toml: [cnc] ts_s: expected a positive number (s), got -1")
+
+
+def test_command_modules_import_light():
+    # --help must stay fast: the command modules import click and metro.clikit only.
+    import subprocess
+    import sys
+
+    code = ("import sys, feeddrive.commands.machine, feeddrive.commands.analyze; "
+            "heavy = {'numpy', 'control', 'matplotlib', 'scipy'} & set(sys.modules); "
+            "sys.exit(', '.join(sorted(heavy)) or None)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_show_conventional_options():
+    doc = show_json("--kv", "43.67", "--td", "0.001", "--ff-percent", "50")
+    d = doc["derived"]
+    assert d["kv_per_s"] == pytest.approx(43.67, rel=1e-12)
+    assert d["td_s"] == pytest.approx(0.001, rel=1e-12)
+    assert d["ff_percent"] == pytest.approx(50.0, rel=1e-12)
+    # panel values as units.py defines them: Kd = Kp Td / 10 ms
+    assert d["kd"] == pytest.approx(d["kp"] * 0.1, rel=1e-12)
+    assert doc["gains"]["kd_v_per_m_s"] == pytest.approx(0.001 * doc["gains"]["kp_v_per_m"],
+                                                         rel=1e-12)
+
+
+@pytest.mark.parametrize(("a", "b"), [("--kp", "--kv"), ("--kd", "--td"),
+                                      ("--kff", "--ff-percent")])
+def test_show_both_forms_is_usage_error(a, b):
+    result = run("machine", "show", a, "1", b, "1")
+    assert result.exit_code == 2
+    assert f"give {a} or {b}, not both" in result.stderr

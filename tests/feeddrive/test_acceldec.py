@@ -113,3 +113,18 @@ def test_accdec_apply_both_stages():
     np.testing.assert_allclose(ip.points_mm[-1], (10, 0), atol=1e-9)  # ends where programmed
     assert np.all(np.diff(ip.points_mm[:, 0]) >= -1e-12)  # no backing up
     assert acc.to_dict()["after"] == "linear"
+
+
+def test_filter_response_matches_steady_amplitude():
+    from feeddrive.acceldec import filter_response
+
+    w = 20.0  # rad/s
+    k = np.arange(4000)
+    x = np.sin(w * k * TS)[:, None]
+    for kind, t1 in (("exponential", 0.02), ("linear", 0.02)):
+        y = filter_after_interpolation(x, kind=kind, time_constant_s=t1, ts_s=TS)[:, 0]
+        h = filter_response(kind=kind, time_constant_s=t1, ts_s=TS, omega_rad_s=w)
+        steady = k > 2000  # transient exp(-2 s / 0.02 s) is gone
+        np.testing.assert_allclose(y[steady], abs(h) * np.sin(w * k[steady] * TS + np.angle(h)),
+                                   atol=1e-12)
+    assert filter_response(kind="none", time_constant_s=1, ts_s=TS, omega_rad_s=w) == 1

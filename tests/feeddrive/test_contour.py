@@ -163,6 +163,17 @@ def test_segment_hint_matches_full_search_and_wraps():
     full = contour_error(pts, els)
     hinted = contour_error(pts, els, segment=seg, window=1)
     np.testing.assert_allclose(hinted.error_mm, full.error_mm, atol=0)
+    # time-ordered hints take the contiguous-run path; same answer
+    order = np.argsort(seg, kind="stable")
+    ordered = contour_error(pts[order], els, segment=seg[order], window=1)
+    np.testing.assert_allclose(ordered.error_mm, full.error_mm[order], atol=0)
+    assert ordered.element.tolist() == full.element[order].tolist()
+    open_path = s_path()
+    seg3 = np.sort(rng.integers(0, 3, 200))
+    p3 = np.array([open_path[k].point_at(0.5 * open_path[k].length_mm) for k in seg3])
+    p3 += rng.normal(0, 0.5, p3.shape)
+    np.testing.assert_allclose(contour_error(p3, open_path, segment=seg3, window=1).error_mm,
+                               contour_error(p3, open_path).error_mm, atol=0)
     # element 7 (last) neighbours element 0 on this closed contour
     near_start = np.array([[5.5, 0.03]])
     res = contour_error(near_start, els, segment=np.array([7]), window=1)
@@ -199,3 +210,18 @@ def test_rejections():
         contour_error([[0, 0]], els, segment=np.array([3]))
     with pytest.raises(InputError, match="segment: expected 1 integer element indices"):
         contour_error([[0, 0]], els, segment=np.array([0.5]))
+
+
+def test_deviation_map_plot():
+    from feeddrive.plot_path import plot_path_deviation
+
+    c = circle(radius_mm=10)
+    th = np.linspace(0, 2 * np.pi, 400)
+    pts = np.column_stack([9.99 * np.cos(th), 9.99 * np.sin(th)])  # 10 um inside
+    err = contour_error(pts, c).error_um
+    ax = plot_path_deviation([c], pts, err, magnification=100)
+    shown = ax.collections[0].get_offsets()
+    # drawn at R - 100 * 10 um = 9.0 mm
+    np.testing.assert_allclose(np.hypot(*np.asarray(shown).T), 9.0, atol=1e-3)
+    np.testing.assert_allclose(ax.collections[0].get_array(), err)
+    assert "x100" in ax.get_title()

@@ -200,3 +200,18 @@ def test_circular_interpolation_full_revolution():
                                 direction="cw", start_angle_rad=math.pi / 2)
     np.testing.assert_allclose(ip.points_mm[0], (0, 30), atol=1e-12)
     assert ip.n_samples == 5656 and ip.points_mm[1, 0] > 0  # cw from the top goes right
+
+
+def test_drift_plot_data():
+    from feeddrive.plot_path import plot_interpolation_drift
+
+    ips = [circular_interpolation(radius_mm=30, feed_mm_min=2000, ts_s=0.001, method=m)
+           for m in ("exact", "euler")]
+    ax = plot_interpolation_drift(ips)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["exact", "euler"]
+    y = ax.lines[1].get_ydata()
+    a = 2000 / 60 * 0.001 / 30
+    # Euler: R ((1 + a^2)^(k/2) - 1) in um at the last sample
+    assert y[-1] == pytest.approx(30e3 * ((1 + a * a) ** ((y.size - 1) / 2) - 1), rel=1e-6)
+    assert ax.lines[1].get_xdata()[-1] == pytest.approx(360, abs=0.1)
+    assert ax.get_yscale() == "symlog"

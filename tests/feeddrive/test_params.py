@@ -214,3 +214,47 @@ def test_conventional_round_trip_through_loader():
     assert m.axis("x").controller.kp == pytest.approx(2730.7, rel=1e-9)
     g = derived.loop_gains(m, "x")
     assert g.kp_v_per_m == pytest.approx(2730.7 * units.MM_PER_M * 10 / 2**15, rel=1e-9)
+
+
+def _toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int | float):
+        return repr(v)
+    return '"' + str(v).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _to_toml(m: Machine) -> str:
+    """A minimal TOML writer for a Machine (independent of the loader)."""
+    lines = ["[machine]", f"name = {_toml_value(m.name)}"]
+    for sec in ("cnc", "dac"):
+        lines.append(f"[{sec}]")
+        lines += [f"{k} = {_toml_value(v)}" for k, v in getattr(m, sec).to_dict().items()]
+    for name, ax in m.axes.items():
+        for sec, values in ax.to_dict().items():
+            if sec == "name":
+                continue
+            lines.append(f"[axes.{name}.{sec}]")
+            lines += [f"{k} = {_toml_value(v)}" for k, v in values.items() if v is not None]
+    return "\n".join(lines) + "\n"
+
+
+@settings(max_examples=25, deadline=None)
+@given(mass=st.floats(1e-3, 1e5, allow_nan=False), pitch=st.floats(0.1, 100.0),
+       bits=st.integers(2, 32), quad=st.sampled_from([1, 2, 4]),
+       fmt=st.sampled_from(["{!r}", "{:.17e}", "{:.17g}"]))
+def test_toml_round_trip(tmp_path_factory, mass, pitch, bits, quad, fmt):
+    base = load_machine("mazak-stx48")
+    ax = base.axis("x")
+    ax = dataclasses.replace(
+        ax, load=dataclasses.replace(ax.load, mass_kg=mass),
+        transmission=dataclasses.replace(ax.transmission, pitch_mm=pitch),
+        encoder=dataclasses.replace(ax.encoder, quadrature=quad))
+    m = dataclasses.replace(base, dac=dataclasses.replace(base.dac, bits=bits),
+                            axes={"x": ax, "y": base.axis("y")})
+    text = _to_toml(m).replace(f"mass_kg = {mass!r}", "mass_kg = " + fmt.format(mass), 1)
+    path = tmp_path_factory.mktemp("rt") / "rt.toml"
+    path.write_text(text, encoding="utf-8")
+    back = load_machine(path)
+    assert back.axis("x") == m.axis("x") and back.axis("y") == m.axis("y")
+    assert back.dac == m.dac and back.cnc == m.cnc

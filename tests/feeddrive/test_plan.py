@@ -187,6 +187,7 @@ def test_profile_invariants(pts, feed, tol):
             2 * pm.accel_mm_s2 * pm.move.length_mm * (1 + 1e-9) + 1e-9
     ref = sample_plan(p, ts_s=0.002)
     step = np.hypot(np.diff(ref.x_mm), np.diff(ref.y_mm))
-    assert step.max() <= ref.speed_mm_s.max() * 0.002 * (1 + 1e-9) + 1e-9
+    v_top = max(pm.v_peak_mm_s for pm in p.moves)  # the sampled speed may miss the peak
+    assert step.max() <= v_top * 0.002 * (1 + 1e-9) + 1e-9
     assert (ref.x_mm[-1], ref.y_mm[-1]) == pytest.approx(prog.moves[-1].segment.end_mm,
                                                          abs=1e-9)

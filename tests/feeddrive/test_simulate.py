@@ -242,3 +242,45 @@ def test_bad_drive_constants():
     with pytest.raises(InputError, match="^reference_mm: a 1-D reference needs one axis"):
         simulate(DriveArrays.from_constants(axes=("x", "y"), **{**C, "kp_v_per_m": 1.0}),
                  np.zeros(5), ts_s=TS)
+
+
+@pytest.mark.parametrize("case", ["all-on", "kd-kff-delay", "clamp", "ideal", "stiction"])
+def test_scalar_and_vector_engines_agree(case):
+    # the two engines run the same operations in the same order: equal to rounding
+    p = trapezoidal(30.0, feed_mm_min=24000, accel_mm_s2=1500, ts_s=TS, dwell_s=0.1)
+    t = np.arange(p.n_samples) * TS
+    ref = np.stack([p.position_mm, 3 * np.sin(2 * np.pi * 2 * t)])
+    vel = np.stack([p.velocity_mm_s, 6 * np.pi * 2 * np.cos(2 * np.pi * 2 * t)])
+    base = {**C, "kp_v_per_m": KP_20480 / 4, "coulomb_nm": 0.07, "preload_nm": 0.5}
+    kw = {}
+    if case == "kd-kff-delay":
+        base.update(kd_v_s_per_m=2.0, kff_v_s_per_m=10.0)
+        kw["delay_samples"] = 1
+    elif case == "clamp":
+        base.update(kp_v_per_m=KP_20480, imax_a=8.0)
+    elif case == "ideal":
+        kw["ideal"] = True
+    elif case == "stiction":
+        base.update(preload_nm=3.0)
+    d = DriveArrays.from_constants(axes=("x", "y"), **base)
+    a = simulate(d, ref, velocity_mm_s=vel, ts_s=TS, engine="vector", **kw)
+    b = simulate(d, ref, velocity_mm_s=vel, ts_s=TS, engine="scalar", **kw)
+    for name in ("position_mm", "velocity_mm_s", "current_a", "command_v", "acceleration_m_s2"):
+        np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=1e-9, atol=1e-9,
+                                   err_msg=name)
+    assert a.to_dict() == b.to_dict()
+    if case == "clamp":
+        assert a.metrics.current_limit_reached.all()
+
+
+def test_scalar_engine_reports_divergence_like_the_vector_one():
+    d = drives(kp_v_per_m=-200.0)
+    t = np.arange(3000) * TS
+    messages = []
+    for engine in ("vector", "scalar"):
+        with pytest.raises(ComputationError) as info:
+            simulate(d, 10 * t, ts_s=TS, ideal=True, engine=engine)
+        messages.append(str(info.value))
+    assert messages[0] == messages[1]
+    with pytest.raises(InputError, match="^engine: 'scalar' needs l_h = 0"):
+        simulate(drives(l_h=1e-4), 10 * t, ts_s=TS, engine="scalar")

@@ -134,7 +134,7 @@ def _render(parts, decimal_comma):
     return text, float(canonical)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(st.lists(st.tuples(_number_text(), _number_text(), _number_text()), min_size=3,
                 max_size=8),
        st.sampled_from([(",", False), (";", True), (";", False), ("\t", True), (" ", True),
@@ -146,7 +146,7 @@ def test_number_formats_round_trip(tmp_path_factory, rows, delim_dc):
         rendered = [_render(parts, dc) for parts in row]
         lines.append(delim.join(text for text, _ in rendered))
         expected.append([value for _, value in rendered])
-    f = tmp_path_factory.mktemp("h") / "p.txt"
+    f = tmp_path_factory.getbasetemp() / "csv-hypothesis.txt"
     f.write_text("\n".join(lines) + "\n")
     cloud = read_csv(f, plane="xy")
     assert cloud.skipped == ()

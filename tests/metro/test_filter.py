@@ -44,8 +44,19 @@ def test_uneven_spacing_close_to_exact():
     e = (np.cos(3 * t) + np.cos(50 * t)) * 1e-3
     out = gaussian_filter_profile(t, e, upr=50)
     expected = (2.0 ** -(0.06**2) * np.cos(3 * t) + 0.5 * np.cos(50 * t)) * 1e-3
-    # interpolation onto an 8192 grid: error well under 1 % of the amplitude
-    assert np.max(np.abs(out - expected)) < 1e-5
+    # the filter acts on the polyline through the points: its chord error on the 50 UPR
+    # term, (50 h)^2 / 8 for gaps h up to ~5x the mean 2 pi / 3000, is at most 3 %
+    assert np.max(np.abs(out - expected)) < 3e-5
+
+
+def test_close_noisy_points_do_not_overshoot():
+    # two points 1e-6 rad apart with different values: the filtered profile stays within
+    # the range of the data (an interpolating cubic would overshoot by orders of magnitude)
+    rng = np.random.default_rng(3)
+    t = np.sort(np.r_[rng.uniform(0, 2 * np.pi, 400), 1.0 + 1e-6])
+    e = 5e-4 * rng.standard_normal(t.size)
+    out = gaussian_filter_profile(t, e, upr=50)
+    assert np.ptp(out) <= np.ptp(e)
 
 
 def test_parse_and_errors():

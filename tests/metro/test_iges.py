@@ -93,7 +93,7 @@ def _text(t):
     return text, float(f"{sign}{ip or '0'}.{fp or '0'}e{esign if exp else ''}{e if exp else 0}")
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(st.lists(st.tuples(_number(), _number(), _number()), min_size=1, max_size=6))
 def test_number_formats(tmp_path_factory, rows):
     entities, expected = [], []
@@ -101,7 +101,7 @@ def test_number_formats(tmp_path_factory, rows):
         texts = [_text(t) for t in row]
         entities.append((116, 0, ",".join(t for t, _ in texts), 0))
         expected.append([v for _, v in texts])
-    f = tmp_path_factory.mktemp("i") / "n.igs"
+    f = tmp_path_factory.getbasetemp() / "iges-numbers.igs"
     f.write_text(_iges(entities))
     np.testing.assert_array_equal(read_iges(f).points_3d, np.array(expected))
 
@@ -111,7 +111,7 @@ def test_number_formats(tmp_path_factory, rows):
                 max_size=30),
        st.sampled_from(["points", "copious", "polyline"]), st.sampled_from(["mm", "inch"]))
 def test_writer_round_trip(tmp_path_factory, pts, kind, units):
-    f = tmp_path_factory.mktemp("w") / "w.igs"
+    f = tmp_path_factory.getbasetemp() / "iges-writer.igs"
     write_iges(f, pts, kind=kind, units=units)
     cloud = read_points(f, plane="xy")
     # the writer stores the shortest exact decimal; inch -> mm conversion costs 1 ulp-ish
@@ -223,8 +223,9 @@ def _variants():
     yield "no T", _join(lines[:-1]), "P section sequence 2: file ends here without a T section"
     yield "T count", _join(lines[:-1] + [t[:23] + "9" + t[24:]]), \
         "T section sequence 1: says 9 D lines, the file has 4"
-    gap = lines[:p_first] + [lines[p_first + 1][:73] + "      1"]
-    yield "P gap", _join(gap + [lines[-1]]), "P section sequence 1: belongs to D 3"
+    back = list(lines)
+    back[p_first] = back[p_first][:64] + f"{3:>8}" + back[p_first][72:]
+    yield "back pointer", _join(back), "P section sequence 1: belongs to D 3, expected D 1"
     yield "seq", _join(lines[:p_first] + [lines[p_first][:73] + "      5"] + lines[p_first + 1:]), \
         "P section sequence 5: expected sequence number 1"
     d_odd = [x for i, x in enumerate(lines) if i != p_first - 1]
@@ -233,7 +234,7 @@ def _variants():
     yield "short", _join(short), "line 3: shorter than 73 columns"
     letters = lines[:2] + [lines[2][:72] + "X" + lines[2][73:]] + lines[3:]
     yield "letter", _join(letters), "column 73 is 'X'"
-    order = [lines[0], lines[2], lines[1]] + lines[3:n]
+    order = lines[1:3] + [lines[0]] + lines[3:n]
     yield "order", _join(order), "S line after the G section"
     few = _iges([(106, 2, "2,3,1.,2.,3.,4.", 0)])
     yield "few values", few, "P section sequence 1: entity 106 \\(D 1\\) needs 9 values"

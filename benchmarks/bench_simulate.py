@@ -1,0 +1,158 @@
+"""Benchmark: feeddrive.simulate against python-control on the same closed loop.
+
+Baselines, measured in this process on the same reference (6 s at Ts = 1 ms, X axis of
+the mazak-stx48 preset, Kp = 2730.7 bit/mm, back-and-forth 200 mm rapid moves):
+
+1. nonlinear: ``control.input_output_response`` of a continuous NonlinearIOSystem (P +
+   velocity feed-forward, DAC saturation, current clamp, Coulomb friction smoothed as
+   tanh(w / 0.01 rad/s) so that the ODE solver can integrate it) against our
+   sampled-data simulation with every nonlinearity on;
+2. linear: ``control.forced_response`` of the ZOH-discretised closed loop against ours
+   with ``ideal=True``;
+3. batch: 1000 parameter sets (random Kp, Kd and inertia) x 2 axes x 6 s in one call;
+   throughput in axis-steps per second.
+
+Run: ``python benchmarks/bench_simulate.py [--sets 1000] [--skip-iosys]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import control
+import numpy as np
+
+from feeddrive.machine_drives import drives_from_machine
+from feeddrive.params import load_machine
+from feeddrive.plant import DriveArrays
+from feeddrive.simulate import simulate
+from feeddrive.trajectory import trapezoidal
+
+TS = 1e-3
+DURATION = 6.0
+
+
+def reference(ax) -> tuple[np.ndarray, np.ndarray]:
+    """Back-and-forth 200 mm rapid moves filling 6 s (mm, mm/s)."""
+    p = trapezoidal(200.0, feed_mm_min=ax.load.rapid_feed_mm_min,
+                    accel_mm_s2=ax.load.rapid_accel_m_s2 * 1000, ts_s=TS, dwell_s=0.2)
+    k = int(round(DURATION / TS))
+    pos, vel, sign, base = [], [], 1.0, 0.0
+    while sum(len(a) for a in pos) < k:
+        pos.append(base + sign * p.position_mm)
+        vel.append(sign * p.velocity_mm_s)
+        base += sign * 200.0
+        sign = -sign
+    return np.concatenate(pos)[:k], np.concatenate(vel)[:k]
+
+
+def iosys_closed_loop(d: DriveArrays):
+    """Continuous nonlinear closed loop for control.input_output_response."""
+    c = {n: float(getattr(d, n)[0, 0]) for n in (
+        "ka", "kth_v_s_per_rad", "r_ohm", "kt_nm_per_a", "ke_v_s_per_rad", "j_kgm2",
+        "b_nm_s_per_rad", "kg_m_per_rad", "imax_a", "umax_v", "kp_v_per_m", "kff_v_s_per_m")}
+    tf = float(d.friction_nm[0, 0])
+
+    def updfcn(t, x, u, params):
+        pos, w = x
+        r, v = u
+        cmd = np.clip(c["kp_v_per_m"] * (r - pos) + c["kff_v_s_per_m"] * v, -c["umax_v"],
+                      c["umax_v"])
+        i = (c["ka"] * (cmd - c["kth_v_s_per_rad"] * w) - c["ke_v_s_per_rad"] * w) / c["r_ohm"]
+        i = np.clip(i, -c["imax_a"], c["imax_a"])
+        torque = c["kt_nm_per_a"] * i - c["b_nm_s_per_rad"] * w - tf * np.tanh(w / 0.01)
+        return [c["kg_m_per_rad"] * w, torque / c["j_kgm2"]]
+
+    return control.nlsys(updfcn, lambda t, x, u, params: x[0], states=2, inputs=2, outputs=1,
+                         name="feeddrive")
+
+
+CPU = {}
+
+
+def timed(fn, repeat: int = 1):
+    """Best wall time of ``repeat`` runs (the CPU time of that run in ``CPU["last"]``)."""
+    best, out = float("inf"), None
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        out = fn()
+        wall = time.perf_counter() - t0
+        if wall < best:
+            best, CPU["last"] = wall, time.process_time() - c0
+    return best, out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sets", type=int, default=1000)
+    ap.add_argument("--skip-iosys", action="store_true")
+    args = ap.parse_args()
+
+    m = load_machine("mazak-stx48")
+    ax = m.axis("x")
+    r_mm, v_mm_s = reference(ax)
+    t = np.arange(r_mm.size) * TS
+    d = drives_from_machine(m, axes=("x",), kp=2730.7)
+    steps = r_mm.size
+    print(f"reference: {steps} steps of {TS * 1e3:g} ms ({DURATION:g} s), X axis, Kp = 2730.7")
+
+    # 1. nonlinear
+    t_ours, res = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS), repeat=3)
+    print(f"ours, nonlinear (4 sub-steps):        {t_ours * 1e3:9.1f} ms "
+          f"(engine {'scalar' if d.n_sets * len(d.axes) <= 4 else 'vector'})")
+    t_ours1, _ = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS, substeps=1),
+                       repeat=3)
+    print(f"ours, nonlinear (1 sub-step):         {t_ours1 * 1e3:9.1f} ms")
+    if not args.skip_iosys:
+        sys_ = iosys_closed_loop(d)
+        u = np.vstack([r_mm / 1000, v_mm_s / 1000])
+        t_io, resp = timed(lambda: control.input_output_response(
+            sys_, t, u, X0=[r_mm[0] / 1000, 0.0], solve_ivp_method="RK45"))
+        print(f"python-control input_output_response: {t_io * 1e3:9.1f} ms"
+              f"   -> ours is {t_io / t_ours:7.1f}x faster")
+        dev = np.max(np.abs(resp.outputs * 1000 - res.position_mm[0, 0])) * 1000
+        print(f"   (max difference of the two positions: {dev:.1f} um; they differ by the "
+              "CNC sampling, quantisation and the smoothed friction)")
+
+    # 2. linear
+    t_lin, _ = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS, ideal=True),
+                     repeat=3)
+    c = {n: float(getattr(d, n)[0, 0]) for n in ("ka", "kth_v_s_per_rad", "r_ohm",
+         "kt_nm_per_a", "ke_v_s_per_rad", "j_kgm2", "b_nm_s_per_rad", "kg_m_per_rad",
+         "kp_v_per_m")}
+    kw = c["ka"] * c["kth_v_s_per_rad"] + c["ke_v_s_per_rad"]
+    a = [[0, c["kg_m_per_rad"]], [0, -(c["b_nm_s_per_rad"] + c["kt_nm_per_a"] * kw
+                                       / c["r_ohm"]) / c["j_kgm2"]]]
+    b = [[0], [c["kt_nm_per_a"] * c["ka"] / (c["r_ohm"] * c["j_kgm2"])]]
+    plant = control.c2d(control.ss(a, b, [[1, 0]], 0), TS)
+    loop = control.feedback(plant * c["kp_v_per_m"], 1)
+    t_fr, _ = timed(lambda: control.forced_response(loop, t, r_mm / 1000), repeat=3)
+    print(f"ours, ideal (linear):                 {t_lin * 1e3:9.1f} ms")
+    print(f"python-control forced_response:       {t_fr * 1e3:9.1f} ms"
+          f"   -> ratio ours/forced_response = {t_lin / t_fr:.2f}")
+
+    # 3. batch
+    rng = np.random.default_rng(1234)
+    nb = args.sets
+    dxy = drives_from_machine(m, axes=("x", "y"), kp=2730.7)
+    scale_kp = rng.uniform(0.5, 2.0, (nb, 1))
+    batch = DriveArrays.stack([dxy] * nb).replace(
+        kp_v_per_m=dxy.kp_v_per_m * scale_kp,
+        kd_v_s_per_m=dxy.kp_v_per_m * rng.uniform(0.0, 2e-3, (nb, 1)),
+        j_kgm2=dxy.j_kgm2 * rng.uniform(0.8, 1.2, (nb, 2)))
+    ry = np.concatenate([r_mm[steps // 2:], r_mm[:steps // 2]])
+    ref = np.stack([r_mm, ry])
+    t_b, resb = timed(lambda: simulate(batch, ref, ts_s=TS))
+    n_axis_steps = nb * 2 * steps
+    print(f"batch: {nb} sets x 2 axes x {steps} steps (nonlinear, 4 sub-steps): {t_b:.2f} s "
+          f"wall ({CPU['last']:.2f} s CPU), {n_axis_steps / t_b:.3g} axis-steps/s (aim: < 5 s)")
+    t_b1, _ = timed(lambda: simulate(batch, ref, ts_s=TS, substeps=1))
+    print(f"batch, 1 sub-step: {t_b1:.2f} s wall ({CPU['last']:.2f} s CPU), "
+          f"{n_axis_steps / t_b1:.3g} axis-steps/s")
+    print(f"   diverged runs: {int(resb.diverged.sum())}, peak following error "
+          f"{np.nanmax(resb.metrics.max_following_error_um):.0f} um")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,197 @@
+"""``feeddrive simulate program PART.nc``: both axes over a whole part program."""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import (
+    controller_options,
+    load,
+    panel_settings,
+    preset_options,
+)
+from feeddrive.commands.program import dwell_option, read_program
+from metro.clikit import echo_json, json_option, out_options
+
+SCHEMA = "feeddrive.simulate.program/1"
+UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "contour_error": "µm",
+         "following_error": "µm", "deviation": "µm", "radius_error": "µm",
+         "roundness": "µm", "current": "A", "kv": "1/s", "angle": "deg"}
+SPLITS = ("auto", "none")  # = feeddrive.program_sim.SPLITS (kept light)
+
+
+def _f(v: Any, fmt: str = ".2f") -> str:
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, fmt)
+
+
+def feature_summary(features: list[dict[str, Any]]) -> dict[str, Any]:
+    """Counts and worst values per feature kind."""
+    def worst(kind: str, key: str) -> float | None:
+        vals = [f[key] for f in features if f["feature"] == kind and not math.isnan(f[key])]
+        return max(vals, key=abs) if vals else None
+
+    arcs = [f for f in features if f["feature"] == "arc"]
+    return {
+        "n_arcs": len(arcs),
+        "n_corners": sum(f["feature"] == "corner" for f in features),
+        "n_straights": sum(f["feature"] == "straight" for f in features),
+        "worst_arc_radius_error_um": worst("arc", "radius_error_um"),
+        "worst_arc_roundness_um": max((f["roundness_um"] for f in arcs
+                                       if not math.isnan(f["roundness_um"])), default=None),
+        "worst_corner_deviation_um": worst("corner", "deviation_um"),
+        "worst_straight_deviation_um": worst("straight", "max_deviation_um"),
+    }
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """Plain-text summary of a simulation document."""
+    s = doc["simulation"]
+    fs = doc["feature_summary"]
+    ce, fe, cur = s["contour_error_um"], s["following_error_um"], s["peak_current_a"]
+    return [
+        f"{doc['program']['source']} on {doc['machine']}: {s['n_samples']} samples at "
+        f"Ts = {s['ts_s'] * 1e3:g} ms ({s['duration_s']:.2f} s, {s['n_pieces']} piece(s)), "
+        f"Kv X {s['kv_per_s']['x']:.4g} 1/s, Y {s['kv_per_s']['y']:.4g} 1/s"
+        + (", ideal linear model" if s["ideal"] else ""),
+        f"  contour error on the cut: max |e| {ce['max_abs']:.2f} µm (max {ce['max']:+.2f}, "
+        f"min {ce['min']:+.2f}, rms {ce['rms']:.2f} µm; + left of travel)",
+        f"  following error: X {fe['x_max']:.1f} µm, Y {fe['y_max']:.1f} µm (max, incl. "
+        f"rapids); peak current X {cur['x']:.2f} A, Y {cur['y']:.2f} A",
+        f"  {fs['n_arcs']} arcs (worst radius error {_f(fs['worst_arc_radius_error_um'])} µm,"
+        f" roundness {_f(fs['worst_arc_roundness_um'])} µm), {fs['n_corners']} corners "
+        f"(worst {_f(fs['worst_corner_deviation_um'])} µm), {fs['n_straights']} straights "
+        f"(worst {_f(fs['worst_straight_deviation_um'])} µm)",
+    ]
+
+
+def feature_rows(features: list[dict[str, Any]]) -> list[str]:
+    """The per-feature table as Markdown rows."""
+    rows = ["| # | line | feature | size | deviation [µm] | roundness [µm] |",
+            "|---|---|---|---|---|---|"]
+    for f in features:
+        if f["feature"] == "arc":
+            size = f"R {f['radius_mm']:.3f} mm" + (" (full)" if f["full_circle"] else "")
+            dev, rnd = _f(f["radius_error_um"]), _f(f["roundness_um"])
+        elif f["feature"] == "corner":
+            size = f"{f['turn_deg']:+.1f}° at ({f['vertex_mm'][0]:.3f}, " \
+                   f"{f['vertex_mm'][1]:.3f})"
+            dev, rnd = _f(f["deviation_um"]), ""
+        else:
+            size = f"{f['length_mm']:.3f} mm"
+            dev, rnd = _f(f["max_deviation_um"]), ""
+        rows.append(f"| {f['index']} | {f['line']} | {f['feature']} | {size} | {dev} | {rnd} |")
+    return rows
+
+
+@click.command(name="program", help=(
+    "Simulate both feed axes over a whole G-code part program: plan the feed (preset "
+    "limits, G61/G64 corners, arc acceleration), sample it at the CNC period, simulate X "
+    "and Y, compute the contour error of the cut (beam-on feed moves) and report each "
+    "feature: arcs (radius error, roundness), corners (deviation), straights (largest "
+    "deviation). --out writes report.md, report.json, predicted.csv (t, x_ref, y_ref, x, "
+    "y, segment, contour_error) and deviation_map.png / path.png."))
+@click.argument("program_file", metavar="PART.nc")
+@preset_options
+@controller_options
+@click.option("--kpy", type=float, default=None,
+              help="Kp of the Y axis [bit/mm] when it differs from --kp.")
+@click.option("--ideal", is_flag=True,
+              help="Linear model: no quantisation, saturation, friction or current limit.")
+@click.option("--split", type=click.Choice(SPLITS), default="auto", show_default=True,
+              help="Simulate long programs in pieces cut at standstills (dwells), side by "
+                   "side; 'none': in one piece.")
+@click.option("--substeps", type=click.IntRange(1, 64), default=4, show_default=True,
+              help="Analog sub-steps per CNC period (friction, current clamp).")
+@click.option("--magnification", type=click.FloatRange(min=1.0), default=None,
+              help="Magnification of the deviation map (default: automatic).")
+@dwell_option
+@json_option
+@out_options
+@click.pass_context
+def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple[str, ...],
+            kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
+            td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
+            split: str, substeps: int, magnification: float | None,
+            dwell_p_units: str, as_json: bool, out_dir: Any, overwrite: bool) -> None:
+    from feeddrive.plan import plan_program, sample_plan
+    from feeddrive.program_sim import feature_table, simulate_program
+
+    machine = load(preset, overrides)
+    program = read_program(program_file, machine, dwell_p_units)
+    plan = plan_program(program, machine)
+    reference = sample_plan(plan, ts_s=machine.cnc.ts_s)
+    sx = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
+                        ff_percent=ff_percent)
+    if kpy is not None:
+        sy = panel_settings(machine, "y", kp=kpy, kd=kd, kff=kff, kv_per_s=None, td_s=td_s,
+                            ff_percent=ff_percent)
+    else:
+        sy = panel_settings(machine, "y", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s,
+                            td_s=td_s, ff_percent=ff_percent)
+    gains = {k: {"x": sx[k], "y": sy[k]} for k in ("kp", "kd", "kff")}
+    controllers = {}
+    for a, st in (("x", sx), ("y", sy)):
+        preset_c = machine.axis(a).controller
+        controllers[a] = {k: (st[k] if st[k] is not None else getattr(preset_c, k))
+                          for k in ("kp", "kd", "kff")}
+    state = ctx.find_root().obj
+    quiet = getattr(state, "verbosity", 0) < 0
+    sim = simulate_program(plan, reference, machine, kp=gains["kp"], kd=gains["kd"],
+                           kff=gains["kff"], ideal=ideal,
+                           split=split, substeps=substeps,
+                           progress=not quiet and not as_json and sys.stderr.isatty())
+    features = feature_table(sim)
+    doc = {"machine": machine.name, "controller": controllers,
+           "program": program.to_dict(), "time": plan.to_dict(),
+           "simulation": sim.summary(), "feature_summary": feature_summary(features),
+           "features": features}
+    if out_dir is not None:
+        _write_report(sim, doc, out_dir, overwrite, magnification)
+    if as_json:
+        echo_json(doc, schema=SCHEMA, units=UNITS)
+        return
+    for line in summary_lines(doc):
+        click.echo(line)
+    if out_dir is not None:
+        click.echo(f"report written to {out_dir}")
+
+
+def _write_report(sim: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool,
+                  magnification: float | None) -> None:
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from feeddrive.plot_program import plot_deviation_map, plot_program_path
+    from feeddrive.predicted import PredictedPath, write_predicted
+
+    r = sim.reference
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        write_predicted(tmp / "predicted.csv", PredictedPath(
+            t_s=r.t_s, x_ref_mm=r.x_mm, y_ref_mm=r.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
+            segment=r.segment, contour_error_um=sim.contour_error_um))
+        fig, ax = plt.subplots(figsize=(9, 7))
+        plot_deviation_map(sim, magnification=magnification, ax=ax)
+        save_figure(fig, tmp / "deviation_map.png")
+        fig, ax = plt.subplots(figsize=(9, 7))
+        plot_program_path(sim.plan.program, ax=ax)
+        save_figure(fig, tmp / "path.png")
+        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
+        md = [f"# Program simulation: {doc['program']['source']}", "", "```",
+              *summary_lines(doc), "```", "",
+              "Contour error: signed distance of the simulated tool position to the nearest "
+              "programmed element, + left of the direction of travel. `predicted.csv` holds "
+              "every sample (t, x_ref, y_ref, x, y, segment, contour_error); `segment` is "
+              "the move index of the table below.", "",
+              "![Deviation map](deviation_map.png)", "", "![Programmed path](path.png)", "",
+              "## Features of the cut", "", *feature_rows(doc["features"]), ""]
+        if doc["program"]["problems"]:
+            md += ["## Reader warnings", ""] + [
+                f"- line {p['line']}: {p['message']} [{p['code']}]"
+                for p in doc["program"]["problems"]] + [""]
+        atomic_write(tmp / "report.md", "\n".join(md))

@@ -1,0 +1,211 @@
+"""``feeddrive study corner``: two sequential moves forming a 90° corner (thesis sec. 4.7).
+
+Part of the ``study`` group (``feeddrive/commands/study.py`` adds ``command`` here).
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import (
+    controller_options,
+    load,
+    panel_settings,
+    preset_options,
+)
+from metro.clikit import echo_json, json_option, out_options
+
+SCHEMA = "feeddrive.study.corner/1"
+UNITS = {
+    "corner_deviation_um": "um", "corner_cut_um": "um", "overshoot_um": "um",
+    "oscillation_amplitude_um": "um", "oscillation_peaks_um": "um",
+    "oscillation_threshold_um": "um", "axis_deviation_um": "um", "following_error_um": "um",
+    "end_overshoot_um": "um", "peak_current_a": "A", "imax_a": "A", "kv_per_s": "1/s",
+    "tau_s": "s", "ts_s": "s", "corner_time_s": "s", "corner_speed_mm_s": "mm/s",
+    "leg_mm": "mm", "feed_mm_min": "mm/min", "accel_mm_s2": "mm/s2", "kp": "bit/mm",
+    "td_s": "s", "ff_percent": "%", "natural_frequency_hz": "Hz", "steady_lag_um": "um",
+    "first_order_corner_um": "um", "sampled_first_order_corner_um": "um",
+}
+
+
+def _agree(value: bool | None) -> str:
+    return "-" if value is None else ("agree" if value else "DISAGREE")
+
+
+def _fmt(value: Any) -> str:
+    return f"{value:.4g}" if isinstance(value, float) else str(value)
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """Plain-text summary of a corner-study document."""
+    s, c, cf = doc["settings"], doc["controller"], doc["closed_form"]
+    lines = [
+        f"{doc['machine']}: 90 deg {doc['corner']} corner, legs {doc['leg_mm']:g} mm, "
+        f"F = {s['feed_mm_min']:g} mm/min, a = {doc['accel_mm_s2']['x']}/"
+        f"{doc['accel_mm_s2']['y']} mm/s2, "
+        f"{'ideal (linear) loop' if s['ideal'] else 'nonlinear loop'}, "
+        f"Ts = {doc['ts_s'] * 1e3:g} ms",
+        f"  Kp x/y = {c['kp']['x']:g}/{c['kp']['y']:g} bit/mm, Kd = {c['kd']:g} "
+        f"(Td = {c['td_s']['x'] * 1e6:.3g} us), Kff = {c['kff']:g} "
+        f"({c['ff_percent']['x']:.3g} % of ideal feed-forward); Kv x/y = "
+        f"{doc['kv_per_s']['x']:.4g}/{doc['kv_per_s']['y']:.4g} 1/s, tau = "
+        f"{doc['tau_s']['x'] * 1e3:.4g} ms, damping ratio {cf['damping_ratio']['x']:.3g}",
+    ]
+    for run in doc["runs"].values():
+        ad = run["axis_deviation_um"]
+        lines += [
+            f"  {run['mode']}: corner deviation {run['corner_deviation_um']:.4g} um (cut "
+            f"{run['corner_cut_um']:.4g}, overshoot beyond leg 2 {run['overshoot_um']:.4g}); "
+            f"oscillation {run['oscillation_count']} reversals, amplitude "
+            f"{run['oscillation_amplitude_um']:.4g} um",
+            f"    axis deviation x {ad['x']['extreme']:.4g} um ({ad['x']['sense']}), y "
+            f"{ad['y']['extreme']:.4g} um ({ad['y']['sense']}); following error max x "
+            f"{run['following_error_um']['x_max']:.4g}, y {run['following_error_um']['y_max']:.4g}"
+            f" um; peak current x {run['peak_current_a']['x']:.4g}, y "
+            f"{run['peak_current_a']['y']:.4g} A (Imax {doc['imax_a']:g})",
+        ]
+    lines.append(f"  closed form (first-order axes, feed {cf['corner_speed_mm_s']:.4g} mm/s at "
+                 f"the corner): v/(e Kv) = {cf['first_order_corner_um']:.4g} um, sampled "
+                 f"pure-integrator loop {_fmt(cf['sampled_first_order_corner_um'])} um")
+    for key, sweep in doc["sweep"].items():
+        lines.append(f"  {key} sweep (Kd, Kff): " + "; ".join(
+            f"({r['kd']:g}, {r['kff']:g}) dev {r['corner_deviation_um']:.4g} um, "
+            f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} um"
+            for r in sweep))
+    if doc["thesis"]:
+        lines.append("  thesis (sec. 4.7):")
+        for e in doc["thesis"]:
+            lines.append(f"    {e['quantity']}: ours {_fmt(e['ours'])}, thesis {e['thesis']} -> "
+                         f"{_agree(e['agree'])} ({e['note']})")
+    return lines
+
+
+@click.command(name="corner", help=(
+    "90 degree corner study (thesis section 4.7): X moves one leg, Y the next. "
+    "exact-stop: each block its own trapezoidal feed profile, decelerating to zero at the "
+    "corner (the thesis's case); continuous: one feed profile, the velocity changes "
+    "direction at the corner without slowing (G64 without look-ahead). Reports the "
+    "deviation at the corner (contour error, + inside the turn), the overshoot beyond the "
+    "second leg, the oscillation, per-axis deviation (undercut/overcut for the material "
+    "side), following error and currents, the thesis's four Kd/Kff settings and the "
+    "first-order closed form v/(e Kv). --out writes report.md, report.json, predicted.csv "
+    "and PNG plots."))
+@preset_options
+@click.option("--feed", "feed_mm_min", type=float, default=15000.0, show_default=True,
+              help="Programmed feed F [mm/min].")
+@controller_options
+@click.option("--kpy", type=float, default=None, help="Kp of Y [bit/mm]; default: --kp.")
+@click.option("--inner/--outer", "inner", default=False, show_default=True,
+              help="Inner corner (material outside the turn) or outer (inside).")
+@click.option("--mode", type=click.Choice(["exact-stop", "continuous", "both"]),
+              default="exact-stop", show_default=True, help="Block transition at the corner.")
+@click.option("--leg-mm", type=float, default=20.0, show_default=True,
+              help="Length of each leg [mm].")
+@click.option("--accel", "accel_mm_s2", type=float, default=None,
+              help="Path acceleration [mm/s2]; default: the preset's cutting acceleration; "
+                   "'inf': feed steps.")
+@click.option("--ideal", is_flag=True,
+              help="Linear loop: no quantisation, saturation, current limit or friction.")
+@click.option("--inertia", type=click.Choice(["motor", "total"]), default="motor",
+              show_default=True,
+              help="Inertia of the speed loop: the rotor's (the thesis's tau = 3.0 ms) or Jt.")
+@json_option
+@out_options
+@click.pass_context
+def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm_min: float,
+            kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
+            td_s: float | None, ff_percent: float | None, kpy: float | None, inner: bool,
+            mode: str, leg_mm: float, accel_mm_s2: float | None, ideal: bool, inertia: str,
+            as_json: bool, out_dir: Any, overwrite: bool) -> None:
+    from feeddrive.studies.corner import CornerSettings, corner_study
+
+    machine = load(preset, overrides)
+    gains = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
+                           ff_percent=ff_percent)
+    settings = CornerSettings(feed_mm_min=feed_mm_min, kp=gains["kp"], kpy=kpy, kd=gains["kd"],
+                              kff=gains["kff"], corner="inner" if inner else "outer",
+                              mode=mode, leg_mm=leg_mm, accel_mm_s2=accel_mm_s2, ideal=ideal,
+                              inertia=inertia)
+    state = ctx.find_root().obj
+    quiet = getattr(state, "verbosity", 0) < 0
+    study = corner_study(machine, settings, progress=sys.stderr.isatty() and not quiet)
+    doc = study.to_dict()
+    if out_dir is not None:
+        _write_report(study, doc, out_dir, overwrite)
+    if as_json:
+        echo_json(doc, schema=SCHEMA, units=UNITS)
+        return
+    for line in summary_lines(doc):
+        click.echo(line)
+    if out_dir is not None:
+        click.echo(f"report written to {out_dir}")
+
+
+def plot_names(modes: tuple[str, ...]) -> list[str]:
+    """The PNG files ``--out`` writes for these modes."""
+    names = []
+    for m in modes:
+        k = m.replace("-", "_")
+        names += [f"velocity_{k}.png", f"corner_{k}.png", f"deviation_{k}.png",
+                  f"y_deviation_{k}.png", f"following_error_{k}.png", f"current_{k}.png"]
+    return names
+
+
+def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from feeddrive import plot_corner as pc
+    from feeddrive.predicted import write_predicted
+
+    modes = study.settings.modes
+    plots = (pc.plot_corner_velocity, pc.plot_corner_detail, pc.plot_corner_deviation_sets,
+             pc.plot_corner_y_deviation, pc.plot_corner_following_error,
+             pc.plot_corner_currents)
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        names = iter(plot_names(modes))
+        images = []
+        for m in modes:
+            for fn in plots:
+                fig, ax = plt.subplots(figsize=(7, 7) if fn is pc.plot_corner_detail else (7, 4))
+                fn(study, mode=m, ax=ax)
+                name = next(names)
+                save_figure(fig, tmp / name)
+                images.append(name)
+        for i, m in enumerate(modes):
+            name = "predicted.csv" if i == 0 else f"predicted_{m.replace('-', '_')}.csv"
+            write_predicted(tmp / name, study.predicted(m))
+        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
+        rows = ["| quantity | ours | thesis | verdict | note |", "|---|---|---|---|---|"]
+        rows += [f"| {e['quantity']} | {_fmt(e['ours'])} | {e['thesis']} | "
+                 f"{_agree(e['agree'])} | {e['note']} |" for e in doc["thesis"]]
+        accel = doc["settings"]["accel_mm_s2"]
+        md = [
+            "# 90° corner study", "",
+            "Thesis sec. 4.7. X moves the first leg (+x), Y the second (+y): a left turn. "
+            "Contour error = distance to the programmed legs, + inside the turn. Corner zone: "
+            "tool within half a leg of the corner. Axis deviations in the material "
+            "convention (+ away from the material = undercut, - into it = overcut).",
+            "",
+            f"Reference: {'feed steps' if accel == 'inf' else 'trapezoidal feed profiles'}; "
+            "exact-stop: one profile per block, the second block starts on the first CNC "
+            "period after the first has stopped; continuous: one profile along both legs, "
+            "the velocity turns at the corner within one period.", "",
+            "```", *summary_lines(doc), "```", "",
+            *(["## Beside the thesis", "", *rows, ""] if doc["thesis"] else []),
+            *[f"![{n}]({n})\n" for n in images],
+            "`predicted.csv`"
+            + (f" ({modes[0]}; `predicted_{modes[1].replace('-', '_')}.csv`: {modes[1]})"
+               if len(modes) > 1 else "")
+            + ": t [s], x_ref, y_ref, x, y [mm], segment, contour_error [µm] (+ left of "
+              "travel = inside the turn).", "",
+        ]
+        atomic_write(tmp / "report.md", "\n".join(md))
+
+
+__all__ = ["command", "summary_lines", "plot_names", "SCHEMA", "UNITS"]

@@ -1,0 +1,161 @@
+"""``feeddrive study positioning``: the fast-positioning study 4.5 and its speed step."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import (
+    axis_option,
+    controller_options,
+    load,
+    preset_options,
+)
+from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+
+SCHEMA = "feeddrive.study.positioning/1"
+UNITS = {
+    "distance_mm": "mm", "feed_mm_min": "mm/min", "accel_m_s2": "m/s^2",
+    "speed_step_rad_s": "rad/s (motor)", "kp": "bit/mm", "kd": "Kd*Kc V per (1 mm / 10 ms)",
+    "kff": "bit/V", "following_error": "um", "current": "A", "torque": "N m",
+}
+INERTIA_CHOICES = ("total", "motor")  # = feeddrive.machine_drives.INERTIAS (kept light)
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:.5g}"
+    return "n/a" if v is None else str(v)
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """Plain-text summary of a study document."""
+    d, m = doc["derived"], doc["metrics"]
+    what = (f"{doc['inputs']['distance_mm']:g} mm move" if doc["mode"] == "move" else
+            f"speed step {doc['inputs']['speed_step_rad_s']:g} rad/s "
+            f"({doc['inputs']['speed_step_mm_s']:.4g} mm/s)")
+    lines = [
+        f"{doc['machine']} axis {doc['axis']}: {what}, Kp = {d['kp']:g} bit/mm, "
+        f"Kd = {d['kd']:g}, Kff = {d['kff']:g}{' (ideal)' if doc['inputs']['ideal'] else ''}",
+        f"  Kv = {d['kv_per_s']:.4g} 1/s, tau = {d['tau_s'] * 1e3:.4g} ms ({d['inertia']} "
+        f"inertia), damping ratio {d['damping_ratio']:.3f}, Ts = {d['ts_s'] * 1e3:g} ms",
+        f"  max following error {_cell(m['max_following_error_um'])} um, overshoot "
+        f"{_cell(m['overshoot_um'])} um, final error {_cell(m['final_positioning_error_um'])} um",
+        f"  settling ({doc['simulation']['settle_band_um']:g} um) "
+        f"{_cell(m['settling_time_s'])} s, peak current {_cell(m['peak_current_a'])} A"
+        f"{' (LIMITED)' if m['current_limit_reached'] else ''}, acceleration "
+        f"{_cell(m['acceleration_min_m_s2'])} .. {_cell(m['acceleration_max_m_s2'])} m/s^2",
+        "  thesis vs ours:",
+    ]
+    for c in doc["thesis"]:
+        lines.append(f"    {c['quantity']}: thesis {c['thesis']}; ours {c['ours']} -> "
+                     f"{'agrees' if c['agree'] else 'DIFFERS'} ({c['criterion']})")
+    return lines
+
+
+def _md(text: Any) -> str:
+    """A Markdown table cell (pipes escaped)."""
+    return str(text).replace("|", "\\|")
+
+
+def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
+    """The report.md of ``--out``."""
+    d, m = doc["derived"], doc["metrics"]
+    out = [f"# Fast positioning study (thesis 4.5): {doc['machine']}, axis {doc['axis']}", ""]
+    out += ["## Inputs", "", "| quantity | value |", "|---|---|"]
+    for k, v in {**doc["inputs"], **{k: d[k] for k in ("kp", "kd", "kff")}}.items():
+        out.append(f"| {k} | {_cell(v)} |")
+    out += ["", "## Loop", "", "| quantity | value |", "|---|---|"]
+    for k in ("kv_per_s", "td_s", "inertia", "j_kgm2", "tau_s", "damping_ratio", "friction_nm",
+              "blu_um", "ts_s", "kd_for_critical_damping"):
+        out.append(f"| {k} | {_cell(d[k])} |")
+    out += ["", "## Metrics", "", "| metric | Kd = " + " | Kd = ".join(
+        f"{r['kd']:g}" for r in doc["kd_comparison"]) + " |", "|---|---|---|"]
+    for key in m:
+        out.append(f"| {key} | " + " | ".join(_cell(r["metrics"][key])
+                                              for r in doc["kd_comparison"]) + " |")
+    for key in doc["speed"]:
+        out.append(f"| {key} | " + " | ".join(_cell(r["speed"][key])
+                                              for r in doc["kd_comparison"]) + " |")
+    out += ["", "## Beside the thesis", "",
+            "| quantity | thesis | ours | agree | criterion | note |", "|---|---|---|---|---|---|"]
+    for c in doc["thesis"]:
+        out.append(f"| {_md(c['quantity'])} | {_md(c['thesis'])} | {_md(c['ours'])} | "
+                   f"{'yes' if c['agree'] else '**no**'} | {_md(c['criterion'])} | "
+                   f"{_md(c['note'])} |")
+    out += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [""]
+    return "\n".join(out)
+
+
+@click.command(name="positioning", help=(
+    "Fast positioning (thesis 4.5): a trapezoidal move of --distance mm at the axis's rapid "
+    "feed and acceleration (preset: 24 m/min, 1.5 m/s^2), simulated with the sampled-data "
+    "P+D+FF position loop, DAC, speed loop, current limit and friction; or, with "
+    "--speed-step W, a speed step of W rad/s at the motor (figs. 4.11-4.12). Each run is "
+    "repeated with the companion Kd (0, or the thesis's 10) for the Kd comparison. Prints "
+    "the metrics beside the thesis's numbers.\n\n" + EXIT_CODES_HELP))
+@preset_options
+@axis_option
+@controller_options
+@click.option("--distance", "distance_mm", type=float, default=200.0, show_default=True,
+              help="Move length [mm].")
+@click.option("--speed-step", "speed_step", type=float, default=None, metavar="RAD_S",
+              help="Run the speed-step test instead: step of this motor speed [rad/s].")
+@click.option("--ideal", is_flag=True,
+              help="Switch every nonlinearity off (quantisation, saturation, current limit, "
+                   "friction).")
+@click.option("--inertia", type=click.Choice(INERTIA_CHOICES), default="total",
+              show_default=True,
+              help="Inertia of the mechanics: Jt of eq. 3.35, or the motor's J only (as the "
+                   "thesis's tau = 3.0 ms implies).")
+@click.option("--substeps", type=click.IntRange(1, 64), default=4, show_default=True,
+              help="Sub-steps per CNC period for friction and the current clamp.")
+@json_option
+@out_options
+def positioning(preset: str, overrides: tuple[str, ...], axis: str, distance_mm: float,
+                speed_step: float | None, ideal: bool, inertia: str, substeps: int,
+                as_json: bool, out_dir: Any, overwrite: bool, **controller: Any) -> None:
+    """Run the study and print or write the report."""
+    from metro.clikit import check_new_output
+
+    check_new_output(out_dir, overwrite)
+    from feeddrive.commands import _machine_options
+    from feeddrive.studies.positioning import run_positioning
+
+    machine = load(preset, overrides)
+    if hasattr(_machine_options, "panel_settings"):  # --kv/--td/--ff-percent -> panel units
+        controller = _machine_options.panel_settings(machine, axis, **controller)
+    study = run_positioning(machine, axis=axis, distance_mm=distance_mm,
+                            kp=controller.get("kp"), kd=controller.get("kd"),
+                            kff=controller.get("kff"), speed_step_rad_s=speed_step,
+                            ideal=ideal, inertia=inertia, substeps=substeps)
+    doc = study.to_dict()
+    if out_dir is not None:
+        _write_report(study, doc, out_dir, overwrite)
+    if as_json:
+        echo_json(doc, schema=SCHEMA, units=UNITS)
+        return
+    for line in summary_lines(doc):
+        click.echo(line)
+    if out_dir is not None:
+        click.echo(f"report written to {out_dir}")
+
+
+def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from feeddrive.studies.positioning import PLOTS, plot_positioning
+
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        plots = []
+        for name in PLOTS:
+            fig, ax = plt.subplots(figsize=(7, 3.2))
+            plot_positioning(study, name, ax=ax)
+            save_figure(fig, tmp / f"{name}.png")
+            plots.append(f"{name}.png")
+        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
+        atomic_write(tmp / "report.md", report_markdown(doc, plots))

@@ -1,0 +1,36 @@
+"""Options shared by the commands that read a point file (info, resample)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import click
+
+UNITS = ("mm", "inch", "um")
+PLANES = ("best", "xy", "yz", "zx", "xz")
+
+
+def points_options(func: Callable) -> Callable:
+    """``POINTS`` argument with ``--units``, ``--plane`` and ``--curve-points``."""
+    func = click.option("--curve-points", type=click.IntRange(min=2), default=200,
+                        show_default=True,
+                        help="Points per IGES B-spline curve (entity 126).")(func)
+    func = click.option("--plane", type=click.Choice(PLANES), default=None,
+                        help="Projection plane for 3-D points (default: best fit; a "
+                             "coordinate plane when the points lie on one).")(func)
+    func = click.option("--units", type=click.Choice(UNITS), default=None,
+                        help="Units of the file's numbers (default: what the file says, "
+                             "else mm).")(func)
+    return click.argument("points", type=click.Path(exists=True, dir_okay=False))(func)
+
+
+def warn_skipped(cloud, limit: int = 5) -> None:
+    """Print what the reader skipped as warnings on stderr (at most ``limit`` lines)."""
+    import logging
+
+    log = logging.getLogger("metro")
+    for problem in cloud.skipped[:limit]:
+        log.warning("%s: %s: %s", cloud.source, problem.where, problem.message)
+    if len(cloud.skipped) > limit:
+        log.warning("%s: ... and %d more (see metro info)", cloud.source,
+                    len(cloud.skipped) - limit)

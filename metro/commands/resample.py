@@ -1,0 +1,84 @@
+"""``metro resample POINTS --step 0.01 --out F``: smoothing spline, dense resampling."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from metro.clikit import check_new_output, echo_json, json_option
+from metro.commands._points_options import points_options, warn_skipped
+
+SUFFIXES = {".csv": "csv", ".txt": "csv", ".igs": "iges", ".iges": "iges"}
+
+
+@click.command(name="resample")
+@points_options
+@click.option("--step", "step_mm", type=float, default=None,
+              help="Arc-length step of the resampled contour in mm (e.g. 0.01).")
+@click.option("--n-points", type=click.IntRange(min=2), default=None,
+              help="Number of resampled points (instead of --step).")
+@click.option("--noise-um", type=float, default=None,
+              help="Measurement noise sigma in um for the smoothing (default: "
+                   "cross-validated).")
+@click.option("--closed/--open", "closed", default=None,
+              help="Closed or open contour (default: decided from the points).")
+@click.option("--keep-outliers", is_flag=True,
+              help="Fit the spline through outliers too (they are reported either way).")
+@click.option("--out", "out_path", type=click.Path(dir_okay=False, path_type=Path),
+              required=True, help="Output file: .csv/.txt (CSV) or .igs/.iges (IGES).")
+@click.option("--overwrite", is_flag=True, help="Replace an existing --out file.")
+@json_option
+def command(points: str, units: str | None, plane: str | None, curve_points: int,
+            step_mm: float | None, n_points: int | None, noise_um: float | None,
+            closed: bool | None, keep_outliers: bool, out_path: Path, overwrite: bool,
+            as_json: bool) -> None:
+    """Fit a smoothing spline to POINTS (periodic for a closed contour; outliers reported
+    and left out) and write it resampled densely to --out, as CSV or IGES by suffix.
+
+    Example: metro resample data/samples/hole-d44.igs --step 0.01 --out dense.csv
+    """
+    suffix = out_path.suffix.lower()
+    if suffix not in SUFFIXES:
+        raise click.UsageError(f"--out {out_path}: unknown suffix {suffix!r}; expected one of "
+                               f"{', '.join(SUFFIXES)}")
+    if (step_mm is None) == (n_points is None):
+        raise click.UsageError("give exactly one of --step or --n-points")
+    if step_mm is not None and not step_mm > 0:
+        raise click.UsageError(f"--step must be > 0, got {step_mm}")
+    check_new_output(out_path, overwrite)
+    import logging
+
+    from metro.io import read_points, write_csv, write_iges
+    from metro.spline import fit_contour
+
+    cloud = read_points(points, units=units, plane=plane, curve_points=curve_points)
+    warn_skipped(cloud)
+    contour = fit_contour(cloud.points, closed=closed, noise_um=noise_um,
+                          outliers="keep" if keep_outliers else "drop")
+    out = contour.outliers
+    if out.n_outliers:
+        shown = ", ".join(f"#{i} ({r:+.1f} um)" for i, r in
+                          zip(out.index[:5], out.residual_um[:5], strict=True))
+        logging.getLogger("metro").warning(
+            "%d outlier(s) %s the spline (threshold %.1f um): %s", out.n_outliers,
+            "kept in" if keep_outliers else "left out of", out.threshold_um, shown)
+    dense = contour.resample(step_mm=step_mm, n_points=n_points)
+    fmt = SUFFIXES[suffix]
+    if fmt == "csv":
+        write_csv(out_path, dense)
+    else:
+        write_iges(out_path, dense, kind="polyline")
+    seg = len(dense) if contour.closed else len(dense) - 1
+    actual_step = contour.length_mm / max(seg, 1)
+    payload = {"input": cloud.to_dict(), "contour": contour.to_dict(),
+               "output": {"path": str(out_path), "format": fmt, "n_points": int(len(dense)),
+                          "step_mm": actual_step}}
+    if as_json:
+        echo_json(payload, schema="metro.resample/1", units={"length": "mm", "noise": "um"})
+        return
+    click.echo(f"{cloud.source}: {cloud.n_points} points -> "
+               f"{'closed' if contour.closed else 'open'} spline, length "
+               f"{contour.length_mm:.4f} mm, smoothing {contour.smoothing} "
+               f"(sigma {contour.noise_um:.2f} um), {out.n_outliers} outlier(s)")
+    click.echo(f"wrote {out_path}: {len(dense)} points, step {actual_step:.6g} mm ({fmt})")

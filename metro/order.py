@@ -1,0 +1,147 @@
+"""Ordering scattered contour points along the contour.
+
+Closed contours (a hole, an outline) are ordered by their angle about the centroid,
+counter-clockwise; open ones (an arc, a corner) by a nearest-neighbour chain that
+starts at one end. ``closed=None`` decides from the angular coverage: a contour whose
+points leave no angular gap wider than ``max_gap_deg`` about their centroid is closed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from metro.errors import InputError
+
+METHODS = ("auto", "angle", "chain")
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Ordering:
+    """Order of points along a contour.
+
+    Attributes
+    ----------
+    index : ndarray of int, shape (N,)
+        ``points[index]`` runs along the contour.
+    closed : bool
+    method : {"angle", "chain"}
+    max_gap_deg : float
+        Largest angular gap between consecutive points about the centroid, degrees.
+    """
+
+    index: NDArray[np.int64]
+    closed: bool
+    method: str
+    max_gap_deg: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict (without the index array)."""
+        return {"closed": self.closed, "method": self.method, "max_gap_deg": self.max_gap_deg,
+                "n_points": int(len(self.index))}
+
+
+def _as_points(points: ArrayLike, minimum: int = 3) -> NDArray[np.float64]:
+    p = np.asarray(points, dtype=float)
+    if p.ndim != 2 or p.shape[1] != 2:
+        raise InputError(f"expected points of shape (N, 2), got {p.shape}")
+    if len(p) < minimum:
+        raise InputError(f"fewer than {minimum} points ({len(p)})")
+    if not np.all(np.isfinite(p)):
+        raise InputError("points contain NaN or infinite coordinates")
+    return p
+
+
+def angular_gap_deg(points: ArrayLike) -> float:
+    """Largest gap (degrees) between the points' angles about their centroid."""
+    p = _as_points(points)
+    d = p - p.mean(axis=0)
+    a = np.sort(np.mod(np.arctan2(d[:, 1], d[:, 0]), 2 * np.pi))
+    gaps = np.diff(np.r_[a, a[0] + 2 * np.pi])
+    return float(np.degrees(gaps.max()))
+
+
+def _chain(p: NDArray[np.float64], start: int) -> NDArray[np.int64]:
+    from scipy.spatial import cKDTree
+
+    n = len(p)
+    tree = cKDTree(p)
+    visited = np.zeros(n, dtype=bool)
+    order = np.empty(n, dtype=np.int64)
+    cur = start
+    for i in range(n):
+        order[i] = cur
+        visited[cur] = True
+        if i == n - 1:
+            break
+        k = 8
+        while True:
+            _, idx = tree.query(p[cur], k=min(k, n))
+            idx = np.atleast_1d(idx)
+            free = idx[~visited[idx]]
+            if len(free):
+                cur = int(free[0])
+                break
+            if k >= n:
+                raise AssertionError("unreachable: an unvisited point always exists")
+            k *= 4
+    return order
+
+
+def order_points(points: ArrayLike, *, closed: bool | None = None, method: str = "auto",
+                 max_gap_deg: float = 60.0) -> Ordering:
+    """Order contour points (angle about the centroid if closed, else a nearest-neighbour chain).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 2)
+        Points in mm, any order, N >= 3.
+    closed : bool, optional
+        Whether the contour is closed; default: decided from the angular gap.
+    method : {"auto", "angle", "chain"}
+        ``auto``: angle for closed contours, chain for open ones.
+    max_gap_deg : float
+        Largest angular gap of a contour still taken as closed (``closed=None``).
+
+    Returns
+    -------
+    Ordering
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.array([3.0, 0.5, 2.0, 5.0, 1.0, 4.0])
+    >>> o = order_points(np.column_stack([np.cos(t), np.sin(t)]))
+    >>> o.closed, o.index.tolist()
+    (True, [1, 4, 2, 0, 5, 3])
+    """
+    if method not in METHODS:
+        raise InputError(f"method: unknown ordering {method!r}; expected one of "
+                         f"{', '.join(METHODS)}")
+    p = _as_points(points)
+    gap = angular_gap_deg(p)
+    d = p - p.mean(axis=0)
+    by_angle = np.argsort(np.mod(np.arctan2(d[:, 1], d[:, 0]), 2 * np.pi), kind="stable")
+    if closed is None:
+        q = p[by_angle]
+        steps = np.linalg.norm(q - np.roll(q, 1, axis=0), axis=1)
+        big = np.sort(steps)[-2:]
+        closed = bool(gap < max_gap_deg and (big[1] <= 5.0 * np.median(steps)
+                                             or big[1] <= 2.5 * big[0]))
+    if method == "auto":
+        method = "angle" if closed else "chain"
+    if method == "angle":
+        idx = by_angle
+    else:
+        # start anywhere, walk to the far end, then chain again from that end
+        centroid_far = int(np.argmax(np.linalg.norm(p - p.mean(axis=0), axis=1)))
+        first = _chain(p, centroid_far)
+        idx = _chain(p, int(first[-1])) if not closed else first
+        # prefer a counter-clockwise or left-to-right direction for reproducibility
+        if not closed and p[idx[0], 0] > p[idx[-1], 0]:
+            idx = idx[::-1]
+    return Ordering(index=np.asarray(idx, dtype=np.int64), closed=bool(closed), method=method,
+                    max_gap_deg=gap)

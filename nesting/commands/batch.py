@@ -1,0 +1,108 @@
+"""``nesting batch DIR_OR_GLOB``: utilisation of many plans, one CSV summary."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from metro.clikit import EXIT_CODES_HELP, EXIT_INTERNAL
+from nesting.commands._options import DXF_SUFFIXES, IMAGE_SUFFIXES, load_plan, plan_options
+
+COLUMNS = ("file", "status", "utilisation_percent", "sheet_width_mm", "sheet_height_mm",
+           "sheet_area_mm2", "parts_area_mm2", "holes_area_mm2", "part_count", "hole_count",
+           "cut_length_mm", "pierce_count", "scrap_area_mm2", "free_rectangle_area_mm2",
+           "scale_px_per_mm", "problem_count", "ignored_count", "error")
+
+
+def find_plans(pattern: str) -> list[Path]:
+    """Plans in a folder (DXF and image suffixes, sorted) or matching a glob pattern."""
+    import glob
+
+    p = Path(pattern)
+    suffixes = DXF_SUFFIXES + IMAGE_SUFFIXES
+    if p.is_dir():
+        files = [f for f in p.iterdir() if f.is_file() and f.suffix.lower() in suffixes]
+    else:
+        files = [Path(f) for f in glob.glob(pattern, recursive=True) if Path(f).is_file()]
+    return sorted(files)
+
+
+def _row(path: Path, u: Any) -> dict[str, Any]:
+    d = u.to_dict()
+    fr = d["largest_free_rectangle"]
+    return {"file": str(path), "status": "ok", "utilisation_percent": d["utilisation_percent"],
+            "sheet_width_mm": d["sheet"]["width_mm"], "sheet_height_mm": d["sheet"]["height_mm"],
+            "sheet_area_mm2": d["sheet"]["area_mm2"], "parts_area_mm2": d["parts_area_mm2"],
+            "holes_area_mm2": d["holes_area_mm2"], "part_count": d["part_count"],
+            "hole_count": d["hole_count"], "cut_length_mm": d["cut_length_mm"],
+            "pierce_count": d["pierce_count"], "scrap_area_mm2": d["scrap_area_mm2"],
+            "free_rectangle_area_mm2": None if fr is None else fr["area_mm2"],
+            "scale_px_per_mm": d["scale_px_per_mm"], "problem_count": len(d["problems"]),
+            "ignored_count": d["ignored_count"], "error": ""}
+
+
+@click.command(name="batch", epilog=EXIT_CODES_HELP)
+@click.argument("pattern", metavar="DIR_OR_GLOB")
+@plan_options
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Write the summary CSV here (default: stdout).")
+@click.option("--overwrite", is_flag=True, help="Replace an existing --csv file.")
+@click.option("--no-remnant", is_flag=True, help="Skip the largest-free-rectangle search.")
+@click.pass_context
+def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | None,
+            overwrite: bool, no_remnant: bool) -> None:
+    """Utilisation of every plan in a folder or matching a glob (DXF and images).
+
+    Goes on past a plan that fails (its row says why) and exits with the failure's code at
+    the end (3 input, 4 computation). Example: nesting batch 'plans/*.dxf' --csv summary.csv
+    """
+    import csv
+    import io
+    import sys
+
+    from tqdm import tqdm
+
+    from metro.clikit import atomic_write, check_new_output
+    from nesting.utilisation import utilisation
+
+    check_new_output(csv_path, overwrite)
+    files = find_plans(pattern)
+    if not files:
+        raise click.UsageError(f"no DXF or image plans found in {pattern!r}")
+    quiet = getattr(ctx.obj, "verbosity", 0) < 0
+    rows, codes = [], []
+    bar = tqdm(files, unit="plan", file=sys.stderr, disable=quiet or not sys.stderr.isatty())
+    for path in bar:
+        bar.set_postfix_str(path.name, refresh=False)
+        try:
+            u = utilisation(load_plan(path, plan_opts), remnant=not no_remnant)
+            rows.append(_row(path, u))
+        except click.UsageError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - batch goes on past a failed plan
+            code = getattr(exc, "exit_code", None)
+            if not isinstance(code, int):
+                code = 3 if isinstance(exc, OSError) else EXIT_INTERNAL
+            codes.append(code)
+            message = " ".join(str(exc).split())
+            if code == EXIT_INTERNAL:
+                message = f"internal error: {type(exc).__name__}: {message}"
+            rows.append({"file": str(path), "status": "failed", "error": message})
+            click.echo(f"nesting: error: {message}" if str(path) in message
+                       else f"nesting: error: {path}: {message}", err=True)
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for r in rows:
+        writer.writerow({k: ("" if r.get(k) is None else r.get(k, "")) for k in COLUMNS})
+    if csv_path is None:
+        click.echo(buf.getvalue(), nl=False)
+    else:
+        atomic_write(csv_path, buf.getvalue())
+    ok = len(rows) - len(codes)
+    click.echo(f"nesting: {ok} of {len(rows)} plan(s) analysed"
+               + (f", {len(codes)} failed" if codes else ""), err=True)
+    if codes:
+        ctx.exit(max(codes))

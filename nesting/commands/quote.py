@@ -1,0 +1,58 @@
+"""``nesting quote PLAN``: utilisation plus a price quote from a shop config (TOML)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from nesting.commands._options import load_plan, plan_options
+
+
+@click.command(name="quote", epilog=EXIT_CODES_HELP)
+@click.argument("plan", type=click.Path(dir_okay=False, path_type=Path))
+@plan_options
+@click.option("--material", default=None,
+              help="Material key in the shop config (default: the config's defaults.material).")
+@click.option("--thickness", type=click.FloatRange(min=0, min_open=True), default=None,
+              help="Sheet thickness in mm (default: the config's defaults.thickness_mm).")
+@click.option("--config", "config_path", type=click.Path(dir_okay=False, path_type=Path),
+              default=None, help="Shop config TOML (default: the bundled example, "
+                                 "data/samples/shop-example.toml, example values).")
+@click.option("--pricing", type=click.Choice(["auto", "per_kg", "per_sheet"]), default="auto",
+              show_default=True, help="Material price per kg of the full sheet or per sheet.")
+@json_option
+@out_options
+def command(plan: Path, plan_opts: Any, material: str | None, thickness: float | None,
+            config_path: Path | None, pricing: str, as_json: bool, out_dir: Path | None,
+            overwrite: bool) -> None:
+    """Price quote for cutting PLAN (a DXF or an image): material, machine time, setup, margin.
+
+    Example: nesting quote plan.dxf --material steel --thickness 2 --json
+    """
+    from nesting.commands.analyze import summary_lines, warn_problems, write_report
+    from nesting.quote import load_shop_config, quote
+    from nesting.report import SCHEMA_QUOTE, UNITS, report_payload
+    from nesting.utilisation import utilisation
+
+    config = load_shop_config(config_path)
+    p = load_plan(plan, plan_opts)
+    u = utilisation(p)
+    q = quote(u, config, material=material, thickness_mm=thickness, pricing=pricing)
+    doc = report_payload(u, q)
+    warn_problems(p)
+    if out_dir is not None:
+        write_report(out_dir, overwrite, u, doc, SCHEMA_QUOTE, quote=q)
+    if as_json:
+        echo_json(doc, schema=SCHEMA_QUOTE, units={**UNITS, "money": q.currency})
+        return
+    for line in summary_lines(u):
+        click.echo(line)
+    t = q.machine_time_s
+    click.echo(f"  quote: {q.material} {q.thickness_mm:g} mm, material {q.material_cost}, "
+               f"machine {q.machine_cost} ({t / 60:.1f} min), setup {q.setup_cost}, "
+               f"margin {q.margin} -> total {q.total} {q.currency}")
+    if out_dir is not None:
+        click.echo(f"  report written to {out_dir}")

@@ -1,0 +1,74 @@
+"""``metro fit`` through click's CliRunner: exit codes, parsed JSON, stderr."""
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from metro.cli import cli
+
+
+def write_hole(path, n=200, *, noise=5e-4, seed=1234):
+    rng = np.random.default_rng(seed)
+    t = rng.uniform(0, 2 * np.pi, n)
+    r = 22.005 + noise * rng.standard_normal(n)
+    np.savetxt(path, np.c_[10 + r * np.cos(t), 5 + r * np.sin(t)], delimiter=",",
+               header="x,y", comments="")
+    return path
+
+
+def run(args):
+    return CliRunner().invoke(cli, args, obj=None)
+
+
+def test_fit_circle_json(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["fit", str(f), "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["schema"] == "metro.fit/1" and doc["input"]["n_points"] == 200
+    feat = doc["features"][0]
+    assert feat["kind"] == "circle" and set(feat) == {"kind", "lsci", "mzci", "mici", "mcci"}
+    from metro.circle import fit_circle
+
+    pts = np.loadtxt(f, delimiter=",", skiprows=1)
+    ref = fit_circle(pts, method="mzci")
+    assert feat["mzci"]["ront_um"] == pytest.approx(ref.ront_um, abs=1e-9)
+    assert feat["lsci"]["center_mm"] == pytest.approx([10, 5], abs=5e-4)
+
+
+def test_fit_single_method_and_text(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["fit", str(f), "--method", "mcci", "--json"])
+    assert set(json.loads(res.stdout)["features"][0]) == {"kind", "mcci"}
+    res = run(["fit", str(f)])
+    assert res.exit_code == 0
+    assert "MZCI: centre (" in res.stdout and "RONq" in res.stdout
+
+
+def test_fit_line(tmp_path):
+    f = tmp_path / "edge.csv"
+    x = np.linspace(0, 50, 60)
+    np.savetxt(f, np.c_[x, 2 + 0.5 * x], delimiter=",")
+    res = run(["fit", str(f), "--line", "--json"])
+    assert res.exit_code == 0, res.output
+    line = json.loads(res.stdout)["features"][0]
+    assert line["kind"] == "line"
+    assert line["angle_deg"] == pytest.approx(np.degrees(np.arctan(0.5)), abs=1e-9)
+    assert line["straightness_um"] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_fit_collinear_circle_is_input_error(tmp_path):
+    f = tmp_path / "line.csv"
+    f.write_bytes(b"0,0\n1,1\n2,2\n3,3\n")
+    res = run(["fit", str(f)])
+    assert res.exit_code == 3
+    assert "metro: error: points are collinear: no circle fits them" in res.stderr
+
+
+def test_fit_bad_method_is_usage_error(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["fit", str(f), "--method", "gauss"])
+    assert res.exit_code == 2
+    assert "lsci" in res.stderr and "mzci" in res.stderr

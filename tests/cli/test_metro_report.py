@@ -1,0 +1,188 @@
+"""``metro report`` through click's CliRunner: JSON contract, report folder, PDF, verdict
+exit code, every error message the command adds."""
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from metro.cli import cli
+
+
+def write_hole(path, n=360, *, a2=0.003, radius=22.004, seed=1234, bad_line=False):
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    r = radius + a2 * np.cos(2 * (t - np.pi / 4)) + 2e-4 * rng.standard_normal(n)
+    rows = [f"{10 + ri * np.cos(ti):.6f},{5 + ri * np.sin(ti):.6f}"
+            for ti, ri in zip(t, r, strict=True)]
+    if bad_line:
+        rows.insert(10, "1.0,abc")
+    path.write_text("x,y\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def run(args):
+    return CliRunner().invoke(cli, args)
+
+
+def test_report_json_contract(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["report", str(f), "--circle", "D44@10,5", "--tolerance-um", "20",
+               "--direction", "ccw", "--feed", "2000", "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["schema"] == "metro.report/1" and doc["ok"] is True
+    assert {"n_points", "format", "skipped"} <= set(doc["input"])
+    assert doc["input"]["n_points"] == 360 and doc["input"]["format"] == "csv"
+    f0 = doc["features"][0]
+    assert f0["kind"] == "circle"
+    for m in ("lsci", "mzci", "mici", "mcci"):
+        assert {"center_mm", "radius_mm", "ront_um"} <= set(f0[m])
+    assert {"ronp_um", "ronv_um", "ronq_um"} <= set(f0["lsci"])
+    assert f0["diameter_error_um"] == pytest.approx(8.0, abs=0.2)  # 22.004 mm radius
+    assert f0["center_offset_um"] < 0.5
+    assert len(f0["quadrants"]) == 4 and len(f0["harmonics"]) == 50
+    servo = [d for d in f0["diagnosis"] if d["kind"] == "servo_mismatch_or_squareness"]
+    # 45 degree major axis, CCW: the X axis lags, dt = 2 * 3 µm / (2000 mm/min) = 0.18 ms
+    assert servo and servo[0]["unit"] == "ms" and servo[0]["size"] == pytest.approx(0.18, abs=0.01)
+    assert "X axis lags" in servo[0]["evidence"]
+
+
+def test_report_out_folder_with_pdf(tmp_path):
+    f = write_hole(tmp_path / "hole.csv", n=120)
+    out = tmp_path / "rep"
+    res = run(["report", str(f), "--circle", "D44", "--out", str(out), "--pdf", "--json"])
+    assert res.exit_code == 0, res.output
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["circle1-harmonics.png", "circle1-polar.png", "circle1-quadrants.png",
+                     "report.json", "report.md", "report.pdf"]
+    assert json.loads((out / "report.json").read_text()) == json.loads(res.stdout)
+    md = (out / "report.md").read_text()
+    assert "![circle1-polar](circle1-polar.png)" in md and "MZCI" in md
+    assert (out / "report.pdf").read_bytes()[:5] == b"%PDF-"
+    again = run(["report", str(f), "--out", str(out)])
+    assert again.exit_code == 2 and "exists; pass --overwrite" in again.stderr
+
+
+def test_report_tolerance_exceeded_exit_1(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["report", str(f), "--circle", "D44", "--tolerance-um", "4"])
+    assert res.exit_code == 1
+    assert "check roundness" in res.stdout and "FAIL" in res.stdout
+
+
+def test_report_filter_and_skipped_line_warning(tmp_path):
+    f = write_hole(tmp_path / "hole.csv", bad_line=True)
+    res = run(["report", str(f), "--filter", "50upr", "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["features"][0]["evaluation"]["filter_upr"] == 50
+    assert len(doc["input"]["skipped"]) == 1
+    text = run(["report", str(f)])
+    assert "metro: warning: hole.csv line 12" in text.stderr
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--circle", "R22"], "--circle: expected D<diameter> or D<diameter>@X,Y in mm"),
+    (["--filter", "40upr"], "filter: expected a cut-off of 15, 50, 150, 500, 1500 UPR, got 40"),
+    (["--tolerance-um", "-1"], "--tolerance-um: expected a positive number of µm, got -1.0"),
+    (["--feed", "0"], "--feed: expected a positive feed in mm/min, got 0.0"),
+    (["--spline-step", "0"], "--spline-step: expected a positive step in mm, got 0.0"),
+])
+def test_report_input_errors(tmp_path, args, message):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["report", str(f), *args])
+    assert res.exit_code == 3
+    assert f"metro: error: {message}" in res.stderr
+
+
+def test_report_on_spline(tmp_path):
+    f = write_hole(tmp_path / "hole.csv", n=120)
+    res = run(["report", str(f), "--circle", "D44", "--on", "spline", "--spline-step", "0.1",
+               "--json"])
+    assert res.exit_code == 0, res.output
+    ev = json.loads(res.stdout)["features"][0]["evaluation"]
+    # circumference 138.3 mm at 0.1 mm: 1383 resampled points from 120 measured
+    assert ev["on"] == "spline" and ev["n_points_measured"] == 120
+    assert ev["n_points"] == round(2 * np.pi * 22.004 / 0.1)
+    assert ev["spline"]["closed"] is True and "smoothing spline" in ev["text"]
+
+
+def test_report_pdf_needs_out(tmp_path):
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["report", str(f), "--pdf"])
+    assert res.exit_code == 2 and "--pdf needs --out DIR" in res.stderr
+
+
+def test_bundled_hole_sample_known_answers():
+    # data/samples/hole-d44.csv is generated by metro.samples from stated parameters;
+    # skip cleanly if a checkout does not have it yet
+    from metro.resources import data_path
+
+    try:
+        path = data_path("samples/hole-d44.csv")
+    except FileNotFoundError:
+        pytest.skip("bundled sample hole-d44.csv not present")
+    from metro.samples import HoleSample
+
+    truth = HoleSample().truth()
+    res = run(["report", str(path), "--circle", "D44@0,0", "--direction", "ccw",
+               "--feed", "2000", "--json"])
+    assert res.exit_code == 0, res.output
+    f = json.loads(res.stdout)["features"][0]
+    # 360 points with 1 µm noise: LSCI radius to ~0.05 µm, centre to ~0.1 µm (1 sigma);
+    # tolerances of 5 sigma or more
+    assert f["diameter_error_um"] == pytest.approx(2 * truth["radius_error_um"], abs=1.0)
+    assert f["lsci"]["center_mm"] == pytest.approx(truth["center_mm"], abs=5e-4)
+    kinds = {d["kind"]: d for d in f["diagnosis"]}
+    servo = kinds["servo_mismatch_or_squareness"]
+    assert servo["details"]["lagging_axis"] == truth["lagging_axis"].upper()
+    # dt from a = v dt / 2: amplitude SE 0.075 µm of 5 µm -> 1.5 %; allow 5 %
+    assert servo["details"]["lag_difference_s"] == pytest.approx(truth["lag_difference_s"],
+                                                                 rel=0.05)
+    spikes = kinds["reversal_spike"]
+    # combined over four crossings, standard error ~0.5 µm: within 1.5 µm of 4 µm
+    assert spikes["size"] == pytest.approx(truth["spike_um"], abs=1.5)
+    assert kinds["centre_offset"]["size"] == pytest.approx(5.0, abs=0.5)
+
+
+def _corner_points(tmp_path):
+    # an inner corner at (30, 20): legs along +x and +y, rounded with r = 0.25 mm (exact)
+    r = 0.25
+    s = np.arange(r, 8.0, 0.05)
+    leg1 = np.c_[30 + s[::-1], np.full(s.size, 20.0)]
+    a = np.linspace(-np.pi / 2, -np.pi, 12)[1:-1]
+    arc = np.c_[30 + r + r * np.cos(a), 20 + r + r * np.sin(a)]
+    leg2 = np.c_[np.full(s.size, 30.0), 20 + s]
+    path = tmp_path / "corner.csv"
+    np.savetxt(path, np.vstack([leg1, arc, leg2]), delimiter=",")
+    return path
+
+
+def test_report_corner_json_and_plot(tmp_path):
+    f = _corner_points(tmp_path)
+    out = tmp_path / "rep"
+    res = run(["report", str(f), "--corner", "30,20:inner", "--json", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    c = doc["features"][0]
+    assert [x["kind"] for x in doc["features"]] == ["corner"]
+    assert {"vertex_mm", "bisector_deviation_um", "rounding_radius_mm",
+            "inscribed_d4_deviation_um", "angle_deg"} <= set(c)
+    # exact geometry: vertex (30, 20), 90 degrees; the arc of radius r crosses the
+    # bisector r (sqrt 2 - 1) from the vertex, into the wedge (polyline chord: 1 µm)
+    assert c["vertex_mm"] == pytest.approx([30, 20], abs=1e-9)
+    assert c["angle_deg"] == pytest.approx(90.0, abs=1e-9)
+    assert c["bisector_deviation_um"] == pytest.approx(250 * (np.sqrt(2) - 1), abs=1.0)
+    assert sorted(p.name for p in out.iterdir()) == ["corner1.png", "report.json", "report.md"]
+    md = (out / "report.md").read_text()
+    assert "| bisector deviation [µm] |" in md and "![corner1](corner1.png)" in md
+
+
+def test_report_corner_error_message(tmp_path):
+    f = _corner_points(tmp_path)
+    res = run(["report", str(f), "--corner", "30;20"])
+    assert res.exit_code == 3
+    assert "metro: error: --corner '30;20': expected X,Y or X,Y:inner or X,Y:outer (mm)" \
+        in res.stderr
