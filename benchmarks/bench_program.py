@@ -42,7 +42,8 @@ def nested_program(copies: int) -> str:
             axis, val = m.group(1), float(m.group(2))
             return f"{axis}{val + (dx if axis == 'X' else dy):.4f}"
 
-        out += [re.sub(r"([XY])(-?\d+\.?\d*)", shift, ln) for ln in body]
+        out += [ln if re.search(r"G0?4\b", ln) else  # G04 X = dwell seconds
+                re.sub(r"([XY])(-?\d+\.?\d*)", shift, ln) for ln in body]
     return "\n".join(out + ["M30"]) + "\n"
 
 

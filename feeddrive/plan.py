@@ -179,8 +179,10 @@ class Plan:
     dwells : tuple of (t_start_s, Dwell)
         Dwells with their start times.
     total_time_s : float
-        Program time estimate [s] (moves and dwells; M0/M1 waits and Z-only moves not
-        counted).
+        Program time estimate [s] (moves, dwells and in-position waits; M0/M1 waits and
+        Z-only moves not counted).
+    settle_s : float
+        Time of the inserted in-position waits [s] (part of ``dwells``).
     """
 
     program: Program
@@ -188,11 +190,14 @@ class Plan:
     moves: tuple[PlannedMove, ...]
     dwells: tuple[tuple[float, Dwell], ...]
     total_time_s: float
+    settle_s: float = 0.0
 
     def time_breakdown(self) -> dict[str, float]:
-        """Time in rapid moves, feed moves with the beam on, other feed moves, dwells [s]."""
+        """Time in rapid moves, feed moves with the beam on, other feed moves, programmed
+        dwells and inserted in-position waits (``settle_s``) [s]."""
         out = {"rapid_s": 0.0, "cutting_s": 0.0, "feed_beam_off_s": 0.0,
-               "dwell_s": sum(d.seconds for _, d in self.dwells)}
+               "dwell_s": sum(d.seconds for d in self.program.dwells),
+               "settle_s": self.settle_s}
         for pm in self.moves:
             key = "rapid_s" if pm.move.rapid else ("cutting_s" if pm.move.beam_on
                                                    else "feed_beam_off_s")
@@ -271,7 +276,8 @@ def corner_speed_mm_s(turn_rad: float, *, tolerance_mm: float, accel_mm_s2: floa
     return math.sqrt(accel_mm_s2 * tolerance_mm * s / (1.0 - s))
 
 
-def plan_program(program: Program, limits: Limits | Any) -> Plan:
+def plan_program(program: Program, limits: Limits | Any, *,
+                 in_position_s: float = 0.0) -> Plan:
     """Plan the feed profile of a program.
 
     Parameters
@@ -280,6 +286,11 @@ def plan_program(program: Program, limits: Limits | Any) -> Plan:
         From :func:`feeddrive.gcode.read_gcode`.
     limits : Limits or Machine
         Axis limits, or a :class:`feeddrive.params.Machine` to take them from.
+    in_position_s : float
+        Standstill inserted after every rapid move that is followed directly by a feed
+        move [s] (a Fanuc-type in-position wait, so that the axes have settled before the
+        cut starts); 0: none (the program as written). The inserted waits appear in
+        ``Plan.dwells`` with ``line`` of the rapid move and count as ``settle_s``.
 
     Returns
     -------
@@ -299,6 +310,8 @@ def plan_program(program: Program, limits: Limits | Any) -> Plan:
     >>> round(p.total_time_s, 6)    # L/v + v/a = 100/100 + 100/250
     1.4
     """
+    if not (math.isfinite(in_position_s) and in_position_s >= 0):
+        raise InputError(f"in_position_s: expected a time >= 0, got {in_position_s!r}")
     if not isinstance(limits, Limits):
         if hasattr(limits, "axis"):
             limits = Limits.from_machine(limits)
@@ -355,11 +368,21 @@ def plan_program(program: Program, limits: Limits | Any) -> Plan:
     dwell_at: list[tuple[float, Dwell]] = []
     t = 0.0
     k = 0
+    settle = 0.0
+    prev: Move | Dwell | None = None
     for item in program.items:
         if isinstance(item, Dwell):
             dwell_at.append((t, item))
             t += item.seconds
+            prev = item
             continue
+        if in_position_s > 0 and isinstance(prev, Move) and prev.rapid and not item.rapid:
+            wait = Dwell(seconds=in_position_s, position_mm=prev.segment.end_mm,
+                         beam_on=False, line=prev.line)
+            dwell_at.append((t, wait))
+            t += in_position_s
+            settle += in_position_s
+        prev = item
         v0, v1, a, L, vm = (float(v) for v in (junction[k], junction[k + 1], acc[k],
                                                 length[k], vmax[k]))
         vp = min(vm, math.sqrt(max((2 * a * L + v0 * v0 + v1 * v1) / 2, 0.0)))
@@ -376,7 +399,7 @@ def plan_program(program: Program, limits: Limits | Any) -> Plan:
         t += ta + tc + td
         k += 1
     return Plan(program=program, limits=limits, moves=tuple(planned), dwells=tuple(dwell_at),
-                total_time_s=t)
+                total_time_s=t, settle_s=settle)
 
 
 # ----------------------------------------------------------------------------- sampling

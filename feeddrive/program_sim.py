@@ -54,7 +54,9 @@ class ProgramSimulation:
     current_a : (2, K) A
         Motor currents, X and Y.
     contour_error_um : (K,) µm
-        Signed distance to the nearest programmed element (+ left of travel).
+        Signed distance to the nearest programmed element (+ left of travel); for the
+        samples of the cut (:attr:`cutting`) the nearest cutting element (rapid and
+        beam-off moves are not part of the part), for the others any element.
     contour_element : (K,) int
         Index (in ``plan.moves``) of that nearest element.
     kv_per_s : (x, y)
@@ -244,9 +246,21 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
     cur = stitch(res.current_a)
     segs = [pm.move.segment for pm in plan.moves]
     ce = contour_error(pos.T, segs, segment=r.segment, window=2)
+    err_um, element = ce.error_um.copy(), ce.element.copy()
+    # samples of the cut: distance to the cut only (a rapid move passing near the cut, or
+    # ending at a pierce point, is not part of the part)
+    is_cut = np.array([pm.move.cutting for pm in plan.moves])
+    cut_samples = is_cut[r.segment] & r.moving
+    if cut_samples.any():
+        cut_idx = np.flatnonzero(is_cut)
+        pos_in_cut = np.cumsum(is_cut) - 1
+        ce_cut = contour_error(pos.T[cut_samples], [segs[i] for i in cut_idx],
+                               segment=pos_in_cut[r.segment[cut_samples]], window=2)
+        err_um[cut_samples] = ce_cut.error_um
+        element[cut_samples] = cut_idx[ce_cut.element]
     return ProgramSimulation(plan=plan, reference=r, x_mm=pos[0], y_mm=pos[1],
                              following_error_um=fe, current_a=cur,
-                             contour_error_um=ce.error_um, contour_element=ce.element,
+                             contour_error_um=err_um, contour_element=element,
                              kv_per_s=kv, ideal=ideal,
                              n_pieces=n_p)
 

@@ -162,7 +162,8 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     ref = _shape_reference("reference_mm", reference_mm, nb, na)
     k_n = ref.shape[-1]
     if velocity_mm_s is None:
-        vel = np.gradient(ref, ts_s, axis=-1)
+        base = ref[:1] if ref.strides[0] == 0 else ref  # one gradient for a shared reference
+        vel = np.broadcast_to(np.gradient(base, ts_s, axis=-1), ref.shape)
     else:
         vel = _shape_reference("velocity_mm_s", velocity_mm_s, nb, na)
         if vel.shape != ref.shape:

@@ -65,11 +65,15 @@ def angular_gap_deg(points: ArrayLike) -> float:
 
 
 def _chain(p: NDArray[np.float64], start: int) -> NDArray[np.int64]:
+    """Greedy nearest-neighbour walk from ``start`` over all points."""
     from scipy.spatial import cKDTree
 
     n = len(p)
     tree = cKDTree(p)
-    visited = np.zeros(n, dtype=bool)
+    k0 = min(16, n)
+    _, near = tree.query(p, k=k0)
+    near = np.asarray(near).reshape(n, k0).tolist()
+    visited = [False] * n
     order = np.empty(n, dtype=np.int64)
     cur = start
     for i in range(n):
@@ -77,17 +81,13 @@ def _chain(p: NDArray[np.float64], start: int) -> NDArray[np.int64]:
         visited[cur] = True
         if i == n - 1:
             break
-        k = 8
-        while True:
+        nxt = next((j for j in near[cur] if not visited[j]), None)
+        k = 4 * k0
+        while nxt is None:
             _, idx = tree.query(p[cur], k=min(k, n))
-            idx = np.atleast_1d(idx)
-            free = idx[~visited[idx]]
-            if len(free):
-                cur = int(free[0])
-                break
-            if k >= n:
-                raise AssertionError("unreachable: an unvisited point always exists")
+            nxt = next((int(j) for j in np.atleast_1d(idx) if not visited[j]), None)
             k *= 4
+        cur = nxt
     return order
 
 

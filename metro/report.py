@@ -112,6 +112,11 @@ class CircleEvaluation:
             nominal=None if self.nominal is None else self.nominal.to_dict(),
             quadrants=[q.to_dict() for q in self.quadrants],
             quadrant_reference=self.profile.reference,
+            profile={"reference": self.profile.reference,
+                     "center_mm": self.profile.center_mm.tolist(),
+                     "radius_mm": float(self.profile.radius_mm),
+                     "angle_deg": np.degrees(self.profile.angle_rad).tolist(),
+                     "deviation_um": (self.profile.deviation_mm * 1e3).tolist()},
             harmonics=self.harmonics.to_list(),
             harmonics_reference="lsci",
             diagnosis=[d.to_dict() for d in self.diagnosis],
@@ -144,7 +149,8 @@ def evaluate_circle(points: ArrayLike, *, nominal: NominalCircle | None = None,
                     tolerance_um: float | None = None, direction: str | None = None,
                     feed_mm_min: float | None = None, label: str = "circle 1",
                     spline_points: ArrayLike | None = None,
-                    spline_step_mm: float = 0.02) -> CircleEvaluation:
+                    spline_step_mm: float = 0.02,
+                    reverse_points: ArrayLike | None = None) -> CircleEvaluation:
     """Evaluate the points of one measured circle.
 
     Parameters
@@ -171,6 +177,9 @@ def evaluate_circle(points: ArrayLike, *, nominal: NominalCircle | None = None,
         Already resampled spline points (used instead of calling :mod:`metro.spline`).
     spline_step_mm : float
         Arc-length step of the resampled spline (``on="spline"``), mm.
+    reverse_points : array_like, optional
+        The same circle cut in the opposite direction (needs ``direction``): separates
+        servo mismatch from squareness (:func:`metro.diagnose.diagnose_pair`).
 
     Returns
     -------
@@ -246,6 +255,18 @@ def evaluate_circle(points: ArrayLike, *, nominal: NominalCircle | None = None,
         diag_prof = radial_profile(measured, center_mm=raw.center_mm, radius_mm=raw.radius_mm)
     diag = diagnose(diag_prof, direction=direction, feed_mm_min=feed_mm_min,
                     center_offset_xy_um=offset)
+    if reverse_points is not None:
+        from metro.circle_lsq import fit_lsci
+        from metro.diagnose import diagnose_pair
+
+        if direction is None:
+            raise InputError("reverse points need the direction of the main points "
+                             "(ccw or cw)")
+        rev = as_points_2d(reverse_points, name="reverse points", min_points=4)
+        rfit = fit_lsci(rev)
+        rprof = radial_profile(rev, center_mm=rfit.center_mm, radius_mm=rfit.radius_mm)
+        ccw, cw = (diag_prof, rprof) if direction == "ccw" else (rprof, diag_prof)
+        diag = diag + diagnose_pair(ccw, cw)
     checks = []
     if tolerance_um is not None:
         checks.append(Check(name="roundness", value_um=circles.mzci.ront_um,

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -27,6 +28,7 @@ from nesting.errors import InputError
 
 DEFAULT_CHORD_TOLERANCE_MM = 0.001
 _MIN_SEGMENTS_FULL_CIRCLE = 8
+_MIN_BULGE = 1e-9  # smaller bulges (sagitta < 5e-10 x chord) are straight segments
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -57,7 +59,7 @@ def arc_segments(radius: float, sweep: float, tol: float) -> int:
     if tol >= radius:
         step = math.pi / 2
     else:
-        step = 2.0 * math.acos(1.0 - tol / radius)
+        step = max(2.0 * math.acos(1.0 - tol / radius), 1e-9)
     n_min = math.ceil(sweep / (2 * math.pi) * _MIN_SEGMENTS_FULL_CIRCLE - 1e-9)
     return max(1, n_min, math.ceil(sweep / step - 1e-12))
 
@@ -77,8 +79,10 @@ def arc(center: tuple[float, float], radius: float, start: float, sweep: float, 
     chained pieces meet exactly); the change is far below the tolerance.
     """
     n = arc_segments(radius, sweep, tol)
-    t = start + sweep * np.linspace(0.0, 1.0, n + 1)
-    pts = np.column_stack([center[0] + radius * np.cos(t), center[1] + radius * np.sin(t)])
+    t = start + (sweep / n) * np.arange(n + 1)
+    pts = np.empty((n + 1, 2))
+    pts[:, 0] = center[0] + radius * np.cos(t)
+    pts[:, 1] = center[1] + radius * np.sin(t)
     if endpoints is not None:
         pts[0], pts[-1] = endpoints
     phi = abs(sweep) / n
@@ -91,7 +95,7 @@ def arc(center: tuple[float, float], radius: float, start: float, sweep: float, 
 def bulge_arc(p0: tuple[float, float], p1: tuple[float, float], bulge: float, *,
               tol: float = DEFAULT_CHORD_TOLERANCE_MM) -> Flat:
     """The LWPOLYLINE segment from ``p0`` to ``p1`` with ``bulge`` = tan(sweep / 4)."""
-    if bulge == 0:
+    if abs(bulge) < _MIN_BULGE:
         return line(p0, p1)
     x0, y0 = p0
     x1, y1 = p1
@@ -108,6 +112,89 @@ def bulge_arc(p0: tuple[float, float], p1: tuple[float, float], bulge: float, *,
     cx, cy = mx + nx * d, my + ny * d
     start = math.atan2(y0 - cy, x0 - cx)
     return arc((cx, cy), radius, start, sweep, tol=tol, endpoints=(p0, p1))
+
+
+def bulge_polyline(points: NDArray[np.float64], bulges: NDArray[np.float64], *, closed: bool,
+                   tol: float = DEFAULT_CHORD_TOLERANCE_MM) -> Flat:
+    """A whole LWPOLYLINE (vertices ``(n, 2)``, bulge per vertex), flattened in one go.
+
+    Equivalent of joining :func:`bulge_arc` over the segments; vertices are kept exactly.
+    """
+    return bulge_polylines([(points, bulges, closed)], tol=tol)[0]
+
+
+def bulge_polylines(polylines: list[tuple[Any, Any, bool]], *,
+                    tol: float = DEFAULT_CHORD_TOLERANCE_MM) -> list[Flat]:
+    """Many polylines ``(points (n, 2), bulges (n,), closed)`` flattened in one vectorised pass.
+
+    A circle is the closed 2-vertex polyline with bulges (1, 1).
+    """
+    _check_tol(tol)
+    if not polylines:
+        return []
+    pts = [np.asarray(p, dtype=float).reshape(-1, 2) for p, _, _ in polylines]
+    nv = np.array([len(p) for p in pts])
+    closed = np.array([c for _, _, c in polylines], dtype=bool)
+    nseg = np.where(closed, nv, nv - 1)
+    allp = np.vstack(pts)
+    allb = np.concatenate([np.asarray(b, dtype=float).reshape(-1) for _, b, _ in polylines])
+    vstart = np.cumsum(nv) - nv
+    poly = np.repeat(np.arange(len(pts)), nseg)  # polyline of each segment
+    local = np.arange(int(nseg.sum())) - np.repeat(np.cumsum(nseg) - nseg, nseg)
+    i0 = vstart[poly] + local
+    i1 = vstart[poly] + (local + 1) % nv[poly]
+    p0, p1, b = allp[i0], allp[i1], allb[i0].copy()
+    d = p1 - p0
+    c = np.hypot(d[:, 0], d[:, 1])
+    b[(c == 0) | (np.abs(b) < _MIN_BULGE)] = 0.0
+    arcs = b != 0
+    segs = len(p0)
+    m = np.ones(segs, dtype=np.int64)  # points per segment, its end excluded
+    seg_corr = np.zeros(segs)
+    seg_len = np.where(arcs, 0.0, c)
+    if arcs.any():
+        ba, ca, da = b[arcs], c[arcs], d[arcs]
+        sweep = 4.0 * np.arctan(ba)
+        radius = ca * (1 + ba * ba) / (4 * np.abs(ba))
+        off = radius * np.cos(sweep / 2) * np.sign(ba)
+        mid = 0.5 * (p0[arcs] + p1[arcs])
+        centre = mid + np.column_stack([-da[:, 1], da[:, 0]]) / ca[:, None] * off[:, None]
+        start = np.arctan2(p0[arcs, 1] - centre[:, 1], p0[arcs, 0] - centre[:, 0])
+        with np.errstate(invalid="ignore"):
+            step = np.where(tol < radius, 2.0 * np.arccos(np.clip(1.0 - tol / radius, -1, 1)),
+                            np.pi / 2)
+        step = np.maximum(step, 1e-9)
+        sw = np.abs(sweep)
+        k_min = np.ceil(sw / (2 * np.pi) * _MIN_SEGMENTS_FULL_CIRCLE - 1e-9)
+        k = np.maximum(np.maximum(k_min, np.ceil(sw / step - 1e-12)), 1).astype(np.int64)
+        m[arcs] = k
+        phi = sw / k
+        seg_corr[arcs] = np.sign(ba) * k * 0.5 * radius * radius * (phi - np.sin(phi))
+        seg_len[arcs] = sw * radius
+    total = int(m.sum())
+    seg = np.repeat(np.arange(segs), m)
+    j = np.arange(total) - np.repeat(np.cumsum(m) - m, m)
+    out = p0[seg]
+    if arcs.any():
+        arc_id = np.full(segs, -1)
+        arc_id[arcs] = np.arange(int(arcs.sum()))
+        inner = (j > 0) & arcs[seg]
+        a = arc_id[seg[inner]]
+        t = start[a] + sweep[a] * (j[inner] / m[seg[inner]])
+        out[inner, 0] = centre[a, 0] + radius[a] * np.cos(t)
+        out[inner, 1] = centre[a, 1] + radius[a] * np.sin(t)
+    corr = np.bincount(poly, weights=seg_corr, minlength=len(pts))
+    length = np.bincount(poly, weights=seg_len, minlength=len(pts))
+    # points per polyline, plus its final end point (the last segment's end)
+    per_poly = np.bincount(poly, weights=m, minlength=len(pts)).astype(np.int64)
+    bounds = np.cumsum(per_poly)
+    last_seg_end = p1[np.cumsum(nseg) - 1]
+    flats = []
+    for k in range(len(pts)):
+        chunk = out[bounds[k] - per_poly[k]:bounds[k]]
+        flats.append(Flat(points=np.vstack([chunk, last_seg_end[k:k + 1]]),
+                          area_correction_mm2=float(corr[k]), length_mm=float(length[k])))
+    return flats
 
 
 def ellipse(center: tuple[float, float], major: tuple[float, float], ratio: float,
@@ -191,4 +278,5 @@ def shoelace(points: NDArray[np.float64]) -> float:
     Computed about the first point, so that a contour far from the origin loses no digits.
     """
     x, y = points[:, 0] - points[0, 0], points[:, 1] - points[0, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    # about the first point the closing term x[-1] * y[0] - x[0] * y[-1] vanishes
+    return 0.5 * float(np.dot(x[:-1], y[1:]) - np.dot(y[:-1], x[1:]))

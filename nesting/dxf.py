@@ -139,14 +139,6 @@ def _planar(e: Any) -> bool:
     return abs(ext[0]) < 1e-9 and abs(ext[1]) < 1e-9
 
 
-def _bulge_chain(pts: list[tuple[float, float]], bulges: list[float], closed: bool,
-                 tol: float) -> curves.Flat:
-    n = len(pts)
-    segs = n if closed else n - 1
-    pieces = [curves.bulge_arc(pts[k], pts[(k + 1) % n], bulges[k], tol=tol) for k in range(segs)]
-    return _join(pieces)
-
-
 def _join(pieces: list[curves.Flat]) -> curves.Flat:
     pts = np.vstack([pieces[0].points] + [p.points[1:] for p in pieces[1:]])
     corr = math.fsum(p.area_correction_mm2 for p in pieces)
@@ -154,8 +146,11 @@ def _join(pieces: list[curves.Flat]) -> curves.Flat:
                        length_mm=math.fsum(p.length_mm for p in pieces))
 
 
-def _flatten(e: Any, tol: float) -> tuple[curves.Flat, bool] | None:
-    """(flat piece, closed) for a supported entity; None for a degenerate one."""
+def _flatten(e: Any, tol: float) -> tuple[curves.Flat | _Raw, bool] | None:
+    """(flat piece, closed) for a supported entity; None for a degenerate one.
+
+    Polylines and circles come back as :class:`_Raw`, flattened later in one batch.
+    """
     t = e.dxftype()
     if t == "LINE":
         p0, p1 = _xy(e.dxf.start), _xy(e.dxf.end)
@@ -167,16 +162,21 @@ def _flatten(e: Any, tol: float) -> tuple[curves.Flat, bool] | None:
         sign = 1.0 if e.dxf.extrusion[2] >= 0 else -1.0
         center = _xy(e.ocs().to_wcs(e.dxf.center))
         if t == "CIRCLE":
-            return curves.arc(center, r, 0.0, 2 * math.pi, tol=tol), True
+            cx, cy = center
+            return _Raw(points=np.array([(cx + r, cy), (cx - r, cy)]),
+                        bulges=np.array([1.0, 1.0]), closed=True), True
         sweep = math.radians((e.dxf.end_angle - e.dxf.start_angle) % 360.0) or 2 * math.pi
         sp, ep = _xy(e.start_point), _xy(e.end_point)
         start = math.atan2(sp[1] - center[1], sp[0] - center[0])
         return curves.arc(center, r, start, sign * sweep, tol=tol, endpoints=(sp, ep)), False
     if t == "LWPOLYLINE":
-        pts = [_xy(v) for v in e.vertices_in_wcs()]
-        bulges = [float(b) for (b,) in e.get_points("b")]
-        if e.dxf.extrusion[2] < 0:
-            bulges = [-b for b in bulges]
+        if e.dxf.extrusion[2] > 0 and tuple(e.dxf.extrusion) == (0.0, 0.0, 1.0):
+            xyb = e.get_points("xyb")  # OCS = WCS in XY
+            pts = [(float(x), float(y)) for x, y, _ in xyb]
+            bulges = [float(b) for _, _, b in xyb]
+        else:
+            pts = [_xy(v) for v in e.vertices_in_wcs()]
+            bulges = [-float(b) for (b,) in e.get_points("b")]  # mirrored OCS (0, 0, -1)
         return _poly(pts, bulges, bool(e.closed), tol)
     if t == "POLYLINE":
         if e.is_poly_face_mesh or e.is_polygon_mesh:
@@ -216,8 +216,17 @@ def _flatten(e: Any, tol: float) -> tuple[curves.Flat, bool] | None:
     raise AssertionError(t)  # pragma: no cover
 
 
+@dataclass(frozen=True, kw_only=True, eq=False)
+class _Raw:
+    """A polyline (or circle) with bulges, flattened later in one batch for all entities."""
+
+    points: np.ndarray
+    bulges: np.ndarray
+    closed: bool
+
+
 def _poly(pts: list[tuple[float, float]], bulges: list[float], closed: bool,
-          tol: float) -> tuple[curves.Flat, bool] | None:
+          tol: float) -> tuple[_Raw, bool] | None:
     # drop consecutive repeated vertices (keep the bulge of the last)
     clean_p, clean_b = [], []
     for p, b in zip(pts, bulges, strict=True):
@@ -232,7 +241,7 @@ def _poly(pts: list[tuple[float, float]], bulges: list[float], closed: bool,
         closed = True
     if len(clean_p) < 2:
         return None
-    return _bulge_chain(clean_p, clean_b, closed, tol), closed
+    return _Raw(points=np.array(clean_p), bulges=np.array(clean_b), closed=closed), closed
 
 
 class _Grid:
@@ -354,7 +363,52 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
     return loops
 
 
-def _loop_from(flat: curves.Flat, layer: str, where: str) -> Loop | None:
+def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
+                problems: list[Problem]) -> list[Loop]:
+    """Closed flats -> Loops, with the polygons built and validated in one vectorised call."""
+    import shapely
+
+    if not pending:
+        return []
+    rings = []
+    for flat, *_ in pending:
+        pts = flat.points
+        if len(pts) > 1 and pts[0, 0] == pts[-1, 0] and pts[0, 1] == pts[-1, 1]:
+            pts = pts[:-1]
+        rings.append(pts)
+    counts = np.array([len(r) for r in rings])
+    coords = np.vstack(rings)
+    ring_of = np.repeat(np.arange(len(rings)), counts)
+    first = np.cumsum(counts) - counts
+    rel = coords - coords[first][ring_of]
+    cross = rel[:-1, 0] * rel[1:, 1] - rel[1:, 0] * rel[:-1, 1]
+    cross[ring_of[:-1] != ring_of[1:]] = 0.0  # the closing term vanishes about the first point
+    signed = np.bincount(ring_of[:-1], weights=cross, minlength=len(rings)) * 0.5
+    signed += np.array([f.area_correction_mm2 for f, *_ in pending])
+    ok = (counts >= 3) & (signed != 0)
+    loops: list[Loop] = []
+    polys = np.full(len(rings), None, dtype=object)
+    if ok.any():
+        sel = np.flatnonzero(ok)
+        keep = np.isin(ring_of, sel)
+        lr = shapely.linearrings(coords[keep], indices=ring_of[keep])
+        polys[sel] = shapely.polygons(lr)
+        convex = np.array([c for *_, c in pending], dtype=bool)
+        check = sel[~convex[sel]]
+        if len(check):
+            ok[check] &= shapely.is_valid(polys[check])
+    for k, (flat, layer, where, _) in enumerate(pending):
+        if not ok[k]:
+            problems.append(Problem(code="degenerate",
+                                    message="closed contour without area or self-crossing; "
+                                            "left out", where=where))
+            continue
+        loops.append(Loop(polygon=polys[k], area_mm2=abs(float(signed[k])),
+                          length_mm=flat.length_mm, layer=layer, where=where))
+    return loops
+
+
+def _loop_from(flat: curves.Flat, layer: str, where: str, *, convex: bool = False) -> Loop | None:
     pts = flat.points
     if len(pts) > 1 and np.array_equal(pts[0], pts[-1]):
         pts = pts[:-1]
@@ -368,7 +422,7 @@ def _loop_from(flat: curves.Flat, layer: str, where: str) -> Loop | None:
     if signed < 0:
         pts = pts[::-1]
     poly = Polygon(pts)
-    if not poly.is_valid or poly.area <= 0:
+    if not convex and not poly.is_valid:  # circles and ellipses are valid by construction
         return None
     return Loop(polygon=poly, area_mm2=abs(signed), length_mm=flat.length_mm, layer=layer,
                 where=where)
@@ -427,7 +481,8 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
     tol = chord_tolerance_mm / factor  # flatten in drawing units, then scale
     ignore = {s.upper() for s in ignore_layers} if ignore_layers else set()
     ignored: list[Ignored] = []
-    closed_loops: list[Loop] = []
+    pending: list[tuple[curves.Flat, str, str, bool]] = []
+    raws: list[tuple[_Raw, str, str, bool]] = []
     open_pieces: list[_Piece] = []
     unsupported: dict[str, int] = {}
     ignored_layer: dict[str, int] = {}
@@ -464,20 +519,24 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
                                     where=_where(e)))
             continue
         flat, closed = res
+        if isinstance(flat, _Raw):
+            raws.append((flat, layer, _where(e), t == "CIRCLE"))
+            continue
         if factor != 1.0:
             flat = curves.Flat(points=flat.points * factor,
                                area_correction_mm2=flat.area_correction_mm2 * factor * factor,
                                length_mm=flat.length_mm * factor)
         if closed:
-            loop = _loop_from(flat, layer, _where(e))
-            if loop is None:
-                problems.append(Problem(code="degenerate",
-                                        message="closed contour without area or self-crossing; "
-                                                "left out", where=_where(e)))
-            else:
-                closed_loops.append(loop)
+            pending.append((flat, layer, _where(e), t == "ELLIPSE"))
         else:
             open_pieces.append(_Piece(flat=flat, layer=layer, where=_where(e)))
+    flats = curves.bulge_polylines([(r.points * factor, r.bulges, r.closed) for r, *_ in raws],
+                                   tol=chord_tolerance_mm)
+    for flat, (raw, layer, where, is_circle) in zip(flats, raws, strict=True):
+        if raw.closed:
+            pending.append((flat, layer, where, is_circle))
+        else:
+            open_pieces.append(_Piece(flat=flat, layer=layer, where=where))
     for t, n in sorted(unsupported.items()):
         problems.append(Problem(code="unsupported_entity", message=f"{n} {t} entit"
                                 f"{'y' if n == 1 else 'ies'} not supported; left out"))
@@ -487,6 +546,7 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
                                         f"{lay}"))
     if text_count:
         log.info("%s: %d text/dimension entities left out", source, text_count)
+    closed_loops = _loops_from(pending, problems)
     closed_loops += _chain(open_pieces, join_tolerance_mm, open_loops, problems, ignored)
     cls = classify(closed_loops, sheet_size=sheet_size, sheet_layer=sheet_layer,
                    part_layers=part_layers, ignore_layers=None, source=source)

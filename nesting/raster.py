@@ -19,7 +19,8 @@ Public entry point::
 * **Scale** -- only from an explicit source, recorded in ``plan.scale``:
 
   - ``sheet_mm=(W, H)`` (or ``"600x400"``) alone: the detected sheet outline is W x H mm;
-    px/mm is measured on both axes, the anisotropy is reported, and more than 3 % is refused.
+    px/mm is measured on both axes (line drawings: between the stroke centres of opposite
+    sides), the anisotropy is reported, more than 3 % is refused, and S = W x H.
   - ``reference="X1,Y1,X2,Y2=40mm"`` (or ``(x1, y1, x2, y2, mm)``): two image points (x =
     column, y = row, as image viewers show them) a known distance apart -- the thesis's
     E = e / c (eq. 5.1-5.2).
@@ -31,7 +32,8 @@ Public entry point::
   other source sets the scale and ``sheet_mm`` is the sheet when the image has no outline
   (otherwise a mismatch above 2 % is reported as a problem).
 * **Coordinates.** Image pixels (row, col) are converted to mm (x right, y up) here and
-  nowhere later; the origin is the sheet's lower-left corner.
+  nowhere later; the origin is the sheet's lower-left corner (the image's when the image
+  shows no sheet outline).
 * **Blobs.** Regions below ``min_blob_mm2`` and dark marks enclosing no region (text,
   labels, dimension arrows, specks) are left out and listed in ``plan.ignored``.
 * **Touching parts.** In a filled plan parts that touch merge into one dark region and are
@@ -285,6 +287,8 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
         tf = _Transform(sx=sx, sy=sy, x0=minx, y0=maxy)
         outline = tf.poly(sheet_px)
         area = tf.area(seg.sheet.area_px)
+        if scale.method == "sheet":  # the user's W x H is the sheet: S = W x H exactly
+            area = sheet_wh[0] * sheet_wh[1]
         w_mm, h_mm = _sheet_size_px(seg, sheet_px, grey)
         w_mm, h_mm = w_mm / sx, h_mm / sy
         if sheet_wh is not None and scale.method != "sheet":

@@ -211,7 +211,7 @@ def _masks(contour: NDArray[np.int32], box: tuple[int, int, int, int], hole: boo
     return z
 
 
-_TILE = 256
+_TILE = 128
 _TILED_ABOVE = 250_000  # crops larger than this (px) are processed tile by tile
 
 

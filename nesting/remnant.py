@@ -200,8 +200,10 @@ def largest_free_rectangle(sheet: Polygon, obstacles: Sequence[Polygon], *,
             # coarser obstacles for the grid: simplified, then grown by the same tolerance so
             # that they still cover the exact ones (Hausdorff distance <= tol)
             tol = cell / 8
-            grid_obs = shapely.buffer(shapely.simplify(obs, tol), tol, quad_segs=1,
-                                      join_style="mitre")
+            simple = shapely.simplify(obs, tol, preserve_topology=False)
+            bad = shapely.is_empty(simple) | ~shapely.is_valid(simple)
+            simple[bad] = shapely.envelope(obs[bad])  # collapsed: use the bounding box
+            grid_obs = shapely.buffer(simple, tol, quad_segs=1, join_style="mitre")
     rings = list(sheet_rings)
     for g in grid_obs:
         rings.extend(_rings(g))

@@ -151,6 +151,23 @@ def _pct(x: float | None) -> float | None:
     return None if x is None else x * 100.0
 
 
+def _centroids(plan: Plan) -> np.ndarray:
+    """Centroid of each part's material (outer minus holes), from the contours' centroids."""
+    if not plan.parts:
+        return np.empty((0, 2))
+    outers = np.array([p.outer for p in plan.parts], dtype=object)
+    a = shapely.area(outers)
+    c = shapely.get_coordinates(shapely.centroid(outers)) * a[:, None]
+    holes = [(k, h) for k, p in enumerate(plan.parts) for h in p.holes]
+    if holes:
+        idx = np.array([k for k, _ in holes])
+        harr = np.array([h for _, h in holes], dtype=object)
+        ha = shapely.area(harr)
+        np.subtract.at(c, idx, shapely.get_coordinates(shapely.centroid(harr)) * ha[:, None])
+        np.subtract.at(a, idx, ha)
+    return c / a[:, None]
+
+
 def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 400) -> Utilisation:
     """Compute the utilisation metrics of ``plan``.
 
@@ -171,14 +188,13 @@ def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 400) 
     Thesis section 5.6, eqs. (5.4) g = AP / S x 100 % and (5.5) AP = P - G.
     """
     metrics = []
-    for p in plan.parts:
-        poly = p.polygon if p.holes else p.outer
-        c = poly.centroid
+    centroids = _centroids(plan)
+    for p, c in zip(plan.parts, centroids, strict=True):
         metrics.append(PartMetrics(
             id=p.id, outer_area_mm2=p.outer_area_mm2, hole_count=len(p.holes),
             holes_area_mm2=p.holes_area_mm2, net_area_mm2=p.net_area_mm2,
             perimeter_mm=p.perimeter_mm, bbox_mm=tuple(float(v) for v in p.outer.bounds),
-            centroid_mm=(float(c.x), float(c.y)), depth=p.depth))
+            centroid_mm=(float(c[0]), float(c[1])), depth=p.depth))
     P = math.fsum(m.outer_area_mm2 for m in metrics)
     G = math.fsum(m.holes_area_mm2 for m in metrics)
     holes = sum(m.hole_count for m in metrics)

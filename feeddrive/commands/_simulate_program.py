@@ -14,7 +14,7 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from feeddrive.commands.program import dwell_option, read_program
+from feeddrive.commands.program import dwell_option, in_position_option, read_program
 from metro.clikit import echo_json, json_option, out_options
 
 SCHEMA = "feeddrive.simulate.program/1"
@@ -109,6 +109,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
 @click.option("--magnification", type=click.FloatRange(min=1.0), default=None,
               help="Magnification of the deviation map (default: automatic).")
 @dwell_option
+@in_position_option
 @json_option
 @out_options
 @click.pass_context
@@ -116,13 +117,14 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
             td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
             split: str, substeps: int, magnification: float | None,
-            dwell_p_units: str, as_json: bool, out_dir: Any, overwrite: bool) -> None:
+            dwell_p_units: str, in_position_s: float, as_json: bool, out_dir: Any,
+            overwrite: bool) -> None:
     from feeddrive.plan import plan_program, sample_plan
     from feeddrive.program_sim import feature_table, simulate_program
 
     machine = load(preset, overrides)
     program = read_program(program_file, machine, dwell_p_units)
-    plan = plan_program(program, machine)
+    plan = plan_program(program, machine, in_position_s=in_position_s)
     reference = sample_plan(plan, ts_s=machine.cnc.ts_s)
     sx = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                         ff_percent=ff_percent)

@@ -183,7 +183,8 @@ def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool
         atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
         rows = ["| quantity | ours | thesis | verdict | note |", "|---|---|---|---|---|"]
         rows += [f"| {e['quantity']} | {_fmt(e['ours'])} | {e['thesis']} | "
-                 f"{_agree(e['agree'])} | {e['note']} |" for e in doc["thesis"]]
+                 f"{_agree(e['agree'])} | {e['note'].replace('|', '/')} |"
+                 for e in doc["thesis"]]
         accel = doc["settings"]["accel_mm_s2"]
         md = [
             "# 90° corner study", "",

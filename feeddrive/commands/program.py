@@ -26,6 +26,14 @@ def dwell_option(func: Any) -> Any:
              "(Fanuc).")(func)
 
 
+def in_position_option(func: Any) -> Any:
+    """``--in-position-s S``: wait after each rapid move before a feed move."""
+    return click.option(
+        "--in-position-s", type=click.FloatRange(min=0.0), default=0.0, show_default=True,
+        help="Standstill after each rapid move before the next feed move [s] (Fanuc-type "
+             "in-position wait; 0: the program as written).")(func)
+
+
 def travel_of(machine: Any) -> tuple[float, float] | None:
     """The machine's X/Y travel [mm] when the preset states it, else None."""
     try:
@@ -63,7 +71,8 @@ def info_lines(doc: dict[str, Any]) -> list[str]:
         f"{ext['y_max']:.3f} mm",
         f"  time estimate {t['total_time_s']:.2f} s on {doc['machine']} (cutting "
         f"{t['cutting_s']:.2f} s, other feed {t['feed_beam_off_s']:.2f} s, rapid "
-        f"{t['rapid_s']:.2f} s, dwell {t['dwell_s']:.2f} s)",
+        f"{t['rapid_s']:.2f} s, dwell {t['dwell_s']:.2f} s"
+        + (f", in-position waits {t['settle_s']:.2f} s" if t["settle_s"] else "") + ")",
         f"  {len(p['problems'])} warning(s)",
     ]
 
@@ -81,14 +90,15 @@ def command() -> None:
 @click.argument("program_file", metavar="PART.nc")
 @preset_options
 @dwell_option
+@in_position_option
 @json_option
 def info(program_file: str, preset: str, overrides: tuple[str, ...], dwell_p_units: str,
-         as_json: bool) -> None:
+         in_position_s: float, as_json: bool) -> None:
     from feeddrive.plan import plan_program
 
     machine = load(preset, overrides)
     program = read_program(program_file, machine, dwell_p_units)
-    plan = plan_program(program, machine)
+    plan = plan_program(program, machine, in_position_s=in_position_s)
     doc = {"machine": machine.name, "program": program.to_dict(), "time": plan.to_dict()}
     if as_json:
         echo_json(doc, schema=SCHEMA, units=UNITS)

@@ -627,7 +627,7 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
     out = [
         _entry("corner deviation, Kd = Kff = 0 [um]", base["corner_deviation_um"], "under 1",
                base["corner_deviation_um"] < 1.0,
-               "exact stop, max |contour error| at the corner (the thesis's initial setting)"),
+               "exact stop, max abs contour error at the corner (the thesis's initial setting)"),
         _entry("oscillation at the corner (reversals), Kd = 0", base["oscillation_count"],
                "an oscillation overlaps the deviation", base["oscillation_count"] >= 2,
                f"count of sign reversals beyond +-{base['oscillation_threshold_um']:.3g} um; "

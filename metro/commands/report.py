@@ -64,6 +64,10 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
               help="Direction the circle was cut in (names the lagging axis).")
 @click.option("--feed", "feed_mm_min", type=float, default=None, metavar="MM_PER_MIN",
               help="Cutting feed in mm/min (gives the servo lag difference dt = 2a/v).")
+@click.option("--reverse", "reverse_file", default=None, metavar="POINTS2",
+              type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The same circle cut in the opposite direction (needs --direction): "
+                   "tells servo mismatch from squareness.")
 @click.option("--pdf", is_flag=True, help="Also write report.pdf (needs --out).")
 @json_option
 @out_options
@@ -71,8 +75,8 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
 def command(ctx: click.Context, points_file: Path, units: str | None, plane: str | None,
             circle_spec: str | None, corners: tuple[str, ...], tolerance_um: float | None,
             filter_text: str | None, on: str, spline_step_mm: float, direction: str | None,
-            feed_mm_min: float | None, pdf: bool, as_json: bool, out_dir: Path | None,
-            overwrite: bool) -> None:
+            feed_mm_min: float | None, reverse_file: Path | None, pdf: bool, as_json: bool,
+            out_dir: Path | None, overwrite: bool) -> None:
     """Evaluate and report."""
     from metro.clikit import check_new_output, json_document
 
@@ -94,12 +98,19 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
     cloud = read_cloud(points_file, units=units, plane=plane, quiet=as_json or verbosity < 0)
+    reverse = None
+    if reverse_file is not None:
+        if direction is None:
+            raise click.UsageError("--reverse needs --direction (of POINTS)")
+        reverse = read_cloud(reverse_file, units=units, plane=plane,
+                             quiet=as_json or verbosity < 0).points
     features: list[Any] = []
     if nominal is not None or not corners:
         features.append(evaluate_circle(cloud.points, nominal=nominal, filter_upr=filter_upr,
                                         on=on, tolerance_um=tolerance_um, direction=direction,
                                         feed_mm_min=feed_mm_min,
-                                        spline_step_mm=spline_step_mm))
+                                        spline_step_mm=spline_step_mm,
+                                        reverse_points=reverse))
     if corners:
         from metro.report import measure_corners
 

@@ -204,6 +204,12 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
             raise InputError(f"{name} line {header_line}: header "
                              f"{' '.join(header)!r} has no x and y columns")
 
+    fast = _fast_values(entries, delim, nfields, dc, cols)
+    if fast is not None:
+        return _finish(fast, name=name, units=units, header_units=header_units,
+                       comment_units=comment_units, problems=problems, plane=plane,
+                       header=header)
+
     rows: list[list[str]] = []
     linenos: list[int] = []
     bad = 0
@@ -269,7 +275,43 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
         raise InputError(f"{name}: {bad} of {n_data} data lines are not points (x, y[, z]); "
                          "first problems: " + "; ".join(str(p) for p in bad_list))
 
-    arr = np.asarray(values, dtype=float)
+    return _finish(np.asarray(values, dtype=float), name=name, units=units,
+                   header_units=header_units, comment_units=comment_units, problems=problems,
+                   plane=plane, header=header)
+
+
+def _fast_values(entries: list[tuple[int, str]], delim: str, nfields: int, dc: bool,
+                 cols: dict[str, int]) -> np.ndarray | None:
+    """All lines clean and alike: parse them with numpy in one go (else None)."""
+    import io
+    import warnings
+
+    if not cols and nfields not in (2, 3):
+        return None
+    idx = [cols["x"], cols["y"]] + ([cols["z"]] if "z" in cols else []) if cols else \
+        list(range(nfields))
+    text = "\n".join(line for _, line in entries)
+    if dc:
+        text = text.replace(",", ".")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            arr = np.loadtxt(io.StringIO(text), delimiter=None if delim == " " else delim,
+                             dtype=float, ndmin=2, comments=None)
+        except (ValueError, Warning):
+            return None
+    if arr.shape[0] != len(entries) or arr.shape[1] <= max(idx) or not np.all(np.isfinite(arr)):
+        return None
+    if not cols and arr.shape[1] != nfields:
+        return None
+    return arr[:, idx]
+
+
+def _finish(arr: np.ndarray, *, name: str, units: str | None, header_units: str | None,
+            comment_units: str | None, problems: list[Problem], plane: str | None,
+            header: tuple[str, ...]) -> PointCloud:
+    from metro.io.cloud import UNITS_TO_MM
+
     file_units = header_units or comment_units
     if header_units and comment_units and header_units != comment_units:
         raise UnitsError(f"{name}: header says {header_units}, comment says {comment_units}")
@@ -282,8 +324,6 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
         used, source = file_units, "file"
     else:
         used, source = "mm", "default"
-    from metro.io.cloud import UNITS_TO_MM
-
     arr = arr * UNITS_TO_MM[used]
     has_z = arr.shape[1] == 3
     p3 = arr if has_z else np.column_stack([arr, np.zeros(len(arr))])

@@ -182,46 +182,104 @@ def _global_delimiters(g: str, err: _Err) -> tuple[str, str, int]:
     return pd, rd, pos
 
 
-def _read_lines(data: bytes, err: _Err) -> dict[str, list[tuple[int, str]]]:
+_LETTER_INDEX = np.full(256, -1, dtype=np.int64)
+for _k, _c in enumerate(_SECTIONS):
+    _LETTER_INDEX[ord(_c)] = _k
+
+
+def _parse_ints(cols: NDArray[np.uint8]) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
+    """Right-justified integers in fixed columns (rows of bytes); and which rows are valid.
+
+    Blanks count as zeros (a number not right-justified reads wrong, which the sequence
+    checks then report); a row of blanks or with another character is invalid.
+    """
+    digit = (cols >= 48) & (cols <= 57)
+    valid = np.all(digit | (cols == 32), axis=1) & np.any(digit, axis=1)
+    weights = 10 ** np.arange(cols.shape[1] - 1, -1, -1, dtype=np.int64)
+    values = np.where(digit, cols, 48).astype(np.int64) - 48
+    return values @ weights, valid
+
+
+class _PSection:
+    """The P section as an (n, 80) byte array: parameter text and back pointers by slices."""
+
+    def __init__(self, rows: NDArray[np.uint8]) -> None:
+        self.rows = rows
+
+    def __len__(self) -> int:
+        return int(self.rows.shape[0])
+
+    def text(self, a: int, b: int) -> str:
+        return self.rows[a:b, :64].tobytes().decode("latin-1")
+
+    def back_pointers(self, a: int, b: int) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
+        return _parse_ints(self.rows[a:b, 64:72])
+
+
+def _line_array(data: bytes, err: _Err) -> NDArray[np.uint8]:
+    """The file's lines as an (n, 80) uint8 array (fast path for uniform 80-column lines)."""
+    head = data[:400]
+    width = 82 if b"\r\n" in head else 81
+    if len(data) % width == 0 and len(data):
+        arr = np.frombuffer(data, dtype=np.uint8).reshape(-1, width)
+        if np.all(arr[:, -1] == 10) and (width == 81 or np.all(arr[:, -2] == 13)):
+            return arr[:, :80]
+    lines = data.split(b"\n")
+    if lines and lines[-1].strip(b"\r\x1a ") == b"":
+        lines.pop()
+    padded = []
+    for k, line in enumerate(lines, 1):
+        line = line.rstrip(b"\r")
+        if len(line) < 73:
+            raise InputError(f"{err.name}: line {k}: shorter than 73 columns; not fixed-format "
+                             "IGES or truncated")
+        padded.append(line[:80].ljust(80))
+    if not padded:
+        raise InputError(f"{err.name}: empty file")
+    return np.frombuffer(b"".join(padded), dtype=np.uint8).reshape(-1, 80)
+
+
+def _read_lines(data: bytes, err: _Err) -> tuple[dict[str, list[tuple[int, str]]], _PSection]:
     if data[:1] == b"\x00" or b"\x00" in data[:4096]:
         raise InputError(f"{err.name}: binary IGES is not supported; export fixed ASCII IGES")
-    text = data.decode("latin-1")
-    lines = text.split("\n")
-    if lines and lines[-1].strip("\r\x1a ") == "":
-        lines.pop()
-    sections: dict[str, list[tuple[int, str]]] = {s: [] for s in _SECTIONS}
-    order = 0
-    for k, line in enumerate(lines, 1):
-        line = line.rstrip("\r")
-        if len(line) < 73:
-            last = _SECTIONS[order]
-            raise InputError(f"{err.name}: line {k}: shorter than 73 columns (after {last} "
-                             "section sequence "
-                             f"{sections[last][-1][0] if sections[last] else 0}); "
-                             "not fixed-format IGES or truncated")
-        letter = line[72]
-        if letter == "C":
-            raise InputError(f"{err.name}: compressed IGES (C section) is not supported")
-        if letter not in _SECTIONS:
-            raise InputError(f"{err.name}: line {k}: column 73 is {letter!r}, "
-                             "expected one of S, G, D, P, T")
-        idx = _SECTIONS.index(letter)
-        if idx < order:
-            raise err(letter, line[73:80].strip(), f"{letter} line after the "
-                      f"{_SECTIONS[order]} section (sections must come in the order S G D P T)")
-        order = idx
-        seq_text = line[73:80].strip()
-        try:
-            seq = int(seq_text)
-        except ValueError:
-            raise err(letter, seq_text or "?", f"line {k}: sequence number {seq_text!r} "
-                      "is not an integer") from None
-        expected = len(sections[letter]) + 1
-        if seq != expected:
-            raise err(letter, seq, f"expected sequence number {expected} "
-                      "(lines missing or out of order)")
-        sections[letter].append((seq, line[:72].ljust(72)))
-    return sections
+    arr = _line_array(data, err)
+    letters = arr[:, 72]
+    if np.any(letters == ord("C")):
+        raise InputError(f"{err.name}: compressed IGES (C section) is not supported")
+    idx = _LETTER_INDEX[letters]
+    bad = np.flatnonzero(idx < 0)
+    if len(bad):
+        k = int(bad[0])
+        raise InputError(f"{err.name}: line {k + 1}: column 73 is {chr(letters[k])!r}, "
+                         "expected one of S, G, D, P, T")
+    seq, valid = _parse_ints(arr[:, 73:80])
+    back = np.flatnonzero(np.diff(idx) < 0)
+    if len(back):
+        k = int(back[0]) + 1
+        letter, prev = _SECTIONS[idx[k]], _SECTIONS[idx[k - 1]]
+        raise err(letter, int(seq[k]), f"{letter} line after the {prev} section (sections "
+                                        "must come in the order S G D P T)")
+    sections: dict[str, list[tuple[int, str]]] = {}
+    p_rows = None
+    for i, letter in enumerate(_SECTIONS):
+        rows = np.flatnonzero(idx == i)
+        if len(rows) and not np.all(valid[rows]):
+            k = int(rows[np.flatnonzero(~valid[rows])[0]])
+            text = arr[k, 73:80].tobytes().decode("latin-1").strip()
+            raise err(letter, text or "?", f"line {k + 1}: sequence number {text!r} is not "
+                                           "an integer")
+        wrong = np.flatnonzero(seq[rows] != np.arange(1, len(rows) + 1))
+        if len(wrong):
+            j = int(wrong[0])
+            raise err(letter, int(seq[rows[j]]), f"expected sequence number {j + 1} "
+                                                 "(lines missing or out of order)")
+        if letter == "P":
+            p_rows = arr[rows]
+            sections[letter] = []
+        else:
+            sections[letter] = [(j + 1, arr[r, :72].tobytes().decode("latin-1"))
+                                for j, r in enumerate(rows)]
+    return sections, _PSection(p_rows if p_rows is not None else np.zeros((0, 80), np.uint8))
 
 
 def _parse_global(glines: list[tuple[int, str]], err: _Err) -> tuple[str, str, list[str]]:
@@ -365,11 +423,13 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         raise InputError(f"curve_points must be >= 2, got {curve_points}")
     if curve_step_mm is not None and not curve_step_mm > 0:
         raise InputError(f"curve_step_mm must be > 0, got {curve_step_mm}")
-    sections = _read_lines(path.read_bytes(), err)
+    sections, plines = _read_lines(path.read_bytes(), err)
     problems: list[Problem] = []
-    if not sections["T"]:
-        last = next(s for s in reversed(_SECTIONS) if sections[s])
-        raise err(last, len(sections[last]), "file ends here without a T section (truncated)")
+    sizes = {k: len(v) for k, v in sections.items()}
+    sizes["P"] = len(plines)
+    if not sizes["T"]:
+        last = next(s for s in reversed(_SECTIONS) if sizes[s])
+        raise err(last, sizes[last], "file ends here without a T section (truncated)")
     dlines = sections["D"]
     if len(dlines) % 2:
         raise err("D", len(dlines), "directory entry has only its first line (truncated)")
@@ -386,9 +446,9 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         except ValueError:
             raise err("T", 1, f"{letter} count {chunk[1:].strip()!r} is not an integer") from None
     for letter, count in counts.items():
-        if count != len(sections[letter]):
+        if count != sizes[letter]:
             raise err("T", 1, f"says {count} {letter} lines, the file has "
-                              f"{len(sections[letter])} (truncated or edited)")
+                              f"{sizes[letter]} (truncated or edited)")
     unit_name, unit_mm, stated = _units_from_global(gfields, problems)
     try:
         scale = to_float(gfields[12]) if len(gfields) > 12 else 1.0
@@ -399,7 +459,6 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                 message=f"model space scale {scale:g} ignored "
                                         "(coordinates read as model units)"))
 
-    plines = sections["P"]
     dir_entries: dict[int, dict] = {}
     for k in range(0, len(dlines), 2):
         seq = dlines[k][0]
@@ -419,16 +478,21 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         dir_entries[seq] = {"type": etype, "pptr": pptr, "pcount": pcount, "form": form,
                             "xform": xform, "use": status[4:6], "status": status}
 
-    def params(seq: int) -> list[str]:
+    def raw_text(seq: int) -> str:
         e = dir_entries[seq]
-        chunk = plines[e["pptr"] - 1:e["pptr"] - 1 + e["pcount"]]
-        for pseq, line in chunk:
-            back = line[64:72].strip()
-            if back != str(seq):
-                raise err("P", pseq, f"belongs to D {back or '?'}, expected D {seq} "
-                                     "(inconsistent D-entry pointer)")
-        text = "".join(line[:64] for _, line in chunk)
-        fields = tokenize(text, pd, rd)
+        a, b = e["pptr"] - 1, e["pptr"] - 1 + e["pcount"]
+        back, ok = plines.back_pointers(a, b)
+        wrong = np.flatnonzero((back != seq) | ~ok)
+        if len(wrong):
+            j = int(wrong[0])
+            shown = str(int(back[j])) if ok[j] else "?"
+            raise err("P", a + j + 1, f"belongs to D {shown}, expected D {seq} "
+                                      "(inconsistent D-entry pointer)")
+        return plines.text(a, b)
+
+    def params(seq: int, text: str | None = None) -> list[str]:
+        e = dir_entries[seq]
+        fields = tokenize(raw_text(seq) if text is None else text, pd, rd)
         try:
             first = _int(fields[0])
         except (ValueError, IndexError):
@@ -437,6 +501,27 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             raise err("P", e["pptr"], f"parameter data starts with {fields[:1]}, expected "
                                       f"entity type {e['type']} of D {seq}")
         return fields
+
+    def fast_numbers(seq: int) -> NDArray[np.float64] | None:
+        """All parameters as floats when the text is plain numbers (big copious data)."""
+        import warnings
+
+        text = raw_text(seq)
+        if "H" in text or "h" in text or "D" in text or "d" in text:
+            return None
+        end = text.find(rd)
+        body = text if end < 0 else text[:end]
+        if pd != ",":
+            body = body.replace(",", " ").replace(pd, ",")
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                values = np.fromstring(body, dtype=float, sep=",")
+            except (ValueError, DeprecationWarning):
+                return None
+        if len(values) != body.count(",") + 1:
+            return None
+        return values
 
     def numbers(seq: int, fields: list[str], start: int, count: int) -> NDArray[np.float64]:
         e = dir_entries[seq]
@@ -514,7 +599,20 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                     message=f"entity 106 form {form} not read (forms read: "
                                             "1, 2, 3, 11, 12, 13, 63)"))
             continue
-        f = params(seq)
+        fast = fast_numbers(seq) if etype == 106 and e["pcount"] > 8 else None
+        if fast is not None and (len(fast) < 1 or fast[0] != 106):
+            fast = None
+        f = params(seq) if fast is None else []
+
+        def get(start: int, count: int, seq=seq, f=f, fast=fast, e=e) -> NDArray[np.float64]:
+            if fast is None:
+                return numbers(seq, f, start, count)
+            if len(fast) < start + count:
+                raise err("P", e["pptr"], f"entity {e['type']} (D {seq}) needs {count} values "
+                                          f"from parameter {start + 1}, "
+                                          f"got {max(0, len(fast) - start)}")
+            return fast[start:start + count]
+
         if etype == 116:
             pts = numbers(seq, f, 1, 3).reshape(1, 3)
             ename = "point"
@@ -522,9 +620,9 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             pts = numbers(seq, f, 1, 6).reshape(2, 3)
             ename = "line"
         elif etype == 106:
-            ip_text = f[1] if len(f) > 1 else ""
+            head = ([str(v) for v in fast[:3]] if fast is not None else f[:3]) + ["", "", ""]
             try:
-                ip, n = _int(ip_text), _int(f[2] if len(f) > 2 else "")
+                ip, n = _int(head[1]), _int(head[2])
             except ValueError as exc:
                 raise err("P", e["pptr"], f"entity 106 (D {seq}): {exc}") from None
             if ip not in (1, 2, 3):
@@ -533,12 +631,12 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             if n < 0:
                 raise err("P", e["pptr"], f"entity 106 (D {seq}): negative point count {n}")
             if ip == 1:
-                zt = numbers(seq, f, 3, 1)[0]
-                xy = numbers(seq, f, 4, 2 * n).reshape(n, 2)
+                zt = get(3, 1)[0]
+                xy = get(4, 2 * n).reshape(n, 2)
                 pts = np.column_stack([xy, np.full(n, zt)])
             else:
                 width = 3 if ip == 2 else 6
-                pts = numbers(seq, f, 3, width * n).reshape(n, width)[:, :3]
+                pts = get(3, width * n).reshape(n, width)[:, :3]
             ename = "copious data"
         else:  # 126
             try:

@@ -148,3 +148,14 @@ def test_info_on_every_bundled_sample():
         assert result.exit_code == 0, (name, result.stderr)
         doc = json.loads(result.stdout)
         assert doc["time"]["total_time_s"] > 0 and math.isfinite(doc["time"]["total_time_s"])
+
+
+def test_in_position_option_adds_the_waits(small):
+    a = json.loads(run("program", "info", small, "--json").stdout)["time"]
+    b = json.loads(run("program", "info", small, "--json", "--in-position-s", "0.1").stdout)
+    # the small part has one rapid -> feed transition (the rapid to the square is followed
+    # by M3 and the lead-in); the first rapid is followed by a G4 dwell, not a feed move
+    assert b["time"]["settle_s"] == pytest.approx(0.1, rel=1e-12)
+    assert b["time"]["total_time_s"] == pytest.approx(a["total_time_s"] + 0.1, rel=1e-12)
+    text = run("program", "info", small, "--in-position-s", "0.1").stdout
+    assert "in-position waits 0.10 s" in text

@@ -72,3 +72,22 @@ def test_fit_bad_method_is_usage_error(tmp_path):
     res = run(["fit", str(f), "--method", "gauss"])
     assert res.exit_code == 2
     assert "lsci" in res.stderr and "mzci" in res.stderr
+
+
+@pytest.mark.parametrize("name", ["cir2d1", "cir2d12", "cir2d22", "cir2d20"])
+def test_fit_nist_file_end_to_end(name):
+    # reader (count line, x y z) + projection on the coordinate plane + LSCI, against
+    # NIST's reference fit (centre, diameter); 1e-8 mm as in test_circle_nist.py
+    from pathlib import Path
+
+    data = Path(__file__).resolve().parents[1] / "data" / "nist-circle2d"
+    res = run(["fit", str(data / f"{name}.ds"), "--method", "lsci", "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    plane = doc["input"]["plane"]
+    ref = np.array((data / f"{name}.fit").read_text().split(), dtype=float)
+    rel = ref[:3] - np.array(plane["origin_mm"])
+    expected = [rel @ np.array(plane["u_axis"]), rel @ np.array(plane["v_axis"])]
+    fit = doc["features"][0]["lsci"]
+    assert fit["center_mm"] == pytest.approx(expected, abs=1e-8)
+    assert 2 * fit["radius_mm"] == pytest.approx(ref[6], abs=1e-8)

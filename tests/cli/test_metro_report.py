@@ -109,6 +109,27 @@ def test_report_on_spline(tmp_path):
     assert ev["spline"]["closed"] is True and "smoothing spline" in ev["text"]
 
 
+def _lagged_circle(path, direction, tau_x, tau_y, n=720):
+    """Steady state of two first-order lags on a circle (exact phasor form)."""
+    w = (2000 / 60) / 22.0 * (1 if direction == "ccw" else -1)
+    t = np.linspace(0, 2 * np.pi / abs(w), n, endpoint=False)
+    x = 22 / np.hypot(1, w * tau_x) * np.cos(w * t - np.arctan(w * tau_x))
+    y = 22 / np.hypot(1, w * tau_y) * np.sin(w * t - np.arctan(w * tau_y))
+    np.savetxt(path, np.c_[x, y], delimiter=",")
+    return path
+
+
+def test_report_reverse_run_tells_servo_mismatch(tmp_path):
+    ccw = _lagged_circle(tmp_path / "ccw.csv", "ccw", 1 / 43.67, 1 / 65.5)
+    cw = _lagged_circle(tmp_path / "cw.csv", "cw", 1 / 43.67, 1 / 65.5)
+    res = run(["report", str(ccw), "--direction", "ccw", "--reverse", str(cw), "--json"])
+    assert res.exit_code == 0, res.output
+    kinds = [d["kind"] for d in json.loads(res.stdout)["features"][0]["diagnosis"]]
+    assert "servo_mismatch" in kinds and "squareness" not in kinds
+    bad = run(["report", str(ccw), "--reverse", str(cw)])
+    assert bad.exit_code == 2 and "--reverse needs --direction" in bad.stderr
+
+
 def test_report_pdf_needs_out(tmp_path):
     f = write_hole(tmp_path / "hole.csv")
     res = run(["report", str(f), "--pdf"])

@@ -210,9 +210,11 @@ def test_ij_arc_geometry_matches_the_programmed_circle(cx, cy, r, a0, a1, ccw):
     assert arc.end_mm == pytest.approx((x1, y1), abs=1e-6)
     sweep = (a1 - a0) % (2 * math.pi) if ccw else -((a0 - a1) % (2 * math.pi))
     assert arc.sweep_rad == pytest.approx(sweep, abs=1e-6 / r + 1e-9)
-    # the opposite direction covers the rest of the circle
+    # the opposite direction covers the rest of the same circle
     other = parse_gcode(program("G2" if ccw else "G3")).moves[-1].segment
-    assert arc.length_mm + other.length_mm == pytest.approx(2 * math.pi * r, rel=1e-9)
+    assert other.radius_mm == arc.radius_mm
+    assert arc.length_mm + other.length_mm == pytest.approx(2 * math.pi * arc.radius_mm,
+                                                            rel=1e-12)
 
 
 def test_sample_programs_read_cleanly():

@@ -191,3 +191,19 @@ def test_profile_invariants(pts, feed, tol):
     assert step.max() <= v_top * 0.002 * (1 + 1e-9) + 1e-9
     assert (ref.x_mm[-1], ref.y_mm[-1]) == pytest.approx(prog.moves[-1].segment.end_mm,
                                                          abs=1e-9)
+
+
+def test_in_position_wait_after_rapids():
+    text = "G0 X10\nG1 X20 F600\nG0 X30\nG0 X40\nG1 X50\n"
+    base = plan(text)
+    p = plan_program(parse_gcode("G21 G90\n" + text), LIM, in_position_s=0.25)
+    # two rapid -> feed transitions (X10 -> X20 and X40 -> X50); rapid -> rapid: none
+    assert p.total_time_s == pytest.approx(base.total_time_s + 0.5, rel=1e-12)
+    assert p.settle_s == 0.5 and p.time_breakdown()["dwell_s"] == 0.0
+    assert [d.position_mm for _, d in p.dwells] == [(10.0, 0.0), (40.0, 0.0)]
+    ref = sample_plan(p, ts_s=0.001)
+    t0 = p.dwells[0][0]
+    sel = (ref.t_s > t0 + 1e-6) & (ref.t_s < t0 + 0.25 - 1e-6)
+    assert np.all(ref.x_mm[sel] == 10.0) and not ref.moving[sel].any()
+    with pytest.raises(InputError, match="in_position_s: expected a time >= 0"):
+        plan_program(parse_gcode("G21 G1 X1 F1"), LIM, in_position_s=-1.0)

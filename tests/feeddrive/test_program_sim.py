@@ -107,3 +107,15 @@ def test_plots_carry_the_data():
     ax2 = plot_program_path(sim.plan.program)
     assert [t.get_text() for t in ax2.get_legend().get_texts()] == ["cut", "rapid"]
     assert math.isclose(ax2.lines[0].get_xdata()[-1], 20.0)
+
+
+def test_cut_error_ignores_rapid_moves_nearby():
+    # a rapid crosses the cut line x = 0..20 at x = 10 just before it is cut
+    machine = load_machine("mazak-stx48")
+    sim = run("G21 G90\nG0 X10 Y-5\nG0 Y5\nG0 X0 Y0\nM3 S1\nG1 X20 F6000\nM5\n", machine,
+              ideal=True)
+    cut = sim.cutting
+    assert cut.any()
+    # exact reference: the distance to the line y = 0, + left of travel (+x) = +y
+    assert np.allclose(sim.contour_error_um[cut], sim.y_mm[cut] * 1000.0, atol=1e-9)
+    assert np.all(sim.contour_element[cut] == 3)

@@ -260,3 +260,25 @@ def test_errors():
         fit_circle(lobed(10), method="gauss")
     with pytest.raises(InputError, match="identical"):
         fit_circle(np.ones((5, 2)))
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(12, 200),
+       arc=st.sampled_from([360.0, 300.0, 270.0, 200.0]),
+       a2=st.floats(0, 5e-3), a3=st.floats(0, 5e-3), noise=st.floats(0, 3e-3))
+def test_reference_circle_inequalities(seed, n, arc, a2, a3, noise):
+    # definitions, independent of the solver: the MZCI zone is no wider than the zone
+    # about any other centre; MCCI/MICI contain/exclude every point; MICI <= MCCI radius
+    pts = lobed(n, lobes=((2, a2, 0.3), (3, a3, 1.1)), noise=noise, arc_deg=arc, seed=seed)
+    rc = reference_circles(pts)
+    for m in ("lsci", "mici", "mcci"):
+        d = radial(pts, getattr(rc, m).center_mm)
+        assert rc.mzci.ront_um <= (d.max() - d.min()) * 1e3 + 1e-6
+        assert getattr(rc, m).ront_um == pytest.approx((d.max() - d.min()) * 1e3, abs=1e-6)
+    assert radial(pts, rc.mcci.center_mm).max() <= rc.mcci.radius_mm + 1e-12
+    assert radial(pts, rc.mici.center_mm).min() >= rc.mici.radius_mm - 1e-12
+    if arc == 360.0:  # a closed profile: the inscribed circle lies inside the enclosing one
+        assert rc.mici.radius_mm - 1e-9 <= rc.lsci.radius_mm <= rc.mcci.radius_mm + 1e-9
+    # the MCCI is the smallest enclosing circle: no other centre gives a smaller one
+    for m in ("lsci", "mzci", "mici"):
+        assert radial(pts, getattr(rc, m).center_mm).max() >= rc.mcci.radius_mm - 1e-12

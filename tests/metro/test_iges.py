@@ -238,6 +238,9 @@ def _variants():
     yield "order", _join(order), "S line after the G section"
     few = _iges([(106, 2, "2,3,1.,2.,3.,4.", 0)])
     yield "few values", few, "P section sequence 1: entity 106 \\(D 1\\) needs 9 values"
+    many = ",".join(["1.5"] * 100)       # long plain-number data: the numpy fast path
+    yield "few values, long", _iges([(106, 2, f"2,40,{many}", 0)]), \
+        "P section sequence 1: entity 106 \\(D 1\\) needs 120 values from parameter 4, got 100"
     ptr = _lines(GOOD)
     ptr[3] = ptr[3][:8] + f"{40:>8}" + ptr[3][16:]
     yield "pointer", _join(ptr), "D section sequence 1: parameter data pointer 40"

@@ -44,7 +44,8 @@ def test_corner_polyline_is_chained():
     o = order_points(pts[perm])
     seq = perm[o.index]
     assert not o.closed
-    assert np.array_equal(seq, np.arange(len(pts))) or np.array_equal(seq, np.arange(len(pts))[::-1])
+    ramp = np.arange(len(pts))
+    assert np.array_equal(seq, ramp) or np.array_equal(seq, ramp[::-1])
 
 
 @settings(max_examples=25, deadline=None)

@@ -100,6 +100,11 @@ def test_json_contract_keys():
     assert set(f["harmonics"][0]) == {"upr", "amplitude_um", "phase_deg"}
     assert [h["upr"] for h in f["harmonics"]] == list(range(1, 51))
     assert all({"kind", "size", "unit", "evidence"} <= set(d) for d in f["diagnosis"])
+    # the radial deviation profile over the angle, about the reference the quadrants use
+    prof = f["profile"]
+    assert len(prof["angle_deg"]) == len(prof["deviation_um"]) == 720
+    assert prof["angle_deg"] == sorted(prof["angle_deg"])
+    assert max(prof["deviation_um"]) == pytest.approx(f["quadrants"][0]["max_um"], abs=1.0)
 
 
 def test_markdown_mentions_everything():
@@ -126,6 +131,8 @@ def test_options_rejected():
         evaluate_circle(hole(), direction="up")
     with pytest.raises(InputError, match="positive number of µm"):
         evaluate_circle(hole(), tolerance_um=-3)
+    with pytest.raises(InputError, match="reverse points need the direction"):
+        evaluate_circle(hole(), reverse_points=hole())
 
 
 def test_reference_circle_deviation_exact():

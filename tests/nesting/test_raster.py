@@ -67,6 +67,10 @@ def test_random_line_drawings_at_1_5_px_per_mm(seed, stroke, margin):
     assert sorted(p.depth for p in got.parts) == sorted(p.depth for p in plan.parts)
     assert sum(len(p.holes) for p in got.parts) == sum(len(p.holes) for p in plan.parts)
     assert abs(g_of(got) - exact_utilisation(plan)) * 100 < 0.1
+    by_sheet = plan_from_grey(r.image, sheet_mm=(300, 200))
+    assert abs(by_sheet.scale.anisotropy_percent) < 0.1
+    assert by_sheet.scale.px_per_mm == pytest.approx(1.5, rel=1e-3)
+    assert abs(g_of(by_sheet) - exact_utilisation(plan)) * 100 < 0.1
 
 
 @settings(max_examples=6, deadline=None)
@@ -119,9 +123,10 @@ def test_scale_from_sheet_reference_dpi(tmp_path, thesis):
     exact = exact_utilisation(thesis)
     by_sheet = read_plan_image(path, sheet_mm=(600, 400))
     assert by_sheet.scale.method == "sheet"
-    assert by_sheet.scale.px_per_mm_x == pytest.approx(1.45, rel=0.005)
-    assert by_sheet.scale.px_per_mm_y == pytest.approx(1.45, rel=0.005)
-    assert abs(by_sheet.scale.anisotropy_percent) < 0.5
+    # stroke centres of opposite sheet sides: px/mm per axis to 0.05 %
+    assert by_sheet.scale.px_per_mm_x == pytest.approx(1.45, rel=5e-4)
+    assert by_sheet.scale.px_per_mm_y == pytest.approx(1.45, rel=5e-4)
+    assert abs(by_sheet.scale.anisotropy_percent) < 0.05
     assert by_sheet.sheet.area_mm2 == pytest.approx(240000.0, rel=1e-9)  # W x H by design
     by_ref = read_plan_image(path, reference=r.reference)
     assert by_ref.scale.method == "reference" and by_ref.scale.px_per_mm == pytest.approx(1.45)

@@ -1,0 +1,153 @@
+"""``feeddrive validate``: reproduce the thesis (``validate thesis``)."""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+import click
+
+from feeddrive.commands._machine_options import load, preset_options
+from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, echo_json, json_option, out_options
+
+SCHEMA = "feeddrive.validate.thesis/1"
+UNITS = {"rows.thesis": "rows.unit", "rows.ours": "rows.unit",
+         "rows.difference": "rows.unit (ours - thesis)",
+         "table_5_5_fits.radius_std_error_mm": "mm",
+         "table_5_5_fits.radial_deviation_about_origin_um": "um"}
+PLOTS = ("verdicts", "constants", "table_5_5", "circle_polar", "circle_kpy15_polar",
+         "corner_sets")
+
+
+@click.group(name="validate", help="Check the toolkit against published results.")
+def command() -> None:
+    """The ``validate`` group."""
+
+
+def _fmt(x: Any) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        return f"{x:.6g}"
+    return str(x)
+
+
+def summary_lines(doc: dict[str, Any]) -> list[str]:
+    """Plain-text table of a validation document."""
+    lines = [f"{doc['machine']}: the thesis reproduced"
+             + (" (quick: shorter circle runs)" if doc["quick"] else "")]
+    for kind, c in doc["counts"].items():
+        lines.append(f"  {kind}: {c['agrees']} agree, {c['differs']} differ")
+    lines.append("")
+    for r in doc["rows"]:
+        unit = f" {r['unit']}" if r["unit"] else ""
+        lines.append(f"{r['verdict']:8s} {r['id']:22s} thesis {_fmt(r['thesis'])}{unit}; ours "
+                     f"{_fmt(r['ours'])}{unit}" + (f"  [{r['reason']}]" if r["reason"] else ""))
+    for n in doc["notes"]:
+        lines.append(f"note: {n}")
+    return lines
+
+
+def _md_cell(x: Any) -> str:
+    return _fmt(x).replace("|", "\\|")
+
+
+def markdown(doc: dict[str, Any]) -> str:
+    """``report.md`` of a validation document."""
+    out = ["# The thesis reproduced", "",
+           f"Machine preset `{doc['machine']}`"
+           + (" (quick mode: shorter circle runs)." if doc["quick"] else "."), "",
+           "Constants agree when ours, rounded or truncated to the printed decimals, shows the "
+           "printed digits; claims are checked by running the studies (criterion in each "
+           "reason). `differs` with *not reproducible* marks a measurement or a figure the "
+           "text does not contain.", "",
+           "| kind | agrees | differs |", "|---|---|---|"]
+    out += [f"| {k} | {c['agrees']} | {c['differs']} |" for k, c in doc["counts"].items()]
+    out += ["", "![verdicts](verdicts.png)", ""]
+    titles = {"constant": "Constants (chapters 3-4)", "claim": "Claims (chapters 4-5)",
+              "measurement": "Measurements (tables 5.4-5.5)"}
+    for kind, title in titles.items():
+        rows = [r for r in doc["rows"] if r["kind"] == kind]
+        if not rows:
+            continue
+        out += [f"## {title}", "",
+                "| id | quantity | source | thesis | ours | unit | difference | verdict | "
+                "reason |", "|---|---|---|---|---|---|---|---|---|"]
+        out += [f"| {r['id']} | {_md_cell(r['quantity'])} | {r['source']} | "
+                f"{_md_cell(r['thesis'])} | {_md_cell(r['ours'])} | {r['unit']} | "
+                f"{_md_cell(r['difference'])} | {r['verdict']} | {_md_cell(r['reason'])} |"
+                for r in rows]
+        out.append("")
+        if kind == "constant":
+            out += ["![constants](constants.png)", ""]
+    out += ["## Plots", "", "![table 5.5](table_5_5.png)", "",
+            "![circle, Kpy = Kpx](circle_polar.png)", "",
+            "![circle, Kpy = 1.5 Kpx](circle_kpy15_polar.png)", "",
+            "![corner, four settings](corner_sets.png)", ""]
+    if doc["notes"]:
+        out += ["## Notes", "", *[f"- {n}" for n in doc["notes"]], ""]
+    return "\n".join(out)
+
+
+def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
+    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from feeddrive import plot_path, plot_validate
+
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        for name, fn in (("verdicts", plot_validate.plot_verdicts),
+                         ("constants", plot_validate.plot_constants),
+                         ("table_5_5", plot_validate.plot_table_5_5)):
+            ax = fn(report)
+            save_figure(ax.figure, tmp / f"{name}.png")
+        for key in ("circle", "circle_kpy15"):
+            fig = plt.figure(figsize=(6, 6))
+            plot_path.plot_circle_polar(report.studies[key],
+                                        ax=fig.add_subplot(projection="polar"))
+            save_figure(fig, tmp / f"{key}_polar.png")
+        if "corner_outer" in report.studies:
+            from feeddrive.plot_corner import plot_corner_deviation_sets
+
+            ax = plot_corner_deviation_sets(report.studies["corner_outer"])
+            save_figure(ax.figure, tmp / "corner_sets.png")
+        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
+        atomic_write(tmp / "report.md", markdown(doc))
+
+
+@command.command(name="thesis", help=(
+    "One report with a row for every number and claim of the thesis's chapters 3-5: the "
+    "thesis's value, ours, the difference and a verdict (agrees / differs) with a reason. "
+    "Constants (eqs. 3.10-4.70) must agree to the printed digits; claims (sec. 4.5-4.7, "
+    "5.4-5.6) are checked by running the positioning, circle and corner studies; tables 5.4 "
+    "and 5.5 are measurements (table 5.5 fitted with metro's LSCI). --out writes report.md, "
+    "report.json and plots. Exit 1 when a constant differs (claims may differ: that is the "
+    "finding). " + EXIT_CODES_HELP))
+@preset_options
+@click.option("--quick", is_flag=True,
+              help="Shorter circle simulations (half a revolution); constants unchanged.")
+@json_option
+@out_options
+@click.pass_context
+def thesis(ctx: click.Context, preset: str, overrides: tuple[str, ...], quick: bool,
+           as_json: bool, out_dir: Any, overwrite: bool) -> None:
+    from feeddrive.validate import validate_thesis
+
+    machine = load(preset, overrides)
+    state = ctx.find_root().obj
+    quiet = getattr(state, "verbosity", 0) < 0
+    report = validate_thesis(machine, quick=quick, progress=sys.stderr.isatty() and not quiet)
+    doc = report.to_dict()
+    if out_dir is not None:
+        _write_report(report, doc, out_dir, overwrite)
+    if as_json:
+        echo_json(doc, schema=SCHEMA, units=UNITS)
+    else:
+        for line in summary_lines(doc):
+            click.echo(line)
+        if out_dir is not None:
+            click.echo(f"report written to {out_dir}")
+    if not report.constants_agree:
+        ctx.exit(EXIT_VERDICT)
