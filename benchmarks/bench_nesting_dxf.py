@@ -1,7 +1,8 @@
 """Benchmark: a DXF nesting plan with 5000 parts analysed (target: under 5 s).
 
 Baseline, measured in the same process: ``ezdxf.readfile`` of the same file (parsing only,
-the lower bound of any DXF analysis). Prints both times and their ratio.
+the lower bound of any DXF analysis). Prints the best of ``--repeat`` runs of each and their
+ratio.
 
 Run: python benchmarks/bench_nesting_dxf.py [--parts 5000]
 """
@@ -46,19 +47,22 @@ def make_plan(path: Path, n_parts: int) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", type=int, default=5000)
+    ap.add_argument("--repeat", type=int, default=3, help="best of N runs")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "plan.dxf"
         make_plan(path, args.parts)
-        t0 = time.perf_counter()
-        ezdxf.readfile(path)
-        t_base = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        plan = read_dxf(path)
-        t_read = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        u = utilisation(plan)
-        t_metrics = time.perf_counter() - t0
+        t_base = t_read = t_metrics = float("inf")
+        for _ in range(args.repeat):  # best of N: the machine may be shared
+            t0 = time.perf_counter()
+            ezdxf.readfile(path)
+            t_base = min(t_base, time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            plan = read_dxf(path)
+            t_read = min(t_read, time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            u = utilisation(plan)
+            t_metrics = min(t_metrics, time.perf_counter() - t0)
     total = t_read + t_metrics
     print(f"DXF with {u.part_count} parts, {u.hole_count} holes: g = {u.utilisation * 100:.3f} %")
     print(f"baseline ezdxf.readfile (parse only): {t_base:.2f} s")

@@ -14,6 +14,9 @@
 - the measured quotas of table 5.4 and the table 5.5 excerpt (circle fits with
   :func:`metro.circle.fit_circle`).
 
+The machine data of sec. 4.1/4.3 and table 5.1 (``chapter4-inputs.csv``) are rows
+too (kind ``input``): the preset must hold them to the printed digits.
+
 A row's ``verdict`` is ``"agrees"`` or ``"differs"``; ``reason`` says in one line why
 we differ (or how a value agrees, e.g. only when truncated).
 
@@ -35,10 +38,11 @@ from typing import Any
 from feeddrive.errors import InputError
 
 __all__ = ["VERDICTS", "KINDS", "Row", "ValidationReport", "printed_agrees", "printed_shown",
-           "read_thesis_csv", "constant_values", "constant_rows", "validate_thesis"]
+           "read_thesis_csv", "preset_value", "input_rows", "constant_values", "constant_rows",
+           "validate_thesis"]
 
 VERDICTS = ("agrees", "differs")
-KINDS = ("constant", "claim", "measurement")
+KINDS = ("input", "constant", "claim", "measurement")
 ROW_KEYS = ("quantity", "source", "thesis", "ours", "unit", "verdict", "reason")
 
 
@@ -86,7 +90,7 @@ class Row:
     ----------
     id : str
         Stable key (the symbol of a constant, the claim id, ``t54-...``, ``t55-...``).
-    kind : {"constant", "claim", "measurement"}
+    kind : {"input", "constant", "claim", "measurement"}
     quantity : str
         What is compared.
     source : str
@@ -176,6 +180,40 @@ def read_thesis_csv(name: str) -> list[dict[str, str]]:
     return out
 
 
+# ------------------------------------------------------------------ inputs
+def preset_value(machine: Any, field_path: str) -> float:
+    """The preset's value at ``field_path`` (``"x.motor.j_kgm2"``, ``"dac.bits"``).
+
+    The first part is an axis name or a top-level section of the machine.
+
+    Raises
+    ------
+    InputError
+        When a part of the path does not exist.
+    """
+    parts = field_path.split(".")
+    try:
+        obj = machine.axis(parts[0]) if parts[0] in machine.axes else getattr(machine, parts[0])
+        for p in parts[1:]:
+            obj = getattr(obj, p)
+    except (AttributeError, InputError) as exc:
+        raise InputError(f"field {field_path!r}: not in machine {machine.name!r}") from exc
+    return float(obj)
+
+
+def input_rows(machine: Any) -> list[Row]:
+    """One row per line of ``chapter4-inputs.csv``: the preset holds the printed data."""
+    rows = []
+    for rec in read_thesis_csv("chapter4-inputs.csv"):
+        v = preset_value(machine, rec["field"])
+        ok = printed_agrees(v, rec["value"])
+        rows.append(Row(id=f"in-{rec['symbol']}", kind="input", quantity=rec["quantity"],
+                        source=rec["source"], thesis=float(rec["value"]), ours=v,
+                        unit=rec["unit"], verdict=verdict(ok),
+                        reason="" if ok else f"the preset's {rec['field']} is {v:g}"))
+    return rows
+
+
 # ------------------------------------------------------------------ constants
 def constant_values(machine: Any) -> dict[str, float]:
     """Our value of every symbol of ``chapter4-numbers.csv`` (X axis of ``machine``)."""
@@ -241,7 +279,7 @@ def constant_rows(machine: Any) -> list[Row]:
 class ValidationReport:
     """Result of :func:`validate_thesis`.
 
-    ``rows`` in the order constants, claims, table 5.4, table 5.5; ``studies`` the
+    ``rows`` in the order inputs, constants, claims, table 5.4, table 5.5; ``studies`` the
     study results the claims were computed from (name -> result object), ``circles``
     the table 5.5 fits (outline -> dict), ``notes`` what was left out and why.
     """
@@ -270,8 +308,8 @@ class ValidationReport:
 
     @property
     def constants_agree(self) -> bool:
-        """All constant rows agree (the CLI's exit status)."""
-        return all(r.verdict == "agrees" for r in self.rows if r.kind == "constant")
+        """All input and constant rows agree (the CLI's exit status)."""
+        return all(r.verdict == "agrees" for r in self.rows if r.kind in ("input", "constant"))
 
     def to_dict(self) -> dict[str, Any]:
         """The ``--json`` document (without the envelope)."""
@@ -310,7 +348,7 @@ def validate_thesis(machine: Any = None, *, quick: bool = False,
 
     if machine is None:
         machine = load_machine("mazak-stx48")
-    rows = constant_rows(machine)
+    rows = input_rows(machine) + constant_rows(machine)
     claims = validate_claims.claim_rows(machine, quick=quick, progress=progress)
     rows += claims.rows
     rows += validate_claims.table_5_4_rows()

@@ -47,16 +47,79 @@ def _circle_revolutions(quick: bool) -> float:
     return 0.5 if quick else 1.0
 
 
+#: a synthetic stand-in for the quotas of table 5.4 (test part 1's drawing is missing): a
+#: 15 x 85 mm rectangle cut in G64 at F = 2000 mm/min; width along X, height along Y
+QUOTA_RECTANGLE_GCODE = """G21 G90 G17 G94
+G64
+G00 X0 Y0
+M03
+G01 X15. F2000.
+Y85.
+X0.
+Y0.
+M05
+"""
+QUOTA_KPY = (2730.7, 3726.84, 4096.05)
+
+
+def dead_band_um(machine: Any, axis: str, *, kp: float) -> float:
+    """Half-width of the friction dead band of a P loop at standstill [µm].
+
+    The axis stops where the command ``Kp Kc e`` (V, with ``e`` in mm) drives the
+    current ``Mc / Kt`` that just balances the Coulomb moment ``Mc``
+    (:func:`feeddrive.moments.coulomb_moment_nm`): ``i = Ka u / R`` at rest, so
+    ``e = Mc R / (Kt Ka Kp Kc)``.
+    """
+    from feeddrive import derived, moments
+
+    ax = machine.axis(axis)
+    mc = moments.coulomb_moment_nm(ax)
+    u = mc / ax.motor.kt_nm_per_a * ax.motor.r_ohm / derived.ka(ax.motor, ax.speed_loop,
+                                                                 machine.dac)
+    return u / (kp * derived.kc_v_per_bit(machine.dac)) * 1000.0
+
+
+def quota_rectangle(machine: Any, *, kpy: float, kpx: float = KP_2000,
+                    ideal: bool = False) -> dict[str, float]:
+    """Simulated width and height error [µm] of :data:`QUOTA_RECTANGLE_GCODE`.
+
+    Width: mean x on the middle of the right edge minus that of the left edge, minus
+    15 mm; height: the same in y on the top and bottom edges, minus 85 mm (Kd = Kff = 0).
+    """
+    from feeddrive.gcode import parse_gcode
+    from feeddrive.plan import plan_program, sample_plan
+    from feeddrive.program_sim import simulate_program
+
+    prog = parse_gcode(QUOTA_RECTANGLE_GCODE, source="quota-rectangle")
+    plan = plan_program(prog, machine)
+    ref = sample_plan(plan, ts_s=machine.cnc.ts_s)
+    sim = simulate_program(plan, ref, machine, kp={"x": kpx, "y": kpy}, kd=0.0, kff=0.0,
+                           ideal=ideal)
+    x, y = sim.x_mm, sim.y_mm
+    tol = 0.05  # mm: selects the samples on an edge (the deviations are µm)
+    mid_y = (y > 20.0) & (y < 65.0)
+    mid_x = (x > 4.0) & (x < 11.0)
+    right, left = mid_y & (np.abs(x - 15.0) < tol), mid_y & (np.abs(x) < tol)
+    top, bottom = mid_x & (np.abs(y - 85.0) < tol), mid_x & (np.abs(y) < tol)
+    if not all(np.any(sel) for sel in (right, left, top, bottom)):
+        raise InputError("quota rectangle: the simulated path left the edges by > 50 µm")
+    return {"kpy": float(kpy),
+            "width_error_um": float((x[right].mean() - x[left].mean() - 15.0) * 1000.0),
+            "height_error_um": float((y[top].mean() - y[bottom].mean() - 85.0) * 1000.0)}
+
+
 def run_studies(machine: Any, *, quick: bool = False, progress: bool = False
                 ) -> tuple[dict[str, Any], list[str]]:
     """Run the thesis's cases; returns (name -> study result, notes).
 
     ``positioning`` (200 mm rapid move, Kp = 20480, Kd = 0 with the Kd = 10 companion),
     ``speed_step`` (1 rad/s), ``circle``, ``circle_kpy15``, ``circle_kd1`` (R = 30 mm,
-    F = 2000 mm/min, Kp = 2730.7), ``corner_outer`` and ``corner_inner`` (F = 15000,
-    Kp = 20480; the inner run's requested set is sec. 5.5's setting 4, Kd = 0,
-    Kff = 0.08). The corner runs are left out, with a note, when
-    :mod:`feeddrive.studies.corner` is not available.
+    F = 2000 mm/min, Kp = 2730.7), ``quota_rectangle`` (dicts of :func:`quota_rectangle`
+    for table 5.4's Kpy, ``nonlinear`` and ``ideal``), ``corner_outer`` and
+    ``corner_inner`` (F = 15000, Kp = 20480; the inner run's requested set is sec. 5.5's
+    setting 4, Kd = 0, Kff = 0.08) and ``corner_outer_ideal`` (the outer case, linear
+    loop). The corner runs are left out, with a note, when :mod:`feeddrive.studies.corner`
+    is missing.
     """
     from feeddrive.studies.circle import CircleSettings, circle_study
     from feeddrive.studies.positioning import run_positioning
@@ -72,6 +135,9 @@ def run_studies(machine: Any, *, quick: bool = False, progress: bool = False
             kp=KP_2000, kpy=1.5 * KP_2000, kd=0.0, kff=0.0, revolutions=rev))),
         ("circle_kd1", lambda: circle_study(machine, CircleSettings(
             kp=KP_2000, kd=1.0, kff=0.0, revolutions=rev))),
+        ("quota_rectangle", lambda: {
+            "nonlinear": [quota_rectangle(machine, kpy=k) for k in QUOTA_KPY],
+            "ideal": [quota_rectangle(machine, kpy=k, ideal=True) for k in QUOTA_KPY]}),
     ]
     notes: list[str] = []
     try:
@@ -82,6 +148,8 @@ def run_studies(machine: Any, *, quick: bool = False, progress: bool = False
         jobs += [
             ("corner_outer", lambda: corner_study(machine, CornerSettings(
                 kp=KP_15000, kd=0.0, kff=0.0, corner="outer"))),
+            ("corner_outer_ideal", lambda: corner_study(machine, CornerSettings(
+                kp=KP_15000, kd=0.0, kff=0.0, corner="outer", ideal=True))),
             ("corner_inner", lambda: corner_study(machine, CornerSettings(
                 kp=KP_15000, kd=CORNER_SETTINGS_5_5[3][0], kff=CORNER_SETTINGS_5_5[3][1],
                 corner="inner"))),
@@ -123,9 +191,12 @@ def _pos_final_error(s: dict, m: Any) -> Result:
     st = s["positioning"]
     fe = float(st.metrics(0)["final_positioning_error_um"])
     c = _cmp(st, "final positioning error")
+    band = dead_band_um(m, st.axis, kp=KP_15000)
     return fe, "um", bool(c.agree), (
-        "criterion |ours| within 0.05 µm; " + c.note
-        + ": 0.14 µm is below one encoder count, the text's value is where its record ended")
+        f"criterion |ours| within 0.05 µm; with friction the axis stops anywhere in its dead "
+        f"band ±{band:.3g} µm, and the encoder resolves {st.derived['blu_um']:g} µm: 0.14 µm "
+        "is below one count (a frictionless loop decays to 0; the text's value is probably "
+        "where its record ended)")
 
 
 def _pos_accel(which: str) -> Callable[[dict, Any], Result]:
@@ -210,6 +281,78 @@ def _circle_kd1(s: dict, m: Any) -> Result:
         "peak motor current of either axis >= Imax; " + _td_note(m, 1.0, KP_2000))
 
 
+def _pos_torque(s: dict, m: Any) -> Result:
+    st = s["positioning"]
+    c = _cmp(st, "motor torque while accelerating")
+    return float(st.drive_torque_nm), "N m", bool(c.agree), (
+        "mean motor torque over the middle of the ramp-up, within 20 %; " + c.note)
+
+
+def _interp(m: Any) -> Any:
+    from feeddrive.interpolate import circle_errors
+
+    return circle_errors(radius_mm=30.0, feed_mm_min=2000.0, ts_s=float(m.cnc.ts_s),
+                         method="exact")
+
+
+def _interp_chord(s: dict, m: Any) -> Result:
+    e = _interp(m)
+    return float(e.chord_error_um), "um", e.chord_error_um < e.blu_mm * 1000.0, (
+        f"sagitta R (1 - cos(a/2)) with a = F Ts / R, Ts = {m.cnc.ts_s * 1e3:g} ms (the text "
+        "gives no Ts; the preset's assumption)")
+
+
+def _interp_4_46(s: dict, m: Any) -> Result:
+    e = _interp(m)
+    a, b = math.cos(e.step_angle_rad), math.sin(e.step_angle_rad)
+    n = int(round(e.n_samples / 4.0))
+    x, y = 30.0, 0.0
+    for _ in range(n):  # the recursion exactly as printed in 4.46
+        x, y = a * x - b * y, a * y + b * y
+    ang = n * e.step_angle_rad
+    miss = math.hypot(x - 30.0 * math.cos(ang), y - 30.0 * math.sin(ang))
+    return miss, "mm", miss < e.blu_mm, (
+        f"distance from the arc point after {n} steps (a quarter circle) of the printed "
+        f"recursion from (30, 0), which ends at ({x:.4g}, {y:.4g}); agrees if < 1 BLU. A "
+        "misprint for y(i+1) = A y(i) + B x(i) (4.43), which feeddrive.interpolate uses")
+
+
+def _interp_4_58(s: dict, m: Any) -> Result:
+    e = _interp(m)
+    step_um = e.radius_mm * math.atan2(math.sin(e.step_angle_rad),
+                                       math.cos(e.step_angle_rad)) * 1000.0
+    printed_um = e.feed_mm_min / 60.0 * e.ts_s / math.pi * 1000.0
+    return step_um, "um", abs(step_um - printed_um) <= 1e-6 * step_um, (
+        f"step length R a of the interpolator; 4.58 gives F Ts / pi = {printed_um:.4g} µm "
+        "(2R theta / 2 pi is R theta / pi: the step is R theta = F Ts)")
+
+
+def _circle_quadrants(s: dict, m: Any) -> Result:
+    st = s["circle"]
+    th = np.degrees(np.arctan2(st.position_mm[:, 1], st.position_mm[:, 0])) % 360.0
+    means = []
+    for q in range(4):
+        sel = st.settled & (th >= 90.0 * q) & (th < 90.0 * (q + 1))
+        means.append(float(st.radial_error_um[sel].mean()) if np.any(sel) else float("nan"))
+    fin = [v for v in means if math.isfinite(v)]
+    alternates = len(fin) >= 2 and all(a * b < 0 for a, b in zip(fin[:-1], fin[1:],
+                                                                   strict=True))
+    return " / ".join(f"{v:+.3g}" for v in means), "um", alternates, (
+        "mean radial error per quadrant I-IV (settled samples); agrees if the sign "
+        "alternates. The linear loop loses a constant "
+        f"{st.summary['closed_form']['radius_loss_um']:.3g} µm everywhere; friction adds "
+        "outward spikes at the axis reversals")
+
+
+def _circle_kpy15_current(s: dict, m: Any) -> Result:
+    a = float(s["circle"].summary["peak_current_a"]["y"])
+    d = s["circle_kpy15"].summary
+    b = float(d["peak_current_a"]["y"])
+    return b, "A", a < b < d["imax_a"], (
+        f"peak Y current with Kpy = 1.5 Kpx (Kpy = Kpx: {a:.3g} A); agrees if higher and "
+        "below Imax")
+
+
 def _ellipse_note(d: dict) -> str:
     cf = d["closed_form"]
     return (f"unequal Kv make a 45° ellipse: amplitude {d['ellipse']['amplitude_um']:.3g} µm "
@@ -244,7 +387,13 @@ def _sweep(s: dict, name: str = "corner_outer") -> dict[str, dict]:
 def _corner_dev(s: dict, m: Any) -> Result:
     b = _sweep(s)["kd0_kff0"]
     v = float(b["corner_deviation_um"])
-    return v, "um", v < 1.0, "exact stop (Y starts when X's reference stops), outer corner"
+    final = float(s["corner_outer"].run("exact-stop", "kd0_kff0").contour_error_um[-1])
+    still = abs(final) >= 0.9 * v
+    return v, "um", v < 1.0, (
+        "exact stop (Y starts when X's reference stops), outer corner; "
+        + (f"the error stays at {final:.3g} µm at the end: X comes to rest short of the corner "
+           "in the friction dead band (encoder 4 µm), a stand-still offset; " if still else "")
+        + _ideal_corner_note(s))
 
 
 def _corner_osc(s: dict, m: Any) -> Result:
@@ -252,7 +401,17 @@ def _corner_osc(s: dict, m: Any) -> Result:
     n = int(b["oscillation_count"])
     return n, "reversals", n >= 2, (
         f"sign reversals of the contour error beyond ±{b['oscillation_threshold_um']:.3g} µm; "
-        "agrees if >= 2 (with friction and the 4 µm encoder the corner settles without one)")
+        "agrees if >= 2; " + _ideal_corner_note(s))
+
+
+def _ideal_corner_note(s: dict) -> str:
+    if "corner_outer_ideal" not in s:
+        return ""
+    sw = _sweep(s, "corner_outer_ideal")
+    a, b = sw["kd0_kff0"], sw["kd10_kff0"]
+    return (f"the linear loop (no friction, no 4 µm encoder) shows {a['oscillation_count']} "
+            f"reversals and {a['corner_deviation_um']:.3g} µm with Kd = 0, "
+            f"{b['oscillation_count']} and {b['corner_deviation_um']:.3g} µm with Kd = 10")
 
 
 def _corner_sense(axis: str) -> Callable[[dict, Any], Result]:
@@ -271,7 +430,7 @@ def _corner_kd10(s: dict, m: Any) -> Result:
     ok = n0 >= 2 and n1 < 2
     return n1, "reversals", ok, (
         ("" if n0 >= 2 else f"no oscillation to remove (Kd = 0: {n0} reversals); ")
-        + _td_note(m, 10.0, KP_15000))
+        + _td_note(m, 10.0, KP_15000) + "; " + _ideal_corner_note(s))
 
 
 def _corner_kd10_dev(s: dict, m: Any) -> Result:
@@ -279,7 +438,8 @@ def _corner_kd10_dev(s: dict, m: Any) -> Result:
     a, b = float(sw["kd0_kff0"]["corner_deviation_um"]), float(
         sw["kd10_kff0"]["corner_deviation_um"])
     return b - a, "um", abs(b - a) <= 0.1 * a, (
-        f"corner deviation Kd = 10 minus Kd = 0 ({b:.3g} - {a:.3g} µm); agrees within 10 %")
+        f"corner deviation Kd = 10 minus Kd = 0 ({b:.3g} - {a:.3g} µm); agrees within 10 %; "
+        + _ideal_corner_note(s))
 
 
 def _corner_kff(s: dict, m: Any) -> Result:
@@ -317,6 +477,24 @@ def _exp_kpy(s: dict, m: Any) -> Result:
         "checked on table 5.4 as printed (|measured - nominal| smaller at both larger Kpy); "
         "not predicted by our model: the drawing of test part 1 is missing, and a linear "
         "loop leaves straight edges without a steady path error")
+
+
+def _exp_kpy_model(s: dict, m: Any) -> Result:
+    q = s["quota_rectangle"]
+    h = [r["height_error_um"] for r in q["nonlinear"]]
+    w = [r["width_error_um"] for r in q["nonlinear"]]
+    hi = [r["height_error_um"] for r in q["ideal"]]
+    closer = all(abs(b) < abs(a) for a, b in zip(h[:-1], h[1:], strict=True))
+    band = [dead_band_um(m, "y", kp=r["kpy"]) for r in q["nonlinear"]]
+    return " / ".join(f"{v:+.3g}" for v in h), "um", closer, (
+        "our model on a 15 x 85 mm rectangle (G64, F 2000, Kpy = " + " / ".join(
+            f"{r['kpy']:g}" for r in q["nonlinear"]) + "): the Y quota error; agrees if it "
+        "shrinks with each larger Kpy. Mechanism: while one axis cuts an edge the other "
+        "stands in its friction dead band (Y: ±" + " / ".join(f"{b:.3g}" for b in band)
+        + " µm), which narrows as Kp grows; X quota "
+        + " / ".join(f"{v:+.3g}" for v in w) + " µm; the linear loop gives "
+        + " / ".join(f"{v:+.2g}" for v in hi) + " µm (no effect). Which of the thesis's "
+        "quotas runs along Y is unknown (drawing missing)")
 
 
 def _exp_kpy_12_15(s: dict, m: Any) -> Result:
@@ -361,13 +539,16 @@ def _not_reproducible(why: str) -> Callable[[dict, Any], Result]:
 
 
 _NEEDS = {"positioning": "positioning", "speed step": "speed_step", "circle": "circle",
-          "corner": "corner_outer"}
+          "corner": "corner_outer", "interpolation": None}
 
 EVALUATORS: dict[str, Callable[[dict, Any], Result]] = {
     "pos-final-error": _pos_final_error, "pos-accel-min": _pos_accel("min"),
     "pos-accel-max": _pos_accel("max"), "step-oscillates": _step_osc,
     "step-kd10": _step_kd10, "step-kd10-delay": _step_delay,
     "pos-kd10-error": _pos_kd10_error, "pos-current": _pos_current,
+    "pos-torque": _pos_torque, "interp-chord": _interp_chord, "interp-eq-4-46": _interp_4_46,
+    "interp-eq-4-58": _interp_4_58, "circle-quadrants": _circle_quadrants,
+    "circle-kpy15-current": _circle_kpy15_current,
     "circle-deviation": _circle_dev, "circle-fe-x": _circle_fe("x"),
     "circle-fe-y": _circle_fe("y"), "circle-kd1": _circle_kd1,
     "circle-kpy15-fe": _circle_kpy15_fe, "circle-kpy15-dev": _circle_kpy15_dev,
@@ -376,7 +557,8 @@ EVALUATORS: dict[str, Callable[[dict, Any], Result]] = {
     "corner-sense-x": _corner_sense("x"), "corner-sense-y": _corner_sense("y"),
     "corner-kd10": _corner_kd10, "corner-kd10-deviation": _corner_kd10_dev,
     "corner-kff": _corner_kff,
-    "exp-kpy": _exp_kpy, "exp-kpy-12-15": _exp_kpy_12_15, "exp-kpy-values": _exp_kpy_values,
+    "exp-kpy": _exp_kpy, "exp-kpy-model": _exp_kpy_model, "exp-kpy-12-15": _exp_kpy_12_15,
+    "exp-kpy-values": _exp_kpy_values,
     "exp-corner": _corner_exp,
     "utilisation": _not_reproducible(
         "the carving plan image (fig. 5.25) is missing; 'nesting analyze' computes g for a "
@@ -406,7 +588,8 @@ def claim_rows(machine: Any, *, quick: bool = False, progress: bool = False,
         if ev is None:
             raise InputError(f"thesis/simulation-claims.csv: claim {cid!r} has no evaluator "
                              "in feeddrive.validate_claims")
-        need = "corner_inner" if cid == "exp-corner" else _NEEDS.get(rec["study"])
+        need = {"exp-corner": "corner_inner", "exp-kpy-model": "quota_rectangle"}.get(
+            cid, _NEEDS.get(rec["study"]))
         if need is not None and need not in studies:
             notes.append(f"claim {cid} left out: study {need} was not run")
             continue

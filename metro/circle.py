@@ -84,7 +84,8 @@ class CircleFit:
         Indices of the points that define the circle (Chebyshev fits; empty for LSCI).
     certificate_gap_um : float
         Chebyshev fits: objective at the solution minus the optimum of the final
-        linear programme (first-order optimality gap; 0 up to rounding). 0 for LSCI.
+        linear programme in a trust region of 1e-6 x the point set's size (first-order
+        optimality gap; 0 up to rounding, a fit above 1e-6 µm is refused). 0 for LSCI.
     """
 
     method: str
@@ -131,16 +132,29 @@ class CircleFit:
 
 @dataclass(frozen=True, kw_only=True, eq=False)
 class ReferenceCircles:
-    """The four ISO 12181-2 reference circles of one point set."""
+    """The four ISO 12181-2 reference circles of one point set.
+
+    ``mici`` is None when it is not defined (points covering less than 180 degrees
+    around the centre); ``undefined`` then says why.
+    """
 
     lsci: CircleFit
     mzci: CircleFit
-    mici: CircleFit
+    mici: CircleFit | None
     mcci: CircleFit
+    undefined: dict[str, str] = field(default_factory=dict)
+
+    def available(self) -> dict[str, CircleFit]:
+        """The defined circles, keyed by method."""
+        return {m: getattr(self, m) for m in METHODS if getattr(self, m) is not None}
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dict keyed ``lsci``, ``mzci``, ``mici``, ``mcci``."""
-        return {m: getattr(self, m).to_dict() for m in METHODS}
+        """JSON-safe dict keyed ``lsci``, ``mzci``, ``mici``, ``mcci`` (null if undefined)."""
+        out: dict[str, Any] = {m: None if getattr(self, m) is None else getattr(self, m).to_dict()
+                               for m in METHODS}
+        if self.undefined:
+            out["undefined"] = dict(self.undefined)
+        return out
 
 
 def fit_circle(points: ArrayLike, *, method: str = "lsci") -> CircleFit:
@@ -193,16 +207,26 @@ def fit_circle(points: ArrayLike, *, method: str = "lsci") -> CircleFit:
 def reference_circles(points: ArrayLike) -> ReferenceCircles:
     """All four reference circles (LSCI, MZCI, MICI, MCCI) of ``points``.
 
-    The Chebyshev fits start from the least-squares centre. See :func:`fit_circle`.
+    The Chebyshev fits start from the least-squares centre. See :func:`fit_circle`. The
+    MICI of points covering less than 180 degrees around the centre is not defined: it
+    is then None, with the reason in ``undefined``.
     """
     pts = as_points_2d(points, min_points=4)
-    from metro.circle_chebyshev import fit_chebyshev
+    from metro.circle_chebyshev import fit_chebyshev, surrounds
     from metro.circle_lsq import fit_lsci
 
     lsci = fit_lsci(pts)
+    undefined = {}
+    mici = None
+    reason = surrounds(pts, lsci.center_mm)
+    if reason is None:
+        mici = fit_chebyshev(pts, kind="mici", start_mm=lsci.center_mm)
+    else:
+        undefined["mici"] = reason
     return ReferenceCircles(
         lsci=lsci,
         mzci=fit_chebyshev(pts, kind="mzci", start_mm=lsci.center_mm),
-        mici=fit_chebyshev(pts, kind="mici", start_mm=lsci.center_mm),
+        mici=mici,
         mcci=fit_chebyshev(pts, kind="mcci", start_mm=lsci.center_mm),
+        undefined=undefined,
     )

@@ -16,19 +16,22 @@ otherwise the region shrinks. The linearisation error is second order in ``delta
 the iteration converges quadratically once the support is found.
 
 Optimality certificate: at the returned centre a last programme is solved on the
-working set without a binding trust region. Its optimum equals the true objective (the
-reported ``certificate_gap_um``, zero up to rounding) and the working set holds the
-extreme points of the whole set, so the zero step is optimal for the programme over
-*all* points: the centre is a first-order (Clarke) stationary point of the exact
-objective. For the MCCI the objective is convex and the linearisation bounds it from
-below, so the certificate is global. For MZCI and MICI the result is the local optimum
-nearest the least-squares centre, which is what ISO 12181-2 evaluation means for
-measured, nearly round profiles.
+working set in a trust region of 1e-6 times the size of the point set. Its optimum equals
+the true objective up to ``certificate_gap_um`` (required below 1e-6 µm) and the working
+set holds the extreme points of the whole set, so no centre shift in that region improves
+the linearised objective over *all* points by more than the gap: the centre is a
+first-order (Clarke) stationary point of the exact objective to that accuracy. A last
+closed-form step (circumcentre, midpoint or bisector intersection of the support)
+finishes the supports of two points, on which the linearisation is flat and the
+iteration converges only linearly. For the MCCI the objective is convex and the
+linearisation bounds it from below, so the certificate is global. For MZCI and MICI the
+result is the local optimum nearest the least-squares centre, which is what ISO 12181-2
+evaluation means for measured, nearly round profiles.
 
 References
 ----------
-ISO 12181-2:2011, 3.3.2-3.3.4. G. T. Anthony, H. M. Anthony et al., "Reference software
-for finding Chebyshev best-fit geometric elements", Precision Engineering 19 (1996).
+ISO 12181-2:2011, 3.3.2-3.3.4 (minimum zone, maximum inscribed and minimum
+circumscribed reference circles).
 """
 
 from __future__ import annotations
@@ -40,7 +43,7 @@ from scipy.optimize import linprog
 from metro.circle import CircleFit, as_points_2d
 from metro.errors import ComputationError, InputError
 
-__all__ = ["KINDS", "fit_chebyshev"]
+__all__ = ["KINDS", "fit_chebyshev", "surrounds"]
 
 KINDS = ("mzci", "mici", "mcci")
 _MAX_ITER = 100
@@ -124,31 +127,52 @@ def _bisectors(a: np.ndarray, b: np.ndarray, c: np.ndarray, e: np.ndarray) -> np
     return np.linalg.solve(m, rhs)
 
 
-def _polish(q: np.ndarray, c: np.ndarray, d: np.ndarray, kind: str) -> np.ndarray | None:
-    """Centre from the closed form of the support (circumcentre, midpoint, bisectors)."""
-    rtol = 1e-9 * float(d.max())
-    hi = np.flatnonzero(d >= d.max() - rtol)
-    lo = np.flatnonzero(d <= d.min() + rtol)
+def _polish(q: np.ndarray, c: np.ndarray, d: np.ndarray, kind: str) -> np.ndarray:
+    """Best centre among ``c`` and the closed forms of the likely supports.
+
+    Candidates: for MCCI the midpoint of the two farthest points and the circumcentre of
+    the three farthest (MICI: nearest); for MZCI the intersection of the bisectors of the
+    two farthest and the two nearest points. The SLP converges only linearly on supports
+    of two points (where the linearisation is flat along the chord); the closed form
+    finishes the job. The candidate with the smallest true objective wins.
+    """
+    order = np.argsort(d)
+    far, near = order[::-1][:3], order[:3]
+    cands = [c]
     if kind == "mzci":
-        if len(hi) == 2 and len(lo) == 2:
-            return _bisectors(q[hi[0]], q[hi[1]], q[lo[0]], q[lo[1]])
-        return None
-    sup = hi if kind == "mcci" else lo
-    if len(sup) == 2:
-        return 0.5 * (q[sup[0]] + q[sup[1]])
-    if len(sup) == 3:
-        return _circumcentre(q[sup[0]], q[sup[1]], q[sup[2]])
+        cands.append(_bisectors(q[far[0]], q[far[1]], q[near[0]], q[near[1]]))
+    else:
+        sup = far if kind == "mcci" else near
+        cands.append(0.5 * (q[sup[0]] + q[sup[1]]))
+        if len(sup) == 3:
+            cands.append(_circumcentre(q[sup[0]], q[sup[1]], q[sup[2]]))
+    best, best_obj = c, _objective(d, kind)
+    for cand in cands[1:]:
+        if cand is None or np.max(np.abs(cand - c)) > 1e-3 * max(1.0, float(d.max())):
+            continue
+        obj = _objective(np.hypot(q[:, 0] - cand[0], q[:, 1] - cand[1]), kind)
+        if obj < best_obj:
+            best, best_obj = cand, obj
+    return best
+
+
+def surrounds(points: ArrayLike, center_mm: ArrayLike) -> str | None:
+    """None if the points surround ``center_mm`` (every gap in angle under 180 degrees),
+    else the reason the maximum inscribed circle is not defined."""
+    q = np.asarray(points, dtype=float)
+    c = np.asarray(center_mm, dtype=float).reshape(2)
+    ang = np.sort(np.arctan2(q[:, 1] - c[1], q[:, 0] - c[0]))
+    gap = float(np.max(np.diff(np.r_[ang, ang[0] + 2 * np.pi])))
+    if gap >= np.pi:
+        return (f"the points cover less than 180 degrees around the centre (largest gap "
+                f"{np.degrees(gap):.1f} degrees); the maximum inscribed circle is not defined")
     return None
 
 
 def _check_surrounded(q: np.ndarray, c: np.ndarray, kind: str) -> None:
-    ang = np.sort(np.arctan2(q[:, 1] - c[1], q[:, 0] - c[0]))
-    gap = float(np.max(np.diff(np.r_[ang, ang[0] + 2 * np.pi])))
-    if gap >= np.pi:
-        raise InputError(
-            f"{kind}: the points cover less than 180 degrees around the centre "
-            f"(largest gap {np.degrees(gap):.1f} degrees); the "
-            "maximum inscribed circle is not defined")
+    reason = surrounds(q, c)
+    if reason is not None:
+        raise InputError(f"{kind}: {reason}")
 
 
 def _tight(slack: np.ndarray, k: int, tol: float) -> np.ndarray:
@@ -236,16 +260,15 @@ def fit_chebyshev(points: ArrayLike, *, kind: str, start_mm: ArrayLike | None = 
                 break
     else:
         raise ComputationError(f"{kind} fit did not converge in {_MAX_ITER} iterations")
-    polished = _polish(q, c, d, kind)
-    if polished is not None:
-        d_pol = np.hypot(q[:, 0] - polished[0], q[:, 1] - polished[1])
-        if _objective(d_pol, kind) <= obj:
-            c, d, obj = polished, d_pol, _objective(d_pol, kind)
-    # certificate: the programme about c on a working set holding the extremes,
-    # with a trust region far wider than any step it takes
+    c = _polish(q, c, d, kind)
+    d = np.hypot(q[:, 0] - c[0], q[:, 1] - c[1])
+    obj = _objective(d, kind)
+    # certificate: the programme about c on a working set holding the extremes, in a
+    # trust region of 1e-6 x the size of the point set (a wide region would let the
+    # linearisation's error along a flat direction of a two-point support pass for a gain)
     work = np.unique(np.concatenate([work, _extremes(d, kind, _WORKING)]))
-    step, value, slack, idx = _lp(q, c, work, kind, 0.5 * scale)
-    gap = obj - (-value if kind == "mici" else value)
+    step, value, slack, idx = _lp(q, c, work, kind, 1e-6 * scale)
+    gap = obj - value
     if gap * 1e3 > 1e-6:
         raise ComputationError(
             f"{kind} fit is not certified optimal (gap {gap * 1e3:.3g} µm)")

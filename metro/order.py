@@ -1,9 +1,15 @@
 """Ordering scattered contour points along the contour.
 
 Closed contours (a hole, an outline) are ordered by their angle about the centroid,
-counter-clockwise; open ones (an arc, a corner) by a nearest-neighbour chain that
-starts at one end. ``closed=None`` decides from the angular coverage: a contour whose
-points leave no angular gap wider than ``max_gap_deg`` about their centroid is closed.
+counter-clockwise — unless the contour is not star-shaped about its centroid (an L-shaped
+outline, a slot), which the angle order betrays by zigzagging: when the nearest-neighbour
+loop is more than 1.2 times shorter, it is used instead. Open contours (an arc, a corner)
+are ordered by a nearest-neighbour chain that starts at one end.
+
+``closed=None`` decides: a contour is closed when its points leave no angular gap wider
+than ``max_gap_deg`` about their centroid and, ordered by angle, its longest step (the
+closing one included) is at most 5 times the median step or 2.5 times the second longest
+(an open arc has one long closing chord).
 """
 
 from __future__ import annotations
@@ -64,6 +70,10 @@ def angular_gap_deg(points: ArrayLike) -> float:
     return float(np.degrees(gaps.max()))
 
 
+def _loop_length(q: NDArray[np.float64]) -> float:
+    return float(np.sum(np.linalg.norm(q - np.roll(q, 1, axis=0), axis=1)))
+
+
 def _chain(p: NDArray[np.float64], start: int) -> NDArray[np.int64]:
     """Greedy nearest-neighbour walk from ``start`` over all points."""
     from scipy.spatial import cKDTree
@@ -113,10 +123,10 @@ def order_points(points: ArrayLike, *, closed: bool | None = None, method: str =
     Examples
     --------
     >>> import numpy as np
-    >>> t = np.array([3.0, 0.5, 2.0, 5.0, 1.0, 4.0])
+    >>> t = np.radians([90, 0, 270, 180, 45, 315, 225, 135])
     >>> o = order_points(np.column_stack([np.cos(t), np.sin(t)]))
     >>> o.closed, o.index.tolist()
-    (True, [1, 4, 2, 0, 5, 3])
+    (True, [1, 4, 0, 7, 3, 6, 2, 5])
     """
     if method not in METHODS:
         raise InputError(f"method: unknown ordering {method!r}; expected one of "
@@ -131,10 +141,17 @@ def order_points(points: ArrayLike, *, closed: bool | None = None, method: str =
         big = np.sort(steps)[-2:]
         closed = bool(gap < max_gap_deg and (big[1] <= 5.0 * np.median(steps)
                                              or big[1] <= 2.5 * big[0]))
+    chosen = method
     if method == "auto":
         method = "angle" if closed else "chain"
     if method == "angle":
         idx = by_angle
+        if chosen == "auto":
+            # a closed contour that is not star-shaped about its centroid (an L, a slot)
+            # zigzags when ordered by angle: the chain is then much shorter; take it
+            chain = _chain(p, int(by_angle[0]))
+            if _loop_length(p[idx]) > 1.2 * _loop_length(p[chain]):
+                idx, method = chain, "chain"
     else:
         # start anywhere, walk to the far end, then chain again from that end
         centroid_far = int(np.argmax(np.linalg.norm(p - p.mean(axis=0), axis=1)))

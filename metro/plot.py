@@ -78,10 +78,9 @@ def plot_polar_deviation(evaluation: Any, *, ax: Any = None, magnification: floa
     base = prof.radius_mm
     tol = evaluation.tolerance_um if tolerance_um is None else tolerance_um
     grid = np.linspace(0, 2 * np.pi, 721)
-    refs = {m: reference_circle_deviation_mm(getattr(evaluation.circles, m).center_mm,
-                                             getattr(evaluation.circles, m).radius_mm, grid,
+    refs = {m: reference_circle_deviation_mm(fit.center_mm, fit.radius_mm, grid,
                                              origin_mm=prof.center_mm, base_radius_mm=base)
-            for m in ("lsci", "mzci", "mici", "mcci")}
+            for m, fit in evaluation.circles.available().items()}
     biggest = max(float(np.max(np.abs(prof.deviation_mm))),
                   max(float(np.max(np.abs(v))) for v in refs.values()),
                   (tol or 0.0) * 1e-3 / 2)

@@ -354,6 +354,9 @@ def _circle_markdown(ev: CircleEvaluation, plots: dict[str, str]) -> list[str]:
              "mici": "MICI (maximum inscribed)", "mcci": "MCCI (minimum circumscribed)"}
     for m, name in names.items():
         f = getattr(c, m)
+        if f is None:
+            lines.append(f"| {name} | — | — | — | not defined: {c.undefined.get(m, '')} |")
+            continue
         lines.append(f"| {name} | {f.center_mm[0]:.5f} | {f.center_mm[1]:.5f} | "
                      f"{f.radius_mm:.5f} | {f.ront_um:.3f} |")
     lines += ["", f"LSCI: RONp {c.lsci.ronp_um:.3f} µm, RONv {c.lsci.ronv_um:.3f} µm, "

@@ -187,14 +187,19 @@ def bulge_polylines(polylines: list[tuple[Any, Any, bool]], *,
     length = np.bincount(poly, weights=seg_len, minlength=len(pts))
     # points per polyline, plus its final end point (the last segment's end)
     per_poly = np.bincount(poly, weights=m, minlength=len(pts)).astype(np.int64)
-    bounds = np.cumsum(per_poly)
-    last_seg_end = p1[np.cumsum(nseg) - 1]
-    flats = []
-    for k in range(len(pts)):
-        chunk = out[bounds[k] - per_poly[k]:bounds[k]]
-        flats.append(Flat(points=np.vstack([chunk, last_seg_end[k:k + 1]]),
-                          area_correction_mm2=float(corr[k]), length_mm=float(length[k])))
-    return flats
+    # one array with each polyline's final end point after its own points
+    size = per_poly + 1
+    ends = np.cumsum(size)
+    full = np.empty((int(ends[-1]), 2))
+    slot = np.ones(len(full), dtype=bool)
+    slot[ends - 1] = False
+    full[slot] = out
+    full[ends - 1] = p1[np.cumsum(nseg) - 1]
+    starts = (ends - size).tolist()
+    stops = ends.tolist()
+    cl, ll = corr.tolist(), length.tolist()
+    return [Flat(points=full[a:b], area_correction_mm2=c_, length_mm=l_)
+            for a, b, c_, l_ in zip(starts, stops, cl, ll, strict=True)]
 
 
 def ellipse(center: tuple[float, float], major: tuple[float, float], ratio: float,

@@ -1,9 +1,9 @@
 """Read a nesting plan from a DXF file (ezdxf), exactly.
 
 Entities: LINE, ARC, CIRCLE, ELLIPSE, LWPOLYLINE (with bulges), POLYLINE (2D and 3D, R12
-too), SPLINE, and INSERT of blocks (nested, scaled, rotated, mirrored; non-uniformly scaled
-arcs become ellipses). TEXT, MTEXT, ATTRIB, DIMENSION, LEADER, POINT and HATCH are left out and
-counted; other entities are reported as ``unsupported_entity``.
+too), SPLINE, and INSERT of blocks (also MINSERT arrays; nested, scaled, rotated, mirrored;
+non-uniformly scaled arcs become ellipses). TEXT, MTEXT, ATTRIB, DIMENSION, LEADER, POINT
+and HATCH are left out and counted; other entities are reported as ``unsupported_entity``.
 
 Curves are flattened to the chordal tolerance ``chord_tolerance_mm`` (default 0.001 mm) and
 the exact area between each chord and its arc is added back (:mod:`nesting.curves`), so areas
@@ -120,7 +120,11 @@ def _entities(layout: Iterable[Any], depth: int = 0,
         if e.dxftype() == "INSERT":
             if depth > 32:
                 raise InputError(f"block {e.dxf.name}: nested more than 32 levels deep")
-            yield from _entities(e.virtual_entities(), depth + 1, layer)
+            if e.mcount > 1:  # MINSERT: a rows x columns array of the block
+                for single in e.multi_insert():
+                    yield from _entities(single.virtual_entities(), depth + 1, layer)
+            else:
+                yield from _entities(e.virtual_entities(), depth + 1, layer)
         else:
             yield e, layer
 
@@ -390,7 +394,7 @@ def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
     polys = np.full(len(rings), None, dtype=object)
     if ok.any():
         sel = np.flatnonzero(ok)
-        keep = np.isin(ring_of, sel)
+        keep = ok[ring_of]
         lr = shapely.linearrings(coords[keep], indices=ring_of[keep])
         polys[sel] = shapely.polygons(lr)
         convex = np.array([c for *_, c in pending], dtype=bool)

@@ -5,7 +5,8 @@ bit depth and resolution metadata (PNG ``pHYs``, JFIF density, TIFF ``XResolutio
 ``YResolution`` / ``ResolutionUnit``, BMP pixels per metre) without decoding the pixels, so
 that :func:`read_grey` can refuse an image above the pixel limit *before* OpenCV allocates
 it. :func:`read_grey` then decodes with OpenCV (TIFF: first page; 8 or 16 bit; grey, colour
-or with alpha, which is composited over white) and returns one grey channel.
+or with alpha, which is composited over white) and returns one grey channel (for colour: the
+darkest channel, see :func:`to_grey`).
 
 Example
 -------
@@ -234,13 +235,22 @@ def check_size(header: ImageHeader, max_pixels: int, *, name: str) -> None:
             f"more than the limit of {max_pixels}; downscale it or raise max_pixels")
 
 
+def _darkest(bgr: NDArray[Any]) -> NDArray[Any]:
+    import cv2
+
+    b, g, r = cv2.split(bgr)
+    return cv2.min(cv2.min(b, g), r)
+
+
 def to_grey(img: NDArray[Any]) -> NDArray[Any]:
     """One grey channel from a decoded OpenCV image (BGR/BGRA/grey; 8 or 16 bit).
 
-    Alpha is composited over white (a transparent background reads as paper). Float images
-    are taken as 0..1 and converted to 16 bit.
+    Colour: the darkest channel of each pixel. An anti-aliased line of any saturated colour
+    (red, blue, green CAD pens) on white then reads as full ink, and the grey value stays
+    linear in the pixel's coverage (a luma conversion would give a green line a third of the
+    ink of a blue one). Alpha is composited over white (a transparent background reads as
+    paper). Float images are taken as 0..1 and converted to 16 bit.
     """
-    import cv2
 
     if img.dtype.kind == "f":
         img = np.clip(np.nan_to_num(img, nan=1.0), 0.0, 1.0)
@@ -253,12 +263,12 @@ def to_grey(img: NDArray[Any]) -> NDArray[Any]:
         return img[:, :, 0]
     if img.ndim == 3 and img.shape[2] == 4:
         full = 255 if img.dtype == np.uint8 else 65535
-        grey = cv2.cvtColor(img[:, :, :3], cv2.COLOR_BGR2GRAY).astype(np.float32)
+        grey = _darkest(img[:, :, :3]).astype(np.float32)
         alpha = img[:, :, 3].astype(np.float32) / full
         out = grey * alpha + full * (1.0 - alpha)
         return np.round(out).astype(img.dtype)
     if img.ndim == 3 and img.shape[2] == 3:
-        return cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+        return _darkest(img)
     raise InputError(f"unsupported image layout {img.shape}")
 
 

@@ -163,7 +163,9 @@ def plot_overlay(image: Any, plan: Plan, *, ax: Any = None) -> Any:
                Patch(color=np.array(COLOURS["hole"]) / 255,
                      label=f"holes ({sum(len(p.holes) for p in plan.parts)})"),
                Patch(color=np.array(COLOURS["blob"]) / 255, label=f"ignored ({n_blobs})")]
-    ax.legend(handles=handles, loc="upper right", fontsize="small")
+    # outside the image, so that it hides no part (bbox_inches="tight" keeps it in the PNG)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small",
+              borderaxespad=0.0)
     ax.set_xlabel("column [px]")
     ax.set_ylabel("row [px]")
     ax.set_title(f"{os.path.basename(plan.source)}: segmentation")

@@ -409,10 +409,14 @@ def reading_order(polygons: Iterable[Polygon]) -> list[int]:
 
     Top edges equal within 1e-6 of the larger extent count as ties.
     """
+    import numpy as np
+    import shapely
+
     polys = list(polygons)
     if not polys:
         return []
-    bounds = [p.bounds for p in polys]
-    span = max(max(b[2] - b[0], b[3] - b[1]) for b in bounds) or 1.0
+    b = shapely.bounds(np.array(polys, dtype=object))
+    span = float(max(np.max(b[:, 2] - b[:, 0]), np.max(b[:, 3] - b[:, 1]))) or 1.0
     q = 1e-6 * span
-    return sorted(range(len(polys)), key=lambda i: (-round(bounds[i][3] / q), bounds[i][0]))
+    top = -np.round(b[:, 3] / q)
+    return np.lexsort((b[:, 0], top)).tolist()

@@ -60,15 +60,26 @@ def plot_utilisation(result: Utilisation, *, ax: Any = None, numbers: bool = Tru
     sheet = plan.sheet.outline
     ax.add_patch(PathPatch(_ring_path([np.asarray(sheet.exterior.coords)]), facecolor=SHEET_COLOUR,
                            edgecolor="black", lw=1.0, label="sheet"))
+    from shapely.geometry.polygon import orient
+
     for k, p in enumerate(plan.parts):
-        rings = [np.asarray(p.outer.exterior.coords)] + [np.asarray(h.exterior.coords)
-                                                         for h in p.holes]
+        # outer counter-clockwise, holes clockwise: matplotlib's nonzero rule leaves holes open
+        poly = orient(p.polygon if p.holes else p.outer, sign=1.0)
+        rings = [np.asarray(poly.exterior.coords)] + [np.asarray(r.coords)
+                                                      for r in poly.interiors]
         ax.add_patch(PathPatch(_ring_path(rings), facecolor=PART_COLOUR, edgecolor="black",
                                lw=0.5, alpha=0.85, label="parts" if k == 0 else None))
     if numbers and len(result.parts) <= 300:
-        for m in result.parts:
-            ax.annotate(str(m.id), m.centroid_mm, ha="center", va="center", fontsize=7,
-                        color="white")
+        from shapely.geometry import Point
+
+        for m, p in zip(result.parts, plan.parts, strict=True):
+            at = m.centroid_mm
+            if p.holes and not p.polygon.contains(Point(at)):  # e.g. a flange: label on material
+                q = p.polygon.representative_point()
+                at = (q.x, q.y)
+            ax.annotate(str(m.id), at, ha="center", va="center", fontsize=7, color="black",
+                        bbox={"boxstyle": "round,pad=0.15", "fc": "white", "alpha": 0.7,
+                              "lw": 0})
     fr = result.free_rectangle
     if fr is not None and fr.area_mm2 > 0:
         ax.add_patch(Rectangle((fr.x_mm, fr.y_mm), fr.width_mm, fr.height_mm, fill=False,

@@ -333,18 +333,17 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
                 problems=tuple(problems), scale=scale, source_units="px", info=info)
 
 
-def _stroke_centres(c: NDArray[np.float64], lo: float, hi: float, reach: int,
-                    axis: int) -> float | None:
-    """Median over the middle lines of the ink-weighted centre of the stroke near ``lo``/``hi``.
+def _stroke_centres(grey: NDArray, lut: NDArray[np.float64], lo: float, hi: float,
+                    reach: int, lines: slice) -> float | None:
+    """Distance between the ink-weighted centres of the vertical strokes near columns lo, hi.
 
-    ``c`` is the ink coverage (rows along ``axis``); returns ``hi - lo`` between the two
-    stroke centres, or None when a strip holds no ink.
+    Median over the image rows ``lines``; None when a strip holds no ink.
     """
-    n = c.shape[1 - axis]
     out = []
     for edge in (lo, hi):
-        a, b = max(int(np.floor(edge - reach)), 0), min(int(np.ceil(edge + reach)), n)
-        strip = c[:, a:b] if axis == 0 else c[a:b, :].T
+        a = max(int(np.floor(edge - reach)), 0)
+        b = min(int(np.ceil(edge + reach)), grey.shape[1])
+        strip = lut[grey[lines, a:b]]
         w = strip.sum(axis=1)
         ok = w > 0.5
         if ok.sum() < 3:
@@ -371,8 +370,8 @@ def _sheet_size_px(seg: Segmentation, sheet_px: Polygon,
         reach = int(np.ceil(seg.stroke_px)) + 3
         r0, r1 = int(miny + 0.1 * hb), int(maxy - 0.1 * hb)
         c0, c1 = int(minx + 0.1 * wb), int(maxx - 0.1 * wb)
-        w = _stroke_centres(lut[grey[r0:r1, :]], minx, maxx, reach, axis=0)
-        h = _stroke_centres(lut[grey[:, c0:c1]].T, miny, maxy, reach, axis=0)
+        w = _stroke_centres(grey, lut, minx, maxx, reach, slice(r0, r1))
+        h = _stroke_centres(grey.T, lut, miny, maxy, reach, slice(c0, c1))
         if w is not None and h is not None:
             return w, h
     if rect:

@@ -92,9 +92,11 @@ def _dedupe(loops: list[Loop], tol: float) -> tuple[list[Loop], int]:
     keep = []
     dup = 0
     q = max(tol, 1e-9)
-    for loop in loops:
-        b = loop.polygon.bounds
-        key = (*(round(v / q) for v in b), f"{loop.area:.9g}")
+    if not loops:
+        return keep, 0
+    bounds = np.round(shapely.bounds(np.array([lp.polygon for lp in loops], dtype=object)) / q)
+    for loop, b in zip(loops, bounds.tolist(), strict=True):
+        key = (*b, f"{loop.area:.9g}")
         if key in seen:
             dup += 1
             continue
@@ -247,6 +249,13 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
                     sheet = Sheet(outline=polys[top[0]], source="outline", width_mm=float(w),
                                   height_mm=float(h), area_mm2_measured=pool[top[0]].area_mm2)
                     offset = 1
+                elif polys[top[0]].equals(shapely.envelope(polys[top[0]])) and (depth > 0).any():
+                    problems.append(Problem(
+                        code="sheet_size_mismatch",
+                        message=f"the outermost contour is a {b[2] - b[0]:g} x {b[3] - b[1]:g} mm "
+                                f"rectangle, not --sheet {w:g}x{h:g}; it is taken as a part "
+                                "(if it is the sheet outline, check --sheet)",
+                        where=pool[top[0]].where))
             if sheet is None:
                 if not pool:
                     raise InputError(f"{source}: no closed contours found")

@@ -87,7 +87,7 @@ def quote_markdown(q: dict[str, Any]) -> list[str]:
     cur = q["currency"]
     lines = ["## Quote", "", f"Material {q['material']}, {q['thickness_mm']} mm; "
              f"config `{q['config']}`.", "", "| item | value |", "|---|---|"]
-    for key, label in (("material_cost", "material"), ("machine_cost", "machine time"),
+    for key, label in (("material_cost", "material"), ("machine_cost", "machine (time x rate)"),
                        ("setup_cost", "setup"), ("subtotal", "subtotal"),
                        ("margin", f"margin ({q['margin_percent']} %)"), ("total", "**total**")):
         lines.append(f"| {label} | {q[key]} {cur} |")

@@ -168,7 +168,7 @@ def _centroids(plan: Plan) -> np.ndarray:
     return c / a[:, None]
 
 
-def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 400) -> Utilisation:
+def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 256) -> Utilisation:
     """Compute the utilisation metrics of ``plan``.
 
     Parameters

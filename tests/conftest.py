@@ -1,7 +1,16 @@
-"""Test-suite set-up shared by all packages: headless plotting, no stray figures."""
+"""Test-suite set-up shared by all packages: headless plotting, no stray figures.
 
-import matplotlib
-import pytest
+BLAS threads are limited to one: the suite's linear algebra is small, and on a loaded 2-core
+machine OpenBLAS's thread start-up made such calls 20-30x slower.
+"""
+
+import os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import matplotlib  # noqa: E402
+import pytest  # noqa: E402
 
 matplotlib.use("Agg")
 

@@ -47,6 +47,24 @@ def feature_summary(features: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+def _feature_value(f: dict[str, Any]) -> float:
+    """The deviation a feature is judged by [µm] (arcs: the larger radius extreme)."""
+    if f["feature"] == "arc":
+        return max(abs(f["radius_min_um"]), abs(f["radius_max_um"]))
+    return abs(f["deviation_um"] if f["feature"] == "corner" else f["max_deviation_um"])
+
+
+def verdict(features: list[dict[str, Any]], simulation: dict[str, Any],
+            tolerance_um: float) -> dict[str, Any]:
+    """Pass when the contour error of the cut stays within ``tolerance_um``."""
+    out = [{"feature": f["feature"], "index": f["index"], "line": f["line"],
+            "deviation_um": _feature_value(f)} for f in features
+           if not math.isnan(_feature_value(f)) and _feature_value(f) > tolerance_um]
+    max_abs = simulation["contour_error_um"]["max_abs"]
+    return {"tolerance_um": tolerance_um, "max_abs_um": max_abs,
+            "pass": max_abs <= tolerance_um, "out_of_tolerance": out}
+
+
 def summary_lines(doc: dict[str, Any]) -> list[str]:
     """Plain-text summary of a simulation document."""
     s = doc["simulation"]
@@ -65,7 +83,19 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f" roundness {_f(fs['worst_arc_roundness_um'])} µm), {fs['n_corners']} corners "
         f"(worst {_f(fs['worst_corner_deviation_um'])} µm), {fs['n_straights']} straights "
         f"(worst {_f(fs['worst_straight_deviation_um'])} µm)",
-    ]
+    ] + _verdict_lines(doc.get("verdict"))
+
+
+def _verdict_lines(v: dict[str, Any] | None) -> list[str]:
+    if v is None:
+        return []
+    if v["pass"]:
+        return [f"  verdict: PASS, max |e| {v['max_abs_um']:.2f} µm <= {v['tolerance_um']:g} µm"]
+    where = ", ".join(f"{o['feature']} line {o['line']} ({o['deviation_um']:.1f} µm)"
+                      for o in v["out_of_tolerance"][:10])
+    more = len(v["out_of_tolerance"]) - 10
+    return [f"  verdict: FAIL, max |e| {v['max_abs_um']:.2f} µm > {v['tolerance_um']:g} µm: "
+            + where + (f" and {more} more" if more > 0 else "")]
 
 
 def feature_rows(features: list[dict[str, Any]]) -> list[str]:
@@ -108,6 +138,9 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
               help="Analog sub-steps per CNC period (friction, current clamp).")
 @click.option("--magnification", type=click.FloatRange(min=1.0), default=None,
               help="Magnification of the deviation map (default: automatic).")
+@click.option("--tolerance-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
+              help="Verdict: exit 1 when the contour error of the cut exceeds this [µm] "
+                   "anywhere (the features out of tolerance are listed).")
 @dwell_option
 @in_position_option
 @json_option
@@ -117,6 +150,7 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
             td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
             split: str, substeps: int, magnification: float | None,
+            tolerance_um: float | None,
             dwell_p_units: str, in_position_s: float, as_json: bool, out_dir: Any,
             overwrite: bool) -> None:
     from feeddrive.plan import plan_program, sample_plan
@@ -151,15 +185,19 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
            "program": program.to_dict(), "time": plan.to_dict(),
            "simulation": sim.summary(), "feature_summary": feature_summary(features),
            "features": features}
+    if tolerance_um is not None:
+        doc["verdict"] = verdict(features, doc["simulation"], tolerance_um)
     if out_dir is not None:
         _write_report(sim, doc, out_dir, overwrite, magnification)
     if as_json:
         echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    else:
+        for line in summary_lines(doc):
+            click.echo(line)
+        if out_dir is not None:
+            click.echo(f"report written to {out_dir}")
+    if tolerance_um is not None and not doc["verdict"]["pass"]:
+        ctx.exit(1)
 
 
 def _write_report(sim: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool,
@@ -194,6 +232,7 @@ def _write_report(sim: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool,
               "## Features of the cut", "", *feature_rows(doc["features"]), ""]
         if doc["program"]["problems"]:
             md += ["## Reader warnings", ""] + [
-                f"- line {p['line']}: {p['message']} [{p['code']}]"
+                f"- {'line ' + str(p['line']) if p['line'] is not None else 'program'}: "
+                f"{p['message']} [{p['code']}]"
                 for p in doc["program"]["problems"]] + [""]
         atomic_write(tmp / "report.md", "\n".join(md))

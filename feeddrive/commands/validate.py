@@ -16,7 +16,7 @@ UNITS = {"rows.thesis": "rows.unit", "rows.ours": "rows.unit",
          "table_5_5_fits.radius_std_error_mm": "mm",
          "table_5_5_fits.radial_deviation_about_origin_um": "um"}
 PLOTS = ("verdicts", "constants", "table_5_5", "circle_polar", "circle_kpy15_polar",
-         "corner_sets")
+         "corner_sets", "corner_sets_ideal")
 
 
 @click.group(name="validate", help="Check the toolkit against published results.")
@@ -28,7 +28,7 @@ def _fmt(x: Any) -> str:
     if x is None:
         return "-"
     if isinstance(x, float):
-        return f"{x:.6g}"
+        return f"{x:.10g}"
     return str(x)
 
 
@@ -40,9 +40,12 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         lines.append(f"  {kind}: {c['agrees']} agree, {c['differs']} differ")
     lines.append("")
     for r in doc["rows"]:
-        unit = f" {r['unit']}" if r["unit"] else ""
-        lines.append(f"{r['verdict']:8s} {r['id']:22s} thesis {_fmt(r['thesis'])}{unit}; ours "
-                     f"{_fmt(r['ours'])}{unit}" + (f"  [{r['reason']}]" if r["reason"] else ""))
+        def val(x: Any, r: dict = r) -> str:
+            num = isinstance(x, int | float) and r["unit"]
+            return _fmt(x) + (f" {r['unit']}" if num else "")
+
+        lines.append(f"{r['verdict']:8s} {r['id']:22s} thesis {val(r['thesis'])}; ours "
+                     f"{val(r['ours'])}" + (f"  [{r['reason']}]" if r["reason"] else ""))
     for n in doc["notes"]:
         lines.append(f"note: {n}")
     return lines
@@ -64,7 +67,8 @@ def markdown(doc: dict[str, Any]) -> str:
            "| kind | agrees | differs |", "|---|---|---|"]
     out += [f"| {k} | {c['agrees']} | {c['differs']} |" for k, c in doc["counts"].items()]
     out += ["", "![verdicts](verdicts.png)", ""]
-    titles = {"constant": "Constants (chapters 3-4)", "claim": "Claims (chapters 4-5)",
+    titles = {"input": "Machine data (sec. 4.1, 4.3, table 5.1) in the preset",
+              "constant": "Constants (chapters 3-4)", "claim": "Claims (chapters 4-5)",
               "measurement": "Measurements (tables 5.4-5.5)"}
     for kind, title in titles.items():
         rows = [r for r in doc["rows"] if r["kind"] == kind]
@@ -83,7 +87,8 @@ def markdown(doc: dict[str, Any]) -> str:
     out += ["## Plots", "", "![table 5.5](table_5_5.png)", "",
             "![circle, Kpy = Kpx](circle_polar.png)", "",
             "![circle, Kpy = 1.5 Kpx](circle_kpy15_polar.png)", "",
-            "![corner, four settings](corner_sets.png)", ""]
+            "![corner, four settings](corner_sets.png)", "",
+            "![corner, four settings, linear loop](corner_sets_ideal.png)", ""]
     if doc["notes"]:
         out += ["## Notes", "", *[f"- {n}" for n in doc["notes"]], ""]
     return "\n".join(out)
@@ -108,11 +113,13 @@ def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: boo
             plot_path.plot_circle_polar(report.studies[key],
                                         ax=fig.add_subplot(projection="polar"))
             save_figure(fig, tmp / f"{key}_polar.png")
-        if "corner_outer" in report.studies:
-            from feeddrive.plot_corner import plot_corner_deviation_sets
+        from feeddrive.plot_corner import plot_corner_deviation_sets
 
-            ax = plot_corner_deviation_sets(report.studies["corner_outer"])
-            save_figure(ax.figure, tmp / "corner_sets.png")
+        for key, name in (("corner_outer", "corner_sets"),
+                          ("corner_outer_ideal", "corner_sets_ideal")):
+            if key in report.studies:
+                ax = plot_corner_deviation_sets(report.studies[key])
+                save_figure(ax.figure, tmp / f"{name}.png")
         atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
         atomic_write(tmp / "report.md", markdown(doc))
 
@@ -120,11 +127,11 @@ def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: boo
 @command.command(name="thesis", help=(
     "One report with a row for every number and claim of the thesis's chapters 3-5: the "
     "thesis's value, ours, the difference and a verdict (agrees / differs) with a reason. "
-    "Constants (eqs. 3.10-4.70) must agree to the printed digits; claims (sec. 4.5-4.7, "
-    "5.4-5.6) are checked by running the positioning, circle and corner studies; tables 5.4 "
-    "and 5.5 are measurements (table 5.5 fitted with metro's LSCI). --out writes report.md, "
-    "report.json and plots. Exit 1 when a constant differs (claims may differ: that is the "
-    "finding). " + EXIT_CODES_HELP))
+    "Machine data and constants (eqs. 3.10-4.70) must agree to the printed digits; claims "
+    "(sec. 4.5-4.7, 5.4-5.6) are checked by running the positioning, circle and corner "
+    "studies; tables 5.4 and 5.5 are measurements (table 5.5 fitted with metro's LSCI). "
+    "--out writes report.md, report.json and plots. Exit 1 when a machine datum or a "
+    "constant differs (claims may differ: that is the finding). " + EXIT_CODES_HELP))
 @preset_options
 @click.option("--quick", is_flag=True,
               help="Shorter circle simulations (half a revolution); constants unchanged.")
@@ -134,7 +141,9 @@ def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: boo
 def thesis(ctx: click.Context, preset: str, overrides: tuple[str, ...], quick: bool,
            as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.validate import validate_thesis
+    from metro.clikit import check_new_output
 
+    check_new_output(out_dir, overwrite)  # fail before the studies run
     machine = load(preset, overrides)
     state = ctx.find_root().obj
     quiet = getattr(state, "verbosity", 0) < 0

@@ -30,6 +30,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     """Fit a circle or a line."""
     verbosity = getattr(ctx.obj, "verbosity", 0)
     cloud = read_cloud(points_file, units=units, plane=plane, quiet=as_json or verbosity < 0)
+    undefined: dict[str, str] = {}
     if shape == "line":
         from metro.line import fit_line
 
@@ -39,9 +40,10 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
 
         if method == "all":
             feature = {"kind": "circle", **reference_circles(cloud.points).to_dict()}
+            undefined = feature.get("undefined", {})
         else:
             feature = {"kind": "circle", method: fit_circle(cloud.points, method=method).to_dict()}
-        feature = {k: v for k, v in feature.items() if k == "kind" or k in METHODS}
+        feature = {k: v for k, v in feature.items() if k in ("kind", "undefined") or k in METHODS}
     payload = {"input": cloud.to_dict(), "features": [feature]}
     if as_json:
         echo_json(payload, schema="metro.fit/1",
@@ -54,7 +56,9 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
                    f"{feature['straightness_um']:.3f} µm")
         return
     for m in ("lsci", "mzci", "mici", "mcci"):
-        if m in feature:
+        if m in undefined:
+            click.echo(f"{m.upper()}: not defined: {undefined[m]}")
+        elif m in feature:
             f = feature[m]
             extra = (f", RONp {f['ronp_um']:.3f}, RONv {f['ronv_um']:.3f}, "
                      f"RONq {f['ronq_um']:.3f} µm") if m == "lsci" else ""

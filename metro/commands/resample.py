@@ -35,6 +35,8 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
             as_json: bool) -> None:
     """Fit a smoothing spline to POINTS (periodic for a closed contour; outliers reported
     and left out) and write it resampled densely to --out, as CSV or IGES by suffix.
+    3-D points are written in their projection plane's coordinates (x, y for points on
+    z = const; see the plane in `metro info`).
 
     Example: metro resample data/samples/hole-d44.igs --step 0.01 --out dense.csv
     """

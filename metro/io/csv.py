@@ -6,6 +6,8 @@ What it accepts
 * Decimal comma (``1,5;2,5`` or ``1,5<TAB>2,5``) when the delimiter is not a comma.
 * Numbers as a CMM or Fortran writes them: ``1.5``, ``-.5``, ``1.``, ``+3``, ``1.5E-3``,
   ``1.5D-3``. ``nan``, ``inf`` and ``1_000`` are not numbers here.
+* Fields may be quoted (``"1.5","2"``); UTF-8 (with or without BOM), UTF-16 with BOM and
+  Latin-1 text are read.
 * ``#`` starts a comment (whole line or trailing). A comment ``# units: inch`` states the
   units; so does a header such as ``x [mm]``, ``X(inch)`` or ``x_um``.
 * An optional header line; columns named x, y, z (also ``pos_x``, ``X [mm]``, ...) are
@@ -59,9 +61,8 @@ def parse_number(text: str, *, decimal_comma: bool = False) -> float:
 
 
 def _split(line: str, delim: str) -> list[str]:
-    if delim == " ":
-        return line.split()
-    return [f.strip() for f in line.split(delim)]
+    fields = line.split() if delim == " " else line.split(delim)
+    return [f.strip().strip('"').strip("'").strip() for f in fields]
 
 
 def _is_number(field: str, decimal_comma: bool) -> bool:
@@ -152,7 +153,10 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
     units = check_units(units, what=f"{name}: units")
     raw = path.read_bytes()
     try:
-        text = raw.decode("utf-8-sig")
+        if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):
+            text = raw.decode("utf-16")
+        else:
+            text = raw.decode("utf-8-sig")
     except UnicodeDecodeError:
         text = raw.decode("latin-1")
     if "\x00" in text:

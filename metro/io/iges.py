@@ -41,19 +41,22 @@ from os import PathLike
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
-from metro.errors import InputError, UnitsError
+from metro.errors import InputError
 from metro.io.cloud import EntityRecord, PointCloud, Problem, build_cloud, check_units
-
-#: IGES unit flags (global field 14) -> (name, size in mm).
-IGES_UNITS: dict[int, tuple[str, float]] = {
-    1: ("inch", 25.4), 2: ("mm", 1.0), 4: ("ft", 304.8), 5: ("mile", 1609344.0),
-    6: ("m", 1000.0), 7: ("km", 1e6), 8: ("mil", 0.0254), 9: ("um", 1e-3), 10: ("cm", 10.0),
-    11: ("uin", 2.54e-5),
-}
-_UNIT_NAMES = {"INCH": 1, "IN": 1, "MM": 2, "FT": 4, "MI": 5, "M": 6, "KM": 7, "MIL": 8,
-               "UM": 9, "MICRON": 9, "CM": 10, "UIN": 11}
+from metro.io.iges_format import (
+    _SECTIONS,
+    _Err,
+    _field_ints,
+    _int,
+    _parse_global,
+    _read_lines,
+    _units_from_global,
+    to_float,
+    tokenize,
+)
+from metro.io.nurbs import arc_length_samples, bspline_points
 
 ENTITY_NAMES: dict[int, str] = {
     0: "null", 100: "circular arc", 102: "composite curve", 104: "conic arc",
@@ -79,313 +82,31 @@ _COPIOUS_POINT_FORMS = {1: 1, 2: 2, 3: 3, 11: 1, 12: 2, 13: 3, 63: 1}
 _COPIOUS_ANNOTATION = {20: "centerline", 21: "centerline", 31: "section", 32: "section",
                        33: "section", 34: "section", 35: "section", 36: "section",
                        37: "section", 38: "section", 40: "witness line"}
-_NUMBER = re.compile(r"\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eEdD][+-]?\d+)?\s*\Z")
-_HOLLERITH = re.compile(r"\s*(\d+)[Hh]")
-_SECTIONS = "SGDPT"
 
-
-class _Err:
-    """Builds one-line InputErrors naming the file, section and sequence number."""
-
-    def __init__(self, name: str) -> None:
-        self.name = name
-
-    def __call__(self, section: str, seq: int | str, message: str) -> InputError:
-        return InputError(f"{self.name}: {section} section sequence {seq}: {message}")
-
-
-def tokenize(text: str, pd: str = ",", rd: str = ";") -> list[str]:
-    """Split free-format IGES parameter text into fields (Hollerith strings kept whole).
-
-    Reading stops at the record delimiter ``rd``. Hollerith fields are returned with
-    their ``nH`` prefix removed and a leading ``\\x00`` mark so that they cannot be
-    mistaken for numbers; empty fields are ``""``.
-
-    Examples
-    --------
-    >>> tokenize("116,1.5D-3,-.5,1.,0;")
-    ['116', '1.5D-3', '-.5', '1.', '0']
-    >>> tokenize("3HA,B,,2.;")[0]
-    '\\x00A,B'
-    """
-    if "H" not in text and "h" not in text:
-        end = text.find(rd)
-        body = text if end < 0 else text[:end]
-        return [f.strip() for f in body.split(pd)]
-    out: list[str] = []
-    i, n = 0, len(text)
-    while i < n:
-        m = _HOLLERITH.match(text, i)
-        if m:
-            count = int(m.group(1))
-            start = m.end()
-            out.append("\x00" + text[start:start + count])
-            i = start + count
-            while i < n and text[i] == " ":
-                i += 1
-            if i >= n:
-                break
-            ch = text[i]
-            i += 1
-            if ch == rd:
-                return out
-            continue
-        j = i
-        while j < n and text[j] != pd and text[j] != rd:
-            j += 1
-        out.append(text[i:j].strip())
-        if j >= n or text[j] == rd:
-            return out
-        i = j + 1
-    return out
-
-
-def to_float(field: str) -> float:
-    """IGES real: ``1.5D-3`` -> 0.0015; blank -> 0.0 (the IGES default). ValueError otherwise."""
-    if field == "":
-        return 0.0
-    if not _NUMBER.match(field):
-        raise ValueError(f"not a number: {field!r}")
-    return float(field.replace("D", "E").replace("d", "e"))
-
-
-def _int(field: str) -> int:
-    if field == "":
-        return 0
-    value = to_float(field)
-    if not float(value).is_integer():
-        raise ValueError(f"not an integer: {field!r}")
-    return int(value)
-
-
-def _global_delimiters(g: str, err: _Err) -> tuple[str, str, int]:
-    """Parameter and record delimiters from the start of the global section; next index."""
-    pos = 0
-    pd = ","
-    if g.startswith("1H"):
-        pd = g[2]
-        pos = 3
-        if pos < len(g) and g[pos] not in (pd, ";"):
-            raise err("G", 1, f"expected a delimiter after 1H{pd}, got {g[pos]!r}")
-    elif g[:1] not in (",", ""):
-        raise err("G", 1, f"first global field must be 1Hc or empty, got {g[:10]!r}")
-    if g[pos:pos + 1] == ";":
-        return pd, ";", pos
-    pos += 1  # skip the delimiter after field 1
-    rd = ";"
-    if g[pos:pos + 2] == "1H":
-        rd = g[pos + 2]
-        pos += 3
-    if g[pos:pos + 1] not in (pd, rd):
-        raise err("G", 1, f"expected a delimiter after the record delimiter field, "
-                          f"got {g[pos:pos + 1]!r}")
-    return pd, rd, pos
-
-
-_LETTER_INDEX = np.full(256, -1, dtype=np.int64)
-for _k, _c in enumerate(_SECTIONS):
-    _LETTER_INDEX[ord(_c)] = _k
-
-
-def _parse_ints(cols: NDArray[np.uint8]) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
-    """Right-justified integers in fixed columns (rows of bytes); and which rows are valid.
-
-    Blanks count as zeros (a number not right-justified reads wrong, which the sequence
-    checks then report); a row of blanks or with another character is invalid.
-    """
-    digit = (cols >= 48) & (cols <= 57)
-    valid = np.all(digit | (cols == 32), axis=1) & np.any(digit, axis=1)
-    weights = 10 ** np.arange(cols.shape[1] - 1, -1, -1, dtype=np.int64)
-    values = np.where(digit, cols, 48).astype(np.int64) - 48
-    return values @ weights, valid
-
-
-class _PSection:
-    """The P section as an (n, 80) byte array: parameter text and back pointers by slices."""
-
-    def __init__(self, rows: NDArray[np.uint8]) -> None:
-        self.rows = rows
-
-    def __len__(self) -> int:
-        return int(self.rows.shape[0])
-
-    def text(self, a: int, b: int) -> str:
-        return self.rows[a:b, :64].tobytes().decode("latin-1")
-
-    def back_pointers(self, a: int, b: int) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
-        return _parse_ints(self.rows[a:b, 64:72])
-
-
-def _line_array(data: bytes, err: _Err) -> NDArray[np.uint8]:
-    """The file's lines as an (n, 80) uint8 array (fast path for uniform 80-column lines)."""
-    head = data[:400]
-    width = 82 if b"\r\n" in head else 81
-    if len(data) % width == 0 and len(data):
-        arr = np.frombuffer(data, dtype=np.uint8).reshape(-1, width)
-        if np.all(arr[:, -1] == 10) and (width == 81 or np.all(arr[:, -2] == 13)):
-            return arr[:, :80]
-    lines = data.split(b"\n")
-    if lines and lines[-1].strip(b"\r\x1a ") == b"":
-        lines.pop()
-    padded = []
-    for k, line in enumerate(lines, 1):
-        line = line.rstrip(b"\r")
-        if len(line) < 73:
-            raise InputError(f"{err.name}: line {k}: shorter than 73 columns; not fixed-format "
-                             "IGES or truncated")
-        padded.append(line[:80].ljust(80))
-    if not padded:
-        raise InputError(f"{err.name}: empty file")
-    return np.frombuffer(b"".join(padded), dtype=np.uint8).reshape(-1, 80)
-
-
-def _read_lines(data: bytes, err: _Err) -> tuple[dict[str, list[tuple[int, str]]], _PSection]:
-    if data[:1] == b"\x00" or b"\x00" in data[:4096]:
-        raise InputError(f"{err.name}: binary IGES is not supported; export fixed ASCII IGES")
-    arr = _line_array(data, err)
-    letters = arr[:, 72]
-    if np.any(letters == ord("C")):
-        raise InputError(f"{err.name}: compressed IGES (C section) is not supported")
-    idx = _LETTER_INDEX[letters]
-    bad = np.flatnonzero(idx < 0)
-    if len(bad):
-        k = int(bad[0])
-        raise InputError(f"{err.name}: line {k + 1}: column 73 is {chr(letters[k])!r}, "
-                         "expected one of S, G, D, P, T")
-    seq, valid = _parse_ints(arr[:, 73:80])
-    back = np.flatnonzero(np.diff(idx) < 0)
-    if len(back):
-        k = int(back[0]) + 1
-        letter, prev = _SECTIONS[idx[k]], _SECTIONS[idx[k - 1]]
-        raise err(letter, int(seq[k]), f"{letter} line after the {prev} section (sections "
-                                        "must come in the order S G D P T)")
-    sections: dict[str, list[tuple[int, str]]] = {}
-    p_rows = None
-    for i, letter in enumerate(_SECTIONS):
-        rows = np.flatnonzero(idx == i)
-        if len(rows) and not np.all(valid[rows]):
-            k = int(rows[np.flatnonzero(~valid[rows])[0]])
-            text = arr[k, 73:80].tobytes().decode("latin-1").strip()
-            raise err(letter, text or "?", f"line {k + 1}: sequence number {text!r} is not "
-                                           "an integer")
-        wrong = np.flatnonzero(seq[rows] != np.arange(1, len(rows) + 1))
-        if len(wrong):
-            j = int(wrong[0])
-            raise err(letter, int(seq[rows[j]]), f"expected sequence number {j + 1} "
-                                                 "(lines missing or out of order)")
-        if letter == "P":
-            p_rows = arr[rows]
-            sections[letter] = []
-        else:
-            sections[letter] = [(j + 1, arr[r, :72].tobytes().decode("latin-1"))
-                                for j, r in enumerate(rows)]
-    return sections, _PSection(p_rows if p_rows is not None else np.zeros((0, 80), np.uint8))
-
-
-def _parse_global(glines: list[tuple[int, str]], err: _Err) -> tuple[str, str, list[str]]:
-    if not glines:
-        raise err("G", 1, "global section missing")
-    g = "".join(line for _, line in glines)
-    pd, rd, pos = _global_delimiters(g, err)
-    fields = [f"1H{pd}", f"1H{rd}"] + (tokenize(g[pos + 1:], pd, rd)
-                                       if g[pos:pos + 1] == pd else [])
-    return pd, rd, fields
-
-
-def _units_from_global(fields: list[str], problems: list[Problem]) -> tuple[str, float, bool]:
-    """Units name, mm per unit, and whether the file stated them (fields 14, 15)."""
-    def field(i: int) -> str:
-        return fields[i - 1] if len(fields) >= i else ""
-
-    flag_text = field(14)
-    name_text = field(15).lstrip("\x00").strip().upper()
+def _batch_points(dir_entries: dict[int, dict], plines, pd: str, rd: str
+                  ) -> dict[int, tuple[float, float, float]]:
+    """Many one-line point entities (116) read in one pass; {} when anything is unusual
+    (Hollerith text, ``D`` exponents, blanks...), so that the careful path reports it."""
+    cand = [seq for seq, e in dir_entries.items() if e["type"] == 116 and not e["xform"]
+            and e["use"] not in ("01", "05") and e["pcount"] == 1]
+    if len(cand) < 64:
+        return {}
+    rows = plines.rows[np.array([dir_entries[q]["pptr"] - 1 for q in cand]), :64]
+    text = np.hstack([rows, np.full((len(cand), 1), 10, np.uint8)]).tobytes().decode("latin-1")
+    if any(c in text for c in "HhDd_"):
+        return {}
+    p, r = re.escape(pd), re.escape(rd)
+    field = rf"([^{p}{r}\n]*)"
+    found = re.findall(rf"^\s*116\s*{p}{field}{p}{field}{p}{field}[{p}{r}]", text, re.M)
+    if len(found) != len(cand):
+        return {}
     try:
-        flag = _int(flag_text)
+        values = np.array(found, dtype=float)
     except ValueError:
-        raise UnitsError(f"G section: unit flag (field 14) {flag_text!r} is not an integer"
-                         ) from None
-    if flag == 0 and not name_text:
-        problems.append(Problem(code="units-default", where="G field 14",
-                                message="no unit flag; IGES default 1 (inch) used"))
-        return "inch", 25.4, False
-    if flag == 3 or flag == 0:
-        if name_text not in _UNIT_NAMES:
-            raise UnitsError(f"G section: unit name (field 15) {name_text!r} unknown; expected "
-                             f"one of {', '.join(_UNIT_NAMES)}")
-        flag = _UNIT_NAMES[name_text]
-    if flag not in IGES_UNITS:
-        raise UnitsError(f"G section: unit flag (field 14) {flag} unknown; expected 1-11")
-    if name_text and _UNIT_NAMES.get(name_text, flag) != flag:
-        problems.append(Problem(code="units-mismatch", where="G field 15",
-                                message=f"unit name {name_text} disagrees with flag {flag}; "
-                                        "the flag is used"))
-    name, size = IGES_UNITS[flag]
-    return name, size, True
-
-
-def bspline_points(knots: ArrayLike, weights: ArrayLike, control: ArrayLike, degree: int,
-                   t: ArrayLike) -> NDArray[np.float64]:
-    """Evaluate a rational B-spline curve at parameters ``t`` (Cox-de Boor basis).
-
-    Parameters
-    ----------
-    knots : array_like, shape (K + M + 2,)
-        Non-decreasing knot sequence T(-M) ... T(N + M), as IGES entity 126 stores it.
-    weights : array_like, shape (K + 1,)
-        Positive weights.
-    control : array_like, shape (K + 1, 3)
-        Control points.
-    degree : int
-        M >= 0.
-    t : array_like, shape (m,)
-        Parameters in [knots[M], knots[K + 1]].
-
-    Returns
-    -------
-    ndarray, shape (m, 3)
-    """
-    knots = np.asarray(knots, dtype=float)
-    w = np.asarray(weights, dtype=float)
-    cp = np.asarray(control, dtype=float)
-    t = np.atleast_1d(np.asarray(t, dtype=float))
-    p = int(degree)
-    n_ctrl = len(w)
-    lo, hi = knots[p], knots[n_ctrl]
-    t = np.clip(t, lo, hi)
-    span = np.searchsorted(knots, t, side="right") - 1
-    span = np.clip(span, p, n_ctrl - 1)
-    # basis functions N[span-p .. span] (The NURBS Book, algorithm A2.2), vectorised over t
-    basis = np.zeros((len(t), p + 1))
-    basis[:, 0] = 1.0
-    left = np.zeros((len(t), p + 1))
-    right = np.zeros((len(t), p + 1))
-    for j in range(1, p + 1):
-        left[:, j] = t - knots[span + 1 - j]
-        right[:, j] = knots[span + j] - t
-        saved = np.zeros(len(t))
-        for r in range(j):
-            denom = right[:, r + 1] + left[:, j - r]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                temp = np.where(denom != 0, basis[:, r] / denom, 0.0)
-            basis[:, r] = saved + right[:, r + 1] * temp
-            saved = left[:, j - r] * temp
-        basis[:, j] = saved
-    idx = span[:, None] - p + np.arange(p + 1)[None, :]
-    wb = basis * w[idx]
-    den = wb.sum(axis=1)
-    num = np.einsum("mk,mkd->md", wb, cp[idx])
-    return num / den[:, None]
-
-
-def _arc_length_samples(curve, t0: float, t1: float, n: int | None,
-                        step: float | None) -> NDArray[np.float64]:
-    if step is None:
-        return curve(np.linspace(t0, t1, n))
-    dense_t = np.linspace(t0, t1, 2001)
-    dense = curve(dense_t)
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))])
-    m = max(2, int(np.ceil(s[-1] / step)) + 1)
-    return curve(np.interp(np.linspace(0.0, s[-1], m), s, dense_t))
+        return {}
+    if not np.all(np.isfinite(values)):
+        return {}
+    return dict(zip(cand, map(tuple, values.tolist()), strict=True))
 
 
 def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | None = None,
@@ -423,7 +144,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         raise InputError(f"curve_points must be >= 2, got {curve_points}")
     if curve_step_mm is not None and not curve_step_mm > 0:
         raise InputError(f"curve_step_mm must be > 0, got {curve_step_mm}")
-    sections, plines = _read_lines(path.read_bytes(), err)
+    sections, plines, d_rows = _read_lines(path.read_bytes(), err)
     problems: list[Problem] = []
     sizes = {k: len(v) for k, v in sections.items()}
     sizes["P"] = len(plines)
@@ -460,35 +181,53 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                         "(coordinates read as model units)"))
 
     dir_entries: dict[int, dict] = {}
-    for k in range(0, len(dlines), 2):
-        seq = dlines[k][0]
-        f1 = [dlines[k][1][8 * j:8 * j + 8] for j in range(9)]
-        f2 = [dlines[k + 1][1][8 * j:8 * j + 8] for j in range(9)]
-        try:
-            etype, pptr, xform = _int(f1[0].strip()), _int(f1[1].strip()), _int(f1[6].strip())
-            etype2, pcount, form = _int(f2[0].strip()), _int(f2[3].strip()), _int(f2[4].strip())
-        except ValueError as exc:
-            raise err("D", seq, f"directory entry field: {exc}") from None
-        if etype != etype2:
-            raise err("D", seq + 1, f"entity type {etype2} differs from {etype} on line {seq}")
-        status = f1[8].strip().zfill(8)
-        if pptr < 1 or pptr + max(pcount, 1) - 1 > len(plines):
-            raise err("D", seq, f"parameter data pointer {pptr} with {pcount} lines lies outside "
-                                f"the P section ({len(plines)} lines)")
-        dir_entries[seq] = {"type": etype, "pptr": pptr, "pcount": pcount, "form": form,
-                            "xform": xform, "use": status[4:6], "status": status}
+    line1, line2 = d_rows[0::2], d_rows[1::2]
+    fields = {}
+    for name, rows, j in (("type", line1, 0), ("pptr", line1, 1), ("xform", line1, 6),
+                          ("status", line1, 8), ("type2", line2, 0), ("pcount", line2, 3),
+                          ("form", line2, 4)):
+        values, ok = _field_ints(rows[:, 8 * j:8 * j + 8])
+        if not np.all(ok):
+            k = int(np.flatnonzero(~ok)[0])
+            text = rows[k, 8 * j:8 * j + 8].tobytes().decode("latin-1").strip()
+            raise err("D", 2 * k + 1 + (rows is line2), f"directory entry field {j + 1} "
+                                                         f"{text!r} is not an integer")
+        fields[name] = values
+    differ = np.flatnonzero(fields["type"] != fields["type2"])
+    if len(differ):
+        k = int(differ[0])
+        raise err("D", 2 * k + 2, f"entity type {fields['type2'][k]} differs from "
+                                  f"{fields['type'][k]} on line {2 * k + 1}")
+    outside = np.flatnonzero((fields["pptr"] < 1) | (fields["pptr"] + np.maximum(
+        fields["pcount"], 1) - 1 > len(plines)))
+    if len(outside):
+        k = int(outside[0])
+        raise err("D", 2 * k + 1, f"parameter data pointer {fields['pptr'][k]} with "
+                                  f"{fields['pcount'][k]} lines lies outside the P section "
+                                  f"({len(plines)} lines)")
+    # every P line must point back at the directory entry that owns it
+    owner = np.zeros(len(plines), dtype=np.int64)
+    for k, (a, c) in enumerate(zip(fields["pptr"].tolist(), fields["pcount"].tolist(),
+                                   strict=True)):
+        owner[a - 1:a - 1 + c] = 2 * k + 1
+    back, back_ok = plines.back_pointers(0, len(plines))
+    wrong = np.flatnonzero((owner > 0) & ((back != owner) | ~back_ok))
+    if len(wrong):
+        j = int(wrong[0])
+        shown = str(int(back[j])) if back_ok[j] else "?"
+        raise err("P", j + 1, f"belongs to D {shown}, expected D {owner[j]} "
+                              "(inconsistent D-entry pointer)")
+    use_flags = (fields["status"] // 100) % 100
+    for k, (etype, pptr, pcount, form, xform, use) in enumerate(zip(
+            fields["type"].tolist(), fields["pptr"].tolist(), fields["pcount"].tolist(),
+            fields["form"].tolist(), fields["xform"].tolist(), use_flags.tolist(),
+            strict=True)):
+        dir_entries[2 * k + 1] = {"type": etype, "pptr": pptr, "pcount": pcount, "form": form,
+                                  "xform": xform, "use": f"{use:02d}"}
 
     def raw_text(seq: int) -> str:
         e = dir_entries[seq]
-        a, b = e["pptr"] - 1, e["pptr"] - 1 + e["pcount"]
-        back, ok = plines.back_pointers(a, b)
-        wrong = np.flatnonzero((back != seq) | ~ok)
-        if len(wrong):
-            j = int(wrong[0])
-            shown = str(int(back[j])) if ok[j] else "?"
-            raise err("P", a + j + 1, f"belongs to D {shown}, expected D {seq} "
-                                      "(inconsistent D-entry pointer)")
-        return plines.text(a, b)
+        return plines.text(e["pptr"] - 1, e["pptr"] - 1 + e["pcount"])
 
     def params(seq: int, text: str | None = None) -> list[str]:
         e = dir_entries[seq]
@@ -560,13 +299,38 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         return r, tr
 
     chunks: list[NDArray[np.float64]] = []
-    ids: list[NDArray[np.int64]] = []
+    pending: list[tuple[float, float, float]] = []    # points of 116 entities, batched
+    counts: list[int] = []
     entities: list[EntityRecord] = []
-    has_z = False
+    last_point: tuple[float, ...] | NDArray[np.float64] | None = None
     step_model = None if curve_step_mm is None else curve_step_mm / unit_mm
     referenced_xforms = {e["xform"] for e in dir_entries.values() if e["xform"]}
+    batch = _batch_points(dir_entries, plines, pd, rd)
     for seq, e in dir_entries.items():
         etype, form = e["type"], e["form"]
+        if seq in batch:
+            xyz = batch[seq]
+            pending.append(xyz)
+            counts.append(1)
+            entities.append(EntityRecord(entity_type=116, form=form, d_sequence=seq,
+                                         n_points=1, name="point"))
+            last_point = xyz
+            continue
+        if etype == 116 and not e["xform"] and e["use"] not in ("01", "05"):
+            f = params(seq)
+            if len(f) < 4:
+                raise err("P", e["pptr"], f"entity 116 (D {seq}) needs 3 values from "
+                                          f"parameter 2, got {len(f) - 1}")
+            try:
+                xyz = (to_float(f[1]), to_float(f[2]), to_float(f[3]))
+            except ValueError as exc:
+                raise err("P", e["pptr"], f"entity 116 (D {seq}): {exc}") from None
+            pending.append(xyz)
+            counts.append(1)
+            entities.append(EntityRecord(entity_type=116, form=form, d_sequence=seq,
+                                         n_points=1, name="point"))
+            last_point = xyz
+            continue
         label = f"{etype} ({ENTITY_NAMES.get(etype, 'unknown entity')})"
         where = f"D {seq}"
         if etype == 124:
@@ -667,7 +431,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             def curve(t, knots=knots, w=w, cp=cp, m=m):
                 return bspline_points(knots, w, cp, m, t)
 
-            pts = _arc_length_samples(curve, t0, t1, int(curve_points), step_model)
+            pts = arc_length_samples(curve, t0, t1, int(curve_points), step_model)
             if prop[1] == 1 and len(pts) > 2 and np.allclose(pts[0], pts[-1], atol=1e-12,
                                                               rtol=0):
                 pts = pts[:-1]
@@ -677,19 +441,26 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         if e["xform"]:
             r, tr = matrix(e["xform"], (seq,))
             pts = pts @ r.T + tr
-        if etype == 110 and chunks and np.array_equal(chunks[-1][-1], pts[0]):
+        if etype == 110 and last_point is not None and \
+                np.array_equal(np.asarray(last_point), pts[0]):
             pts = pts[1:]
         if len(pts) == 0:
             problems.append(Problem(code="empty-entity", where=where,
                                     message=f"entity {label} has no points"))
             continue
-        has_z = has_z or bool(np.any(pts[:, 2] != 0))
+        if pending:
+            chunks.append(np.array(pending, dtype=float))
+            pending.clear()
         chunks.append(pts)
-        ids.append(np.full(len(pts), len(entities), dtype=np.int64))
+        counts.append(len(pts))
+        last_point = pts[-1]
         entities.append(EntityRecord(entity_type=etype, form=form, d_sequence=seq,
                                      n_points=len(pts), name=ename))
+    if pending:
+        chunks.append(np.array(pending, dtype=float))
     p3 = np.concatenate(chunks) if chunks else np.zeros((0, 3))
-    cid = np.concatenate(ids) if ids else np.zeros(0, dtype=np.int64)
+    cid = np.repeat(np.arange(len(counts), dtype=np.int64), counts)
+    has_z = bool(np.any(p3[:, 2] != 0))
     if units is not None:
         from metro.io.cloud import UNITS_TO_MM
 

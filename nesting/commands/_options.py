@@ -82,10 +82,11 @@ class PlanOptions:
     reference: tuple[float, float, float, float, float] | None = None
     style: str = "auto"
     max_pixels: int | None = None
+    dpi_scale: str | None = None
 
 
 _KEYS = ("sheet", "units", "sheet_layer", "part_layers", "ignore_layers", "open_loops",
-         "chord_tol", "join_tol", "px_per_mm", "reference", "style", "max_pixels")
+         "chord_tol", "join_tol", "px_per_mm", "reference", "style", "max_pixels", "dpi_scale")
 
 
 def plan_options(func: Callable) -> Callable:
@@ -99,7 +100,8 @@ def plan_options(func: Callable) -> Callable:
             part_layers=_layers(v["part_layers"]), ignore_layers=_layers(v["ignore_layers"]),
             open_loops=v["open_loops"], chord_tolerance_mm=v["chord_tol"],
             join_tolerance_mm=v["join_tol"], px_per_mm=v["px_per_mm"],
-            reference=v["reference"], style=v["style"], max_pixels=v["max_pixels"])
+            reference=v["reference"], style=v["style"], max_pixels=v["max_pixels"],
+            dpi_scale=v["dpi_scale"])
         return func(*args, **kwargs)
 
     opts = [
@@ -130,6 +132,9 @@ def plan_options(func: Callable) -> Callable:
                      help="Image drawing style: line drawing or filled plan."),
         click.option("--max-pixels", type=click.IntRange(min=1), default=None,
                      help="Refuse images with more pixels than this (default: the reader's)."),
+        click.option("--dpi-scale", default=None, metavar="1:N",
+                     help="Image scale from the file's DPI metadata and the drawing's print "
+                          "scale (e.g. 1:10)."),
     ]
     for opt in reversed(opts):
         wrapper = opt(wrapper)
@@ -153,7 +158,8 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
     if kind == "dxf":
         image_only = [n for n, v in (("--px-per-mm", opts.px_per_mm),
                                      ("--reference", opts.reference),
-                                     ("--max-pixels", opts.max_pixels)) if v is not None]
+                                     ("--max-pixels", opts.max_pixels),
+                                     ("--dpi-scale", opts.dpi_scale)) if v is not None]
         if opts.style != "auto":
             image_only.append("--style")
         if image_only:
@@ -173,8 +179,9 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
         raise click.UsageError(f"{', '.join(dxf_only)}: for DXF input only, {path} is an image")
     from nesting import raster
 
-    kwargs: dict[str, Any] = {"style": opts.style, "sheet_size": opts.sheet,
-                              "px_per_mm": opts.px_per_mm, "reference": opts.reference}
+    kwargs: dict[str, Any] = {"style": opts.style, "sheet_mm": opts.sheet,
+                              "px_per_mm": opts.px_per_mm, "reference": opts.reference,
+                              "dpi_scale": opts.dpi_scale}
     if opts.max_pixels is not None:
         kwargs["max_pixels"] = opts.max_pixels
     return raster.read_plan_image(path, **kwargs)

@@ -31,13 +31,16 @@ def summary_lines(u: Any) -> list[str]:
 
 
 def warn_problems(plan: Any) -> None:
-    """Reader notes and ignored items as warnings on stderr."""
+    """Reader notes and ignored items as warnings on stderr (logging: ``-q`` hides them)."""
+    import logging
+
+    log = logging.getLogger("nesting")
     for p in plan.problems:
         where = f" ({p.where})" if p.where else ""
-        click.echo(f"nesting: warning: {plan.source}: {p.code}: {p.message}{where}", err=True)
+        log.warning("%s: %s: %s%s", plan.source, p.code, p.message, where)
     if plan.ignored:
-        click.echo(f"nesting: warning: {plan.source}: {len(plan.ignored)} item(s) left out "
-                   "(text, small blobs, open contours; see the report)", err=True)
+        log.warning("%s: %d item(s) left out (text, small blobs, open contours; see the report)",
+                    plan.source, len(plan.ignored))
 
 
 def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
@@ -61,14 +64,13 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
         save_figure(fig, tmp / "plan.png")
         images["plan, parts and free rectangle"] = "plan.png"
         if u.plan.kind == "image":
-            from nesting import raster
+            from nesting.raster import plot_overlay
 
-            overlay = getattr(raster, "plot_overlay", None)  # nest-raster's overlay, if present
-            if overlay is not None:
-                fig, ax = plt.subplots(figsize=(9, 6.5))
-                overlay(u.plan, ax=ax)
-                save_figure(fig, tmp / "overlay.png")
-                images["segmentation overlay"] = "overlay.png"
+            fig, ax = plt.subplots(figsize=(9, 6.5))
+            plot_overlay(u.plan, ax=ax)
+            save_figure(fig, tmp / "overlay.png")
+            images["segmentation overlay: sheet, parts (numbered), holes, ignored blobs"] = \
+                "overlay.png"
         if quote is not None:
             from nesting.quote import plot_quote
 

@@ -159,3 +159,28 @@ def test_in_position_option_adds_the_waits(small):
     assert b["time"]["total_time_s"] == pytest.approx(a["total_time_s"] + 0.1, rel=1e-12)
     text = run("program", "info", small, "--in-position-s", "0.1").stdout
     assert "in-position waits 0.10 s" in text
+
+
+def test_unstable_gains_exit_4(tmp_path):
+    f = tmp_path / "s.nc"
+    f.write_text("G21 G90\nM3 S1\nG1 X20 F2000\nM5\n")
+    result = run("simulate", "program", str(f), "--kp", "400000", "--ideal")
+    assert result.exit_code == 4
+    assert "feeddrive: error: simulation diverged" in result.stderr
+
+
+def test_tolerance_verdict_exit_codes(small):
+    doc = json.loads(run("simulate", "program", small, "--ideal", "--json").stdout)
+    worst = doc["simulation"]["contour_error_um"]["max_abs"]
+    ok = run("simulate", "program", small, "--ideal", "--json", "--tolerance-um",
+             str(worst * 1.01))
+    assert ok.exit_code == 0 and json.loads(ok.stdout)["verdict"]["pass"] is True
+    bad = run("simulate", "program", small, "--ideal", "--json", "--tolerance-um",
+              str(worst * 0.99))
+    assert bad.exit_code == 1  # ran, verdict failed
+    v = json.loads(bad.stdout)["verdict"]
+    assert v["pass"] is False and v["out_of_tolerance"]
+    assert max(o["deviation_um"] for o in v["out_of_tolerance"]) == pytest.approx(worst,
+                                                                                rel=1e-12)
+    text = run("simulate", "program", small, "--ideal", "--tolerance-um", "1")
+    assert text.exit_code == 1 and "verdict: FAIL" in text.stdout

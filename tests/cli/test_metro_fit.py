@@ -91,3 +91,22 @@ def test_fit_nist_file_end_to_end(name):
     fit = doc["features"][0]["lsci"]
     assert fit["center_mm"] == pytest.approx(expected, abs=1e-8)
     assert 2 * fit["radius_mm"] == pytest.approx(ref[6], abs=1e-8)
+
+
+def test_fit_mici_on_short_arc_is_input_error(tmp_path):
+    f = tmp_path / "arc.csv"
+    t = np.linspace(0, np.pi / 2, 40)
+    np.savetxt(f, np.c_[22 * np.cos(t), 22 * np.sin(t)], delimiter=",")
+    res = run(["fit", str(f), "--method", "mici"])
+    assert res.exit_code == 3
+    assert "metro: error: mici: the points cover less than 180 degrees around the centre" \
+        in res.stderr
+    # all four: the MICI is null with the reason, the others are fitted
+    doc = json.loads(run(["fit", str(f), "--json"]).stdout)["features"][0]
+    assert doc["mici"] is None and "less than 180 degrees" in doc["undefined"]["mici"]
+    assert doc["mzci"]["radius_mm"] == pytest.approx(22.0, abs=1e-9)
+    text = run(["fit", str(f)]).stdout
+    assert "MICI: not defined: the points cover less than 180 degrees" in text
+    rep = run(["report", str(f), "--circle", "D44", "--json"])
+    assert rep.exit_code == 0, rep.output
+    assert json.loads(rep.stdout)["features"][0]["mici"] is None

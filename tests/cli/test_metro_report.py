@@ -207,3 +207,13 @@ def test_report_corner_error_message(tmp_path):
     assert res.exit_code == 3
     assert "metro: error: --corner '30;20': expected X,Y or X,Y:inner or X,Y:outer (mm)" \
         in res.stderr
+
+
+def test_report_filter_on_partial_arc_refused(tmp_path):
+    f = tmp_path / "arc.csv"
+    t = np.linspace(0, 1.5 * np.pi, 200)
+    np.savetxt(f, np.c_[22 * np.cos(t), 22 * np.sin(t)], delimiter=",")
+    res = run(["report", str(f), "--filter", "50upr"])
+    assert res.exit_code == 3
+    assert ("metro: error: filter: the Gaussian UPR filter needs a closed profile, but the "
+            "points cover only 270 degrees") in res.stderr

@@ -6,8 +6,11 @@ import math
 import ezdxf
 import pytest
 from click.testing import CliRunner
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from nesting.cli import cli
+from nesting.commands._options import Reference, SheetSize
 from nesting.samples import thesis_like_plan, write_dxf
 
 CONTRACT = {"utilisation_percent", "sheet", "parts_area_mm2", "holes_area_mm2", "part_count",
@@ -81,8 +84,10 @@ def test_warnings_for_reader_notes(tmp_path):
     path = dxf(tmp_path, extra=lambda m: m.add_line((10, 90), (30, 90)))
     res = run(["analyze", path, "--json"])
     assert res.exit_code == 0
-    assert "warning" in res.stderr and "open_loop" in res.stderr
+    assert "WARNING" in res.stderr and "open_loop: open contour: gap of" in res.stderr
     json.loads(res.stdout)  # stdout stays one JSON document
+    quiet = CliRunner().invoke(cli, ["-q", "analyze", str(path)])
+    assert quiet.exit_code == 0 and quiet.stderr == ""
 
 
 @pytest.mark.parametrize("args, code, message", [
@@ -130,3 +135,44 @@ def test_help_is_fast_and_lists_options():
     for opt in ("--sheet", "--units", "--sheet-layer", "--part-layers", "--ignore-layers",
                 "--px-per-mm", "--reference", "--style", "--max-pixels", "--json", "--out"):
         assert opt in res.stdout
+
+
+def test_bundled_image_and_dxf_of_the_same_plan_agree(tmp_path):
+    """The thesis-like plan as DXF (exact) and as a 1.45 px/mm line drawing (nest-raster).
+
+    Issue target for line drawings at 1.5 px/mm: within 0.1 percentage point.
+    """
+    from metro.resources import data_path
+
+    png = data_path("samples/thesis-plan.png")
+    d = json.loads(run(["analyze", data_path("samples/thesis-like.dxf"), "--json"]).stdout)
+    res = run(["analyze", png, "--sheet", "600x400", "--json", "--out", tmp_path / "img"])
+    assert res.exit_code == 0, res.stderr
+    i = json.loads(res.stdout)
+    assert i["kind"] == "image" and i["scale_px_per_mm"] == pytest.approx(1.45, rel=0.01)
+    assert i["part_count"] == d["part_count"] == 7 and i["hole_count"] == d["hole_count"]
+    assert abs(i["utilisation_percent"] - d["utilisation_percent"]) < 0.1
+    assert (tmp_path / "img" / "overlay.png").exists()
+
+
+def test_image_option_refused_for_dxf(tmp_path):
+    res = run(["analyze", dxf(tmp_path), "--dpi-scale", "1:10"])
+    assert res.exit_code == 2 and "--dpi-scale: for image input only" in res.stderr
+
+pos = st.floats(0.001, 1e5, allow_nan=False)
+
+
+@settings(max_examples=60, deadline=None)
+@given(pos, pos, st.sampled_from(["x", "X", "*", " x "]), st.sampled_from(["", "mm", " mm"]))
+def test_sheet_size_parser_round_trip(w, h, sep, unit):
+    assert SheetSize().convert(f"{w!r}{sep}{h!r}{unit}", None, None) == (w, h)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(-1e4, 1e4), min_size=4, max_size=4), pos)
+def test_reference_parser_round_trip(xy, d):
+    x1, y1, x2, y2 = xy
+    text = f"{x1!r},{y1!r}, {x2!r},{y2!r}={d!r}mm"
+    if (x1, y1) == (x2, y2):
+        return
+    assert Reference().convert(text, None, None) == (x1, y1, x2, y2, d)

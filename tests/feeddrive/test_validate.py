@@ -13,6 +13,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from feeddrive.errors import InputError
 from feeddrive.params import load_machine
@@ -53,6 +55,27 @@ def test_printed_digits_round_or_truncate():
     assert printed_shown(2730.6666, "2730.7") == ("2730.7", "2730.6")
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.integers(min_value=-10**9, max_value=10**9), st.integers(min_value=0, max_value=6))
+def test_a_value_agrees_with_its_own_print_and_not_two_digits_off(digits, decimals):
+    text = f"{digits / 10**decimals:.{decimals}f}"
+    value = float(text)
+    assert printed_agrees(value, text)
+    off = f"{value + 2 * 10.0**-decimals:.{decimals}f}"
+    assert not printed_agrees(value, off)
+
+
+def test_malformed_csv_line_is_named(tmp_path, monkeypatch):
+    import metro.resources
+
+    bad = tmp_path / "thesis" / "bad.csv"
+    bad.parent.mkdir()
+    bad.write_bytes(b"# comment\na,b,c\n1,2,3\n4,5\n")
+    monkeypatch.setattr(metro.resources, "data_path", lambda rel: tmp_path / rel)
+    with pytest.raises(InputError, match=r"thesis/bad.csv line 4: expected 3 fields"):
+        read_thesis_csv("bad.csv")
+
+
 def test_printed_rejects_non_number():
     with pytest.raises(InputError, match="expected a number"):
         printed_agrees(1.0, "abc")
@@ -68,6 +91,23 @@ def test_every_constant_agrees_to_the_printed_digits(report):
         assert printed_agrees(r.ours, t["value"])
         assert r.difference == pytest.approx(r.ours - float(t["value"]), abs=1e-15)
     assert report.constants_agree
+
+
+def test_preset_holds_the_printed_machine_data(report, mazak):
+    table = read_thesis_csv("chapter4-inputs.csv")
+    rows = rows_of(report, "input")
+    assert [r.id for r in rows] == [f"in-{t['symbol']}" for t in table]
+    assert all(r.verdict == "agrees" for r in rows), [r.id for r in rows if r.verdict != "agrees"]
+    assert report.row("in-J").ours == mazak.axis("x").motor.j_kgm2 == 0.0026
+    assert report.row("in-stroke_y").ours == 1270.0  # table 5.1, the Y axis's field
+
+
+def test_preset_value_names_a_missing_field(mazak):
+    from feeddrive.validate import preset_value
+
+    assert preset_value(mazak, "dac.bits") == 16.0
+    with pytest.raises(InputError, match="field 'x.motor.nope'"):
+        preset_value(mazak, "x.motor.nope")
 
 
 def test_constants_against_closed_forms(report):
@@ -247,3 +287,63 @@ def test_report_document(report):
     doc = report.to_dict()
     assert doc["constants_agree"] is True and doc["quick"] is True
     assert sum(c["agrees"] + c["differs"] for c in doc["counts"].values()) == len(doc["rows"])
+
+
+def test_interpolation_rows_against_closed_forms(report, mazak):
+    # a = F Ts / R; sagitta R (1 - cos(a/2)); step length R a = F Ts (4.57)
+    ts = mazak.cnc.ts_s
+    a = 2000.0 / 60.0 * ts / 30.0
+    chord = report.row("interp-chord")
+    assert chord.ours == pytest.approx(30.0 * (1 - math.cos(a / 2)) * 1000.0, rel=1e-9)
+    assert chord.verdict == ("agrees" if chord.ours < 4.0 else "differs")
+    step = report.row("interp-eq-4-58")
+    assert step.ours == pytest.approx(2000.0 / 60.0 * ts * 1000.0, rel=1e-12)
+    assert step.verdict == "differs"  # 4.58 prints F Ts / pi
+    # 4.46 as printed keeps y = 0 from (30, 0): it never leaves the x axis
+    miss = report.row("interp-eq-4-46")
+    n = round(2 * math.pi * 30.0 / (2000.0 / 60.0 * ts) / 4)
+    x = 30.0 * math.cos(a) ** n
+    assert miss.ours == pytest.approx(math.hypot(x - 30 * math.cos(n * a), 30 * math.sin(n * a)),
+                                      rel=1e-9)
+
+
+def test_kpy15_current_row(report, mazak):
+    from feeddrive.studies.circle import CircleSettings, circle_study
+
+    k15 = circle_study(mazak, CircleSettings(kp=KP_2000, kpy=1.5 * KP_2000, kd=0.0, kff=0.0,
+                                             revolutions=0.5))
+    row = report.row("circle-kpy15-current")
+    assert row.ours == pytest.approx(k15.summary["peak_current_a"]["y"], rel=1e-12)
+    assert row.thesis == 132.0 and row.unit == "A"
+
+
+def test_dead_band_formula_and_the_simulator(mazak):
+    from feeddrive import derived
+    from feeddrive.studies.positioning import run_positioning
+    from feeddrive.validate_claims import dead_band_um
+
+    ax = mazak.axis("y")
+    ld, tr = ax.load, ax.transmission
+    mc = (ld.friction_coefficient * ld.mass_kg * 9.81 * tr.pitch_mm / 1000
+          / (2 * math.pi * tr.ratio * tr.screw_efficiency * tr.gear_efficiency) + ld.preload_nm)
+    ka = derived.ub_v(ax.motor) / mazak.dac.umax_v
+    e_mm = mc * ax.motor.r_ohm / (ax.motor.kt_nm_per_a * ka * 2730.7 * 10 / 2**15)
+    assert dead_band_um(mazak, "y", kp=2730.7) == pytest.approx(e_mm * 1000, rel=1e-12)
+    # the simulated axis with friction comes to rest inside its dead band
+    st = run_positioning(mazak, kp=KP_15000, kd=0.0, kff=0.0)
+    assert abs(st.metrics(0)["final_positioning_error_um"]) <= dead_band_um(
+        mazak, "x", kp=KP_15000)
+
+
+def test_quota_rectangle_linear_loop_keeps_straight_edges(mazak, report):
+    from feeddrive.validate_claims import QUOTA_KPY, quota_rectangle
+
+    # a linear loop follows a straight edge at constant feed without a lateral error:
+    # the quotas do not depend on Kp (0.01 µm: the corners' transients along the edges)
+    lin = quota_rectangle(mazak, kpy=QUOTA_KPY[-1], ideal=True)
+    assert abs(lin["width_error_um"]) < 0.01 and abs(lin["height_error_um"]) < 0.01
+    h = [quota_rectangle(mazak, kpy=k)["height_error_um"] for k in QUOTA_KPY]
+    row = report.row("exp-kpy-model")
+    assert row.ours == " / ".join(f"{v:+.3g}" for v in h)
+    closer = all(abs(b) < abs(a) for a, b in zip(h[:-1], h[1:], strict=True))
+    assert row.verdict == ("agrees" if closer else "differs")

@@ -63,6 +63,9 @@ def test_quarter_arc():
     assert len(mcci.support) == 2
     with pytest.raises(InputError, match="less than 180 degrees"):
         fit_circle(pts, method="mici")
+    rc = reference_circles(pts)
+    assert rc.mici is None and "less than 180 degrees" in rc.undefined["mici"]
+    assert rc.to_dict()["mici"] is None and set(rc.available()) == {"lsci", "mzci", "mcci"}
 
 
 def test_three_lobe_closed_form():

@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.optimize import brentq
 from shapely.geometry import LineString, Point
 
@@ -135,3 +137,17 @@ def test_parse_corner_spec_and_errors():
         measure_corner(line, corner=(5, 0), exclude_mm=5, leg_length_mm=4)
     with pytest.raises(InputError, match="fewer than 10 points"):
         measure_corner(line[:5], corner=(0, 0))
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.floats(-180, 180), st.floats(-200, 200), st.floats(-200, 200))
+def test_corner_measures_are_invariant_under_rigid_motion(angle, dx, dy):
+    s = CornerSample(step_mm=0.05)
+    moved = CornerSample(step_mm=0.05, vertex_mm=(30 + dx, 20 + dy),
+                         leg1_direction_deg=angle, leg2_direction_deg=angle + 90)
+    a = measure_corner(s.points()[:, :2], corner=s.vertex_mm)
+    b = measure_corner(moved.points()[:, :2], corner=moved.vertex_mm)
+    # same noise draws, same shape: only rounding differs (1e-9 mm coordinates)
+    for key in ("bisector_deviation_um", "inscribed_d4_deviation_um", "angle_deg"):
+        assert getattr(b, key) == pytest.approx(getattr(a, key), abs=1e-4)
+    assert b.rounding_radius_mm == pytest.approx(a.rounding_radius_mm, abs=1e-7)

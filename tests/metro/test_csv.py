@@ -25,6 +25,8 @@ def _write(tmp_path, text, name="p.csv"):
     "1,5 2\n-3 4,25\n5 6\n",
     "x, y\n1.5, 2\n-3, 4.25\n5, 6\n",
     "# CMM export\nX [mm];Y [mm]\n1,5;2 # first\n-3;4,25\n\n5;6\n",
+    '"x","y"\n"1.5","2"\n"-3","4.25"\n"5","6"\n',
+    "\ufeffX(mm)\tY(mm)\r\n1,5\t2\r\n-3\t4,25\r\n5\t6\r\n",
 ])
 def test_delimiters_decimal_comma_header_comments(tmp_path, text):
     cloud = read_csv(_write(tmp_path, text))
@@ -32,6 +34,12 @@ def test_delimiters_decimal_comma_header_comments(tmp_path, text):
     assert cloud.points.tolist() == [[1.5, 2.0], [-3.0, 4.25], [5.0, 6.0]]
     assert cloud.skipped == ()
     assert cloud.format == "csv" and cloud.n_points == 3
+
+
+def test_utf16_export(tmp_path):
+    f = tmp_path / "w.txt"
+    f.write_bytes("X;Y\r\n1,5;2\r\n-3;4,25\r\n5;6\r\n".encode("utf-16"))
+    assert read_csv(f).points.tolist() == [[1.5, 2.0], [-3.0, 4.25], [5.0, 6.0]]
 
 
 def test_columns_by_header_name_in_any_order(tmp_path):

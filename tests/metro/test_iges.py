@@ -8,8 +8,10 @@ from scipy.interpolate import BSpline
 
 from metro.errors import InputError, UnitsError
 from metro.io import read_points, write_iges
-from metro.io.iges import bspline_points, read_iges, tokenize
+from metro.io.iges import read_iges
+from metro.io.iges_format import tokenize
 from metro.io.iges_write import iges_text
+from metro.io.nurbs import bspline_points
 
 
 def _global(pd=",", rd=";", units_flag=2, units_name="2HMM", product="4Htest"):
@@ -272,3 +274,40 @@ def test_writer_rejects_bad_input(tmp_path):
         iges_text(np.zeros((3, 4)))
     with pytest.raises(InputError, match="NaN"):
         iges_text([[0, np.nan]])
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.text(st.characters(min_codepoint=32, max_codepoint=126), max_size=12),
+                min_size=1, max_size=5), st.sampled_from([(",", ";"), ("/", "#")]))
+def test_hollerith_strings_may_hold_any_character(strings, delims):
+    pd, rd = delims
+    text = pd.join(f"{len(x)}H{x}" for x in strings) + f"{pd}1.5{rd}junk after the record"
+    fields = tokenize(text, pd, rd)
+    assert fields == ["\x00" + x for x in strings] + ["1.5"]
+
+
+@pytest.mark.parametrize("variant", ["crlf", "no-final-newline", "crlf-no-final-newline",
+                                     "trailing-blank-line"])
+def test_line_endings(tmp_path, variant):
+    text = _iges([(116, 0, "1.,2.,3.", 0), (106, 2, "2,2,1.,2.,3.,4.,5.,6.", 0)])
+    if "crlf" in variant:
+        text = text.replace("\n", "\r\n")
+    if "no-final-newline" in variant:
+        text = text.rstrip("\r\n")
+    if variant == "trailing-blank-line":
+        text += "\n"
+    f = tmp_path / "e.igs"
+    f.write_bytes(text.encode())
+    assert read_iges(f).points_3d.tolist() == [[1, 2, 3], [1, 2, 3], [4, 5, 6]]
+
+
+def test_many_points_fast_path_agrees_and_still_reports_bad_fields(tmp_path):
+    rng = np.random.default_rng(1234)
+    pts = rng.normal(size=(100, 3)) * 50
+    ents = [(116, 0, ",".join(repr(float(v)) for v in p), 0) for p in pts]
+    cloud = _read(tmp_path, _iges(ents))
+    np.testing.assert_array_equal(cloud.points_3d, pts)     # exact: shortest repr read back
+    ents[57] = (116, 0, "1.,nan,2.", 0)
+    with pytest.raises(InputError, match="P section sequence 58: entity 116 \\(D 115\\): "
+                                         "not a number: 'nan'"):
+        _read(tmp_path, _iges(ents))

@@ -72,3 +72,15 @@ def test_forced_closed_and_errors():
         order_points(pts[:2])
     with pytest.raises(InputError, match="shape"):
         order_points(np.zeros((5, 3)))
+
+
+def test_closed_l_shape_is_chained_not_zigzagged():
+    # an L-shaped outline: not star-shaped about its centroid
+    corners = np.array([[0, 0], [20, 0], [20, 5], [5, 5], [5, 20], [0, 20], [0, 0]], float)
+    pts = np.vstack([np.linspace(a, b, 60, endpoint=False)
+                     for a, b in zip(corners[:-1], corners[1:], strict=True)])
+    perm = np.random.default_rng(5).permutation(len(pts))
+    o = order_points(pts[perm], closed=True)
+    q = pts[perm][o.index]
+    steps = np.linalg.norm(q - np.roll(q, 1, axis=0), axis=1)
+    assert o.method == "chain" and steps.max() < 0.5    # every step to a neighbour

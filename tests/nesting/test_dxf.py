@@ -347,3 +347,44 @@ def test_bundled_samples_match_the_generator():
         u = utilisation(read_dxf(data_path(f"samples/{name}.dxf")), remnant=False)
         assert u.utilisation == pytest.approx(factory().exact_utilisation, rel=1e-12)
     assert round(thesis_like_plan().exact_utilisation * 100, 2) == 60.24
+
+
+def test_branch_point_reported(tmp_path):
+    doc, msp = new_doc()
+    for a, b in [((10, 10), (60, 10)), ((60, 10), (60, 40)), ((60, 40), (10, 40)),
+                 ((10, 40), (10, 10)), ((60, 10), (90, 10))]:  # a spur at (60, 10)
+        msp.add_line(a, b)
+    plan = read_dxf(save(doc, tmp_path))
+    branch = [p for p in plan.problems if p.code == "branch_point"]
+    assert len(branch) == 1 and branch[0].where == "x=60.0000 y=10.0000"
+    assert "3 pieces meet at one point" in branch[0].message
+
+
+@pytest.mark.parametrize("xscale, rotation", [(-1.0, 0.0), (-2.0, 30.0), (1.5, 200.0)])
+def test_bulged_polyline_in_mirrored_rotated_block(tmp_path, xscale, rotation):
+    doc, msp = new_doc()
+    blk = doc.blocks.new("STADIUM")
+    # 40 mm straight, half circles r = 10 (bulge 1), and a clockwise hole of radius 3
+    blk.add_lwpolyline([(0, 0, 0, 0, 0), (40, 0, 0, 0, 1), (40, 20, 0, 0, 0),
+                        (0, 20, 0, 0, 1)], format="xyseb", close=True)
+    blk.add_lwpolyline([(20, 13, 0, 0, -1), (20, 7, 0, 0, -1)], format="xyseb", close=True)
+    msp.add_blockref("STADIUM", (150, 100), dxfattribs={"xscale": xscale,
+                                                         "yscale": abs(xscale),
+                                                         "rotation": rotation})
+    _, u = g_of(save(doc, tmp_path))
+    s2 = xscale * xscale
+    assert u.part_count == 1 and u.hole_count == 1
+    assert u.used_area_mm2 == pytest.approx((40 * 20 + math.pi * 100 - math.pi * 9) * s2,
+                                            rel=1e-12)
+
+
+def test_minsert_array_of_blocks(tmp_path):
+    doc, msp = new_doc()
+    blk = doc.blocks.new("WASHER")
+    blk.add_circle((0, 0), 8)
+    blk.add_circle((0, 0), 3)
+    ref = msp.add_blockref("WASHER", (20, 20))
+    ref.grid(size=(3, 4), spacing=(25, 30))  # 3 rows x 4 columns
+    _, u = g_of(save(doc, tmp_path))
+    assert u.part_count == 12 and u.hole_count == 12
+    assert u.used_area_mm2 == pytest.approx(12 * math.pi * (64 - 9), rel=1e-12)

@@ -82,8 +82,11 @@ def test_bmp_and_jfif_density():
 
 def test_colour_and_alpha_become_grey():
     bgr = np.zeros((4, 5, 3), np.uint8)
-    bgr[..., 2] = 255  # pure red: luma 0.299 * 255
-    assert np.all(to_grey(bgr) == 76)
+    bgr[..., 2] = 255  # pure red: its darkest channel is 0, full ink
+    assert np.all(to_grey(bgr) == 0)
+    # a 30 % anti-aliased green line pixel on white: 255 - 0.3 * 255 in the darkest channel
+    px = np.array([[[178, 255, 178]]], np.uint8)
+    assert to_grey(px)[0, 0] == 178
     bgra = np.zeros((4, 5, 4), np.uint8)  # black but fully transparent: reads as white paper
     assert np.all(to_grey(bgra) == 255)
     bgra[..., 3] = 255

@@ -71,7 +71,8 @@ def test_quote_by_hand(config):
     assert sum(a for _, a, _ in q.parts) == q.total
     assert sum(c for _, _, c in q.parts) == q.total
     # by net area: A 7500, B 20000 mm2; by cut length: A 600, B 600 mm
-    assert q.parts[0][1] == pytest.approx(q.total * Decimal(7500) / Decimal(27500), abs=0.01)
+    assert q.parts[0][1] == pytest.approx(q.total * Decimal(7500) / Decimal(27500),
+                                          abs=Decimal("0.01"))
     assert abs(q.parts[0][2] - q.parts[1][2]) <= Decimal("0.01")
     d = q.to_dict()
     assert d["total"] == str(q.total) and d["currency"] == "EUR"

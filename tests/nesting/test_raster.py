@@ -369,3 +369,26 @@ def test_filled_parts_touching_the_frame_are_reported():
     clear = Plan(sheet=plan.sheet, parts=(Part(id=1, outer=box(5, 10, 40, 50)),))
     ok = plan_from_grey(render_plan(clear, px_per_mm=2.0, style="filled").image, px_per_mm=2.0)
     assert ok.problems == ()
+
+
+def test_colour_line_drawing_with_coloured_pens(tmp_path, thesis):
+    """Sheet black, parts red, holes blue (CAD pens), anti-aliased: still within 0.1 pp."""
+    s = 1.5
+    sheet_only = Plan(sheet=thesis.sheet, parts=())
+    outers = Plan(sheet=thesis.sheet, parts=tuple(Part(id=p.id, outer=p.outer) for p in
+                                                   thesis.parts))
+    layers = [render_plan(sheet_only, px_per_mm=s).image,
+              render_plan(outers, px_per_mm=s).image,
+              render_plan(thesis, px_per_mm=s).image]
+    ink = [255 - layer.astype(int) for layer in layers]
+    sheet_ink, part_ink, hole_ink = ink[0], np.clip(ink[1] - ink[0], 0, 255), \
+        np.clip(ink[2] - ink[1], 0, 255)
+    bgr = np.full(layers[0].shape + (3,), 255, int)
+    for pen, layer in (((0, 0, 0), sheet_ink), ((0, 0, 255), part_ink), ((255, 0, 0), hole_ink)):
+        for k in range(3):  # each pen darkens the channels it lacks
+            bgr[..., k] -= (255 - pen[k]) * layer // 255
+    path = tmp_path / "colour.png"
+    cv2.imwrite(str(path), np.clip(bgr, 0, 255).astype(np.uint8))
+    got = read_plan_image(path, px_per_mm=s)
+    assert len(got.parts) == 7 and sum(len(p.holes) for p in got.parts) == 17
+    assert abs(g_of(got) - exact_utilisation(thesis)) * 100 < 0.1

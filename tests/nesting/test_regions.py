@@ -108,3 +108,36 @@ def test_exact_areas_passed_through():
 def test_empty_refused():
     with pytest.raises(InputError, match="no closed contours found"):
         classify([], source="e.dxf")
+
+
+def test_rectangle_outline_of_another_size_than_sheet_option_is_flagged():
+    c = classify(nested_loops(), sheet_size=(800.0, 600.0))
+    assert [p.code for p in c.problems] == ["sheet_size_mismatch"]
+    assert "500 x 300 mm rectangle, not --sheet 800x600" in c.problems[0].message
+    assert c.sheet.source == "option"
+
+
+def test_plan_model_validation():
+    from nesting.plan import Ignored, Part, Plan, Scale, Sheet
+
+    ring = box(0, 0, 10, 10).difference(box(2, 2, 4, 4))
+    with pytest.raises(InputError, match="part 1 outer: polygon must have no interiors"):
+        Part(id=1, outer=ring)
+    with pytest.raises(InputError, match="part 2 depth: expected an odd number >= 1, got 2"):
+        Part(id=2, outer=box(0, 0, 1, 1), depth=2)
+    with pytest.raises(InputError, match=r"expected 1 values \(one per hole\), got 2"):
+        Part(id=3, outer=box(0, 0, 9, 9), holes=(box(1, 1, 2, 2),),
+             hole_areas_mm2_measured=(1.0, 1.0))
+    p = Part(id=1, outer=box(0, 0, 10, 10))
+    with pytest.raises(InputError, match="part ids must be unique"):
+        Plan(sheet=Sheet.rectangle(20, 20), parts=(p, p))
+    with pytest.raises(InputError, match="Ignored.kind: expected one of blob, text"):
+        Ignored(kind="smudge", x_mm=0, y_mm=0)
+    with pytest.raises(InputError, match="Scale.method: expected one of sheet, reference"):
+        Scale(px_per_mm=1.0, method="guess")
+    s = Scale(px_per_mm=2.0, method="sheet", px_per_mm_x=2.02, px_per_mm_y=1.98)
+    assert s.anisotropy_percent == pytest.approx(2.0, rel=1e-12)
+    # measured areas replace polygon areas in every metric
+    m = Part(id=1, outer=box(0, 0, 10, 10), holes=(box(2, 2, 4, 4),),
+             outer_area_mm2_measured=99.0, hole_areas_mm2_measured=(3.5,))
+    assert (m.outer_area_mm2, m.holes_area_mm2, m.net_area_mm2) == (99.0, 3.5, 95.5)

@@ -162,3 +162,25 @@ def test_utilisation_bounded_exact_and_invariant(spec, angle, dx, dy):
     assert u1.utilisation == pytest.approx(expected, rel=1e-9, abs=1e-12)
     assert u1.part_count == u0.part_count == len(parts)
     assert u1.cut_length_mm == pytest.approx(u0.cut_length_mm, rel=1e-9, abs=1e-9)
+
+
+def test_plot_artists():
+    import matplotlib.pyplot as plt
+
+    from nesting.plot import plot_utilisation
+
+    u = utilisation(thesis_like_plan().to_plan(chord_tolerance_mm=0.05))
+    fig, ax = plt.subplots()
+    assert plot_utilisation(u, ax=ax) is ax
+    # sheet + 7 parts + the free rectangle
+    assert len(ax.patches) == 1 + 7 + 1
+    assert sorted(int(t.get_text()) for t in ax.texts) == list(range(1, 8))
+    rect = ax.patches[-1]
+    assert (rect.get_x(), rect.get_y(), rect.get_width(), rect.get_height()) == pytest.approx(
+        (460, 260, 80, 140), abs=1e-6)
+    assert ax.get_xlabel() == "x [mm]" and ax.get_ylabel() == "y [mm]"
+    assert ax.get_aspect() == 1.0
+    # holes are open: each part patch's path has one closed ring per contour, holes clockwise
+    part = ax.patches[1]
+    codes = part.get_path().codes
+    assert (codes == 79).sum() == 1 + len(u.plan.parts[0].holes)  # 79 = CLOSEPOLY

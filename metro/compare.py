@@ -1,0 +1,617 @@
+"""Side by side: a measured part against a simulated (predicted) contour.
+
+Steps (:func:`compare`):
+
+1. **Align** the measured points to the predicted file's *reference* path (the
+   programmed contour as the CNC commands it) by a rigid transform
+   (:func:`metro.align.align_rigid`, ``align="best-fit"``), or take both as given in
+   machine coordinates (``align="nominal"``). Aligning to the reference, not to the
+   simulated contour, is what a CMM does (the part is evaluated in the coordinate system
+   of its nominal features); it keeps the errors to be compared out of the transform.
+   ``align_to="predicted"`` aligns to the simulated contour instead.
+2. **Identify the features** from the reference path's segments (``segment`` column):
+   each segment's reference points are fitted by a straight line and by a circle
+   (:func:`metro.circle.fit_circle`); consecutive arcs with one centre and radius are one
+   circle (kept when they cover at least 180 degrees), two consecutive lines meeting at
+   30 to 150 degrees make a corner, lines at least ``min_straight_mm`` long are straights.
+   Or name them: ``circle:D44@X,Y`` (or ``circle:D44``: the identified circle of the
+   nearest diameter) and ``corner:X,Y[:inner|outer]`` (:func:`parse_feature`).
+3. **Evaluate** each feature twice with the same metro functions, exactly as a measured
+   part is evaluated: the measured points near the feature's reference path (within
+   ``band_mm``) and the simulated positions (x, y) of the feature's samples. Circles:
+   LSCI radius error against the nominal radius, RONt about the LSCI and the MZCI
+   (:mod:`metro.circle`), the 2-lobe ellipse from the harmonics of the radial profile
+   about the LSCI (:mod:`metro.harmonics`, direction as :func:`metro.diagnose.
+   ellipse_axis_deg`). Corners: :func:`metro.corner.measure_corner` about the nominal
+   vertex (``corner_deviation_um`` is its bisector deviation). Straights: orthogonal
+   least-squares line, straightness (peak to valley).
+
+References
+----------
+ISO 12181-1/-2:2011 (roundness), ISO 12780 (straightness), thesis sections 4.6, 4.7,
+5.4, 5.5.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from metro.align import Alignment, align_rigid, closest_on_polyline
+from metro.circle import as_points_2d, fit_circle
+from metro.errors import InputError
+from metro.predicted_io import PredictedContour
+
+__all__ = ["ALIGN_TARGETS", "CircleEval", "Comparison", "CornerEval", "Feature",
+           "FeatureComparison", "StraightEval", "compare", "evaluate_circle",
+           "evaluate_corner", "evaluate_straight", "identify_features", "parse_feature"]
+
+ALIGN_TARGETS = ("reference", "predicted")
+FEATURE_KINDS = ("circle", "corner", "straight")
+MIN_FEATURE_POINTS = 10
+
+
+# ----------------------------------------------------------------------------- features
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Feature:
+    """A feature of the predicted path: its kind, nominal geometry and samples.
+
+    Attributes
+    ----------
+    kind : {"circle", "corner", "straight"}
+    name : str
+    rows : ndarray of int
+        Row indices of the predicted samples that belong to the feature.
+    center_mm, radius_mm : circle centre and nominal radius (circles).
+    vertex_mm : corner vertex (corners); ``corner_kind`` ``inner``/``outer`` or None.
+    start_mm, end_mm : ends of a straight.
+    leg_length_mm, exclude_mm : the corner's leg window (see :mod:`metro.corner`).
+    named : bool
+        Given with ``--feature`` (True) or identified from the segments.
+    segments : tuple of int
+    """
+
+    kind: str
+    name: str
+    rows: NDArray[np.int64]
+    center_mm: NDArray[np.float64] | None = None
+    radius_mm: float | None = None
+    vertex_mm: NDArray[np.float64] | None = None
+    corner_kind: str | None = None
+    start_mm: NDArray[np.float64] | None = None
+    end_mm: NDArray[np.float64] | None = None
+    leg_length_mm: float = 10.0
+    exclude_mm: float = 3.0
+    named: bool = False
+    segments: tuple[int, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.kind not in FEATURE_KINDS:
+            raise InputError(f"feature kind: expected one of {', '.join(FEATURE_KINDS)}, "
+                             f"got {self.kind!r}")
+
+    def nominal_dict(self) -> dict[str, Any]:
+        """The nominal geometry as a JSON-safe dict."""
+        def lst(a: Any) -> Any:
+            return None if a is None else [float(v) for v in a]
+
+        if self.kind == "circle":
+            return {"center_mm": lst(self.center_mm), "radius_mm": float(self.radius_mm),
+                    "diameter_mm": 2 * float(self.radius_mm)}
+        if self.kind == "corner":
+            return {"vertex_mm": lst(self.vertex_mm), "corner_kind": self.corner_kind,
+                    "leg_length_mm": self.leg_length_mm, "exclude_mm": self.exclude_mm}
+        return {"start_mm": lst(self.start_mm), "end_mm": lst(self.end_mm),
+                "length_mm": float(np.linalg.norm(self.end_mm - self.start_mm))}
+
+
+_CIRCLE_SPEC = re.compile(r"^circle:(?P<rest>.+)$", re.IGNORECASE)
+_CORNER_SPEC = re.compile(r"^corner:(?P<rest>.+)$", re.IGNORECASE)
+
+
+def parse_feature(text: str) -> dict[str, Any]:
+    """Parse ``--feature circle:D44[@X,Y]`` or ``--feature corner:X,Y[:inner|outer]``.
+
+    Returns a dict with ``kind`` and the nominal values (``diameter_mm``, ``center_mm``
+    or ``vertex_mm``, ``corner_kind``).
+
+    Examples
+    --------
+    >>> parse_feature("circle:D44@0,0")["center_mm"]
+    [0.0, 0.0]
+    >>> parse_feature("corner:20,0")["vertex_mm"]
+    [20.0, 0.0]
+    """
+    from metro.corner import parse_corner_spec
+    from metro.roundness import parse_nominal
+
+    s = (text or "").strip()
+    m = _CIRCLE_SPEC.match(s)
+    if m:
+        try:
+            nom = parse_nominal(m.group("rest"))
+        except InputError:
+            raise InputError(f"--feature {text!r}: expected circle:D<diameter>[@X,Y] in mm, "
+                             "e.g. circle:D44@0,0") from None
+        return {"kind": "circle", "diameter_mm": nom.diameter_mm,
+                "center_mm": None if nom.center_mm is None else nom.center_mm.tolist()}
+    m = _CORNER_SPEC.match(s)
+    if m:
+        try:
+            spec = parse_corner_spec(m.group("rest"))
+        except InputError:
+            raise InputError(f"--feature {text!r}: expected corner:X,Y[:inner|outer] in mm, "
+                             "e.g. corner:20,0") from None
+        return {"kind": "corner", "vertex_mm": [float(v) for v in spec.vertex_mm],
+                "corner_kind": spec.kind}
+    raise InputError(f"--feature {text!r}: expected circle:D<diameter>[@X,Y] or "
+                     "corner:X,Y[:inner|outer]")
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class _Element:
+    segment: int
+    rows: NDArray[np.int64]
+    kind: str                      # "line" | "arc" | "other"
+    start: NDArray[np.float64]
+    end: NDArray[np.float64]
+    length_mm: float
+    center: NDArray[np.float64] | None = None
+    radius: float | None = None
+
+
+def _elements(pred: PredictedContour, tol_mm: float) -> list[_Element]:
+    from metro.line import fit_line
+
+    ref = pred.reference_mm()
+    out = []
+    for s in pred.segments():
+        rows = np.flatnonzero(pred.segment == s)
+        p = ref[rows]
+        keep = np.r_[True, np.any(np.abs(np.diff(p, axis=0)) > 1e-12, axis=1)]
+        q = p[keep]
+        if len(q) < 3:
+            continue
+        length = float(np.sum(np.linalg.norm(np.diff(q, axis=0), axis=1)))
+        line = fit_line(q, robust=False)
+        if np.max(np.abs(line.residuals_mm(q))) <= tol_mm:
+            out.append(_Element(segment=int(s), rows=rows, kind="line", start=q[0], end=q[-1],
+                                length_mm=length))
+            continue
+        circ = fit_circle(q, method="lsci")
+        if np.max(np.abs(circ.deviations_mm(q))) <= tol_mm:
+            out.append(_Element(segment=int(s), rows=rows, kind="arc", start=q[0], end=q[-1],
+                                length_mm=length, center=circ.center_mm,
+                                radius=float(circ.radius_mm)))
+        else:
+            out.append(_Element(segment=int(s), rows=rows, kind="other", start=q[0],
+                                end=q[-1], length_mm=length))
+    return out
+
+
+def _coverage_deg(points: NDArray, center: NDArray) -> float:
+    a = np.sort(np.mod(np.arctan2(points[:, 1] - center[1], points[:, 0] - center[0]),
+                       2 * np.pi))
+    gap = np.max(np.diff(np.r_[a, a[0] + 2 * np.pi]))
+    return float(np.degrees(2 * np.pi - gap))
+
+
+def identify_features(pred: PredictedContour, *, tol_mm: float = 0.002,
+                      min_straight_mm: float = 10.0, leg_length_mm: float = 10.0,
+                      exclude_mm: float = 3.0) -> list[Feature]:
+    """Circles, corners and straights of the predicted file's reference path.
+
+    Parameters
+    ----------
+    pred : PredictedContour
+    tol_mm : float
+        A segment is a line (an arc) when its reference points lie within this of the
+        fitted line (circle).
+    min_straight_mm : float
+        Shortest line reported as a straight.
+    leg_length_mm, exclude_mm : float
+        Corner leg window (shortened on short legs).
+
+    Returns
+    -------
+    list of Feature
+        Circles first, then corners, then straights, each in cutting order.
+    """
+    ref = pred.reference_mm()
+    els = _elements(pred, tol_mm)
+    circles: list[Feature] = []
+    i = 0
+    while i < len(els):
+        e = els[i]
+        if e.kind != "arc":
+            i += 1
+            continue
+        group = [e]
+        while (i + len(group) < len(els) and els[i + len(group)].kind == "arc"
+               and np.linalg.norm(els[i + len(group)].center - e.center) <= tol_mm
+               and abs(els[i + len(group)].radius - e.radius) <= tol_mm):
+            group.append(els[i + len(group)])
+        rows = np.concatenate([g.rows for g in group])
+        if _coverage_deg(ref[rows], e.center) >= 180.0:
+            n = len(circles) + 1
+            circles.append(Feature(
+                kind="circle", name=f"circle {n} (D{2 * e.radius:.6g})", rows=rows,
+                center_mm=np.asarray(e.center), radius_mm=float(e.radius),
+                segments=tuple(g.segment for g in group)))
+        i += len(group)
+    corners: list[Feature] = []
+    for a, b in zip(els[:-1], els[1:], strict=True):
+        if a.kind != "line" or b.kind != "line" or b.segment != a.segment + 1:
+            continue
+        if np.linalg.norm(a.end - b.start) > 10 * tol_mm:
+            continue
+        u = (a.end - a.start) / np.linalg.norm(a.end - a.start)
+        w = (b.end - b.start) / np.linalg.norm(b.end - b.start)
+        interior = 180.0 - np.degrees(np.arccos(np.clip(u @ w, -1.0, 1.0)))
+        if not 30.0 <= interior <= 150.0:
+            continue
+        leg = min(leg_length_mm, 0.95 * min(a.length_mm, b.length_mm))
+        exc = min(exclude_mm, leg / 3)
+        if leg < 1.0:
+            continue
+        vertex = a.end
+        pos = ref[np.r_[a.rows, b.rows]]
+        near = np.linalg.norm(pos - vertex, axis=1) <= leg
+        rows = np.r_[a.rows, b.rows][near]
+        corners.append(Feature(
+            kind="corner", name=f"corner {len(corners) + 1} ({vertex[0]:.6g}, {vertex[1]:.6g})",
+            rows=rows, vertex_mm=np.asarray(vertex, dtype=float), leg_length_mm=float(leg),
+            exclude_mm=float(exc), segments=(a.segment, b.segment)))
+    straights = [
+        Feature(kind="straight", name=f"straight {k + 1} (segment {e.segment})", rows=e.rows,
+                start_mm=np.asarray(e.start), end_mm=np.asarray(e.end), segments=(e.segment,),
+                exclude_mm=exclude_mm)
+        for k, e in enumerate(x for x in els if x.kind == "line"
+                              and x.length_mm >= min_straight_mm)]
+    return circles + corners + straights
+
+
+def _named_features(pred: PredictedContour, specs: list[dict[str, Any]], *, band_mm: float,
+                    auto: list[Feature], leg_length_mm: float, exclude_mm: float
+                    ) -> list[Feature]:
+    ref = pred.reference_mm()
+    out = []
+    for spec in specs:
+        if spec["kind"] == "circle":
+            r = spec["diameter_mm"] / 2
+            center = spec["center_mm"]
+            if center is None:
+                cands = [f for f in auto if f.kind == "circle"
+                         and abs(2 * f.radius_mm - spec["diameter_mm"]) <= 1.0]
+                if not cands:
+                    raise InputError(f"--feature circle:D{spec['diameter_mm']:g}: no circle of "
+                                     "about that diameter on the predicted path; give the "
+                                     "centre as circle:D<diameter>@X,Y")
+                center = min(cands, key=lambda f: abs(2 * f.radius_mm - spec["diameter_mm"])
+                             ).center_mm
+            center = np.asarray(center, dtype=float)
+            rows = np.flatnonzero(np.abs(np.linalg.norm(ref - center, axis=1) - r) <= band_mm)
+            name = f"circle D{spec['diameter_mm']:g} @ {center[0]:g},{center[1]:g}"
+            if len(rows) < MIN_FEATURE_POINTS:
+                raise InputError(f"--feature {name}: the predicted path does not follow this "
+                                 f"circle (fewer than {MIN_FEATURE_POINTS} samples within "
+                                 f"{band_mm:g} mm)")
+            out.append(Feature(kind="circle", name=name, rows=rows, center_mm=center,
+                               radius_mm=float(r), named=True,
+                               segments=tuple(int(s) for s in np.unique(pred.segment[rows]))))
+        else:
+            v = np.asarray(spec["vertex_mm"], dtype=float)
+            rows = np.flatnonzero(np.linalg.norm(ref - v, axis=1) <= leg_length_mm)
+            name = f"corner {v[0]:g},{v[1]:g}"
+            if len(rows) < MIN_FEATURE_POINTS or np.min(np.linalg.norm(ref - v, axis=1)) \
+                    > band_mm:
+                raise InputError(f"--feature corner:{v[0]:g},{v[1]:g}: the predicted path does "
+                                 f"not pass within {band_mm:g} mm of this vertex")
+            out.append(Feature(kind="corner", name=name, rows=rows, vertex_mm=v,
+                               corner_kind=spec.get("corner_kind"), named=True,
+                               leg_length_mm=leg_length_mm, exclude_mm=exclude_mm,
+                               segments=tuple(int(s) for s in np.unique(pred.segment[rows]))))
+    return out
+
+
+# ----------------------------------------------------------------------------- evaluation
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class CircleEval:
+    """A circle evaluated as metro evaluates a measured one.
+
+    ``radius_error_um`` = LSCI radius - nominal radius; ``ront_um`` (about the LSCI, the
+    ISO 12181 default) and ``ront_mzci_um``; ``ellipse``: 2-UPR amplitude (µm) and the
+    major axis direction (degrees, [0, 180)) of the radial profile about the LSCI.
+    """
+
+    radius_mm: float
+    center_mm: NDArray[np.float64]
+    radius_error_um: float
+    ront_um: float
+    ront_mzci_um: float
+    ellipse_amplitude_um: float
+    ellipse_major_axis_deg: float
+    coverage_deg: float
+    n_points: int
+    angle_rad: NDArray[np.float64] = field(repr=False)
+    deviation_mm: NDArray[np.float64] = field(repr=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict (the issue's keys: ``radius_error_um``, ``ront_um``, ``ellipse``)."""
+        return {"radius_error_um": self.radius_error_um, "ront_um": self.ront_um,
+                "ront_lsci_um": self.ront_um, "ront_mzci_um": self.ront_mzci_um,
+                "ellipse": {"major_axis_deg": self.ellipse_major_axis_deg,
+                            "amplitude_um": self.ellipse_amplitude_um},
+                "radius_mm": self.radius_mm, "center_mm": [float(v) for v in self.center_mm],
+                "coverage_deg": self.coverage_deg, "n_points": self.n_points}
+
+
+def evaluate_circle(points: ArrayLike, *, nominal_radius_mm: float) -> CircleEval:
+    """Evaluate circle points: LSCI and MZCI RONt, radius error, 2-lobe ellipse.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 2 * np.pi, 360, endpoint=False)
+    >>> r = 22.01 + 0.005 * np.cos(2 * (t - np.pi / 4))
+    >>> e = evaluate_circle(np.c_[r * np.cos(t), r * np.sin(t)], nominal_radius_mm=22)
+    >>> round(e.radius_error_um, 6), round(e.ellipse_amplitude_um, 6), \
+round(e.ellipse_major_axis_deg, 6)
+    (10.0, 5.0, 45.0)
+    """
+    from metro.diagnose import ellipse_axis_deg
+    from metro.harmonics import harmonics
+    from metro.roundness import radial_profile
+
+    p = as_points_2d(points, min_points=MIN_FEATURE_POINTS)
+    lsci = fit_circle(p, method="lsci")
+    mzci = fit_circle(p, method="mzci")
+    prof = radial_profile(p, center_mm=lsci.center_mm, radius_mm=lsci.radius_mm)
+    h = harmonics(prof.angle_rad, prof.deviation_mm, max_upr=50)
+    return CircleEval(radius_mm=float(lsci.radius_mm), center_mm=lsci.center_mm,
+                      radius_error_um=float((lsci.radius_mm - nominal_radius_mm) * 1e3),
+                      ront_um=float(lsci.ront_um), ront_mzci_um=float(mzci.ront_um),
+                      ellipse_amplitude_um=h.amplitude(2),
+                      ellipse_major_axis_deg=ellipse_axis_deg(h),
+                      coverage_deg=prof.coverage_deg, n_points=len(p),
+                      angle_rad=prof.angle_rad, deviation_mm=prof.deviation_mm)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class CornerEval:
+    """A corner evaluated with :func:`metro.corner.measure_corner` about the nominal vertex."""
+
+    corner_deviation_um: float
+    inscribed_d4_deviation_um: float
+    rounding_radius_mm: float
+    angle_deg: float
+    overshoot_um: float
+    undercut_um: float
+    n_points: int
+    points_mm: NDArray[np.float64] = field(repr=False)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict (``corner_deviation_um``: the bisector deviation, + into the wedge)."""
+        return {"corner_deviation_um": self.corner_deviation_um,
+                "inscribed_d4_deviation_um": self.inscribed_d4_deviation_um,
+                "rounding_radius_mm": self.rounding_radius_mm, "angle_deg": self.angle_deg,
+                "overshoot_um": self.overshoot_um, "undercut_um": self.undercut_um,
+                "n_points": self.n_points}
+
+
+def evaluate_corner(points: ArrayLike, *, vertex_mm: ArrayLike, leg_length_mm: float = 10.0,
+                    exclude_mm: float = 3.0, kind: str | None = None) -> CornerEval:
+    """Evaluate corner points with :func:`metro.corner.measure_corner`."""
+    from metro.corner import measure_corner
+
+    p = as_points_2d(points, min_points=MIN_FEATURE_POINTS)
+    c = measure_corner(p, corner=np.asarray(vertex_mm, dtype=float), kind=kind,
+                       exclude_mm=exclude_mm, leg_length_mm=leg_length_mm)
+    return CornerEval(corner_deviation_um=float(c.bisector_deviation_um),
+                      inscribed_d4_deviation_um=float(c.inscribed_d4_deviation_um),
+                      rounding_radius_mm=float(c.rounding_radius_mm), angle_deg=c.angle_deg,
+                      overshoot_um=max(leg.overshoot_um for leg in c.legs),
+                      undercut_um=max(leg.undercut_um for leg in c.legs), n_points=len(p),
+                      points_mm=p)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class StraightEval:
+    """A straight: orthogonal least-squares line, straightness (peak to valley) and RMS."""
+
+    straightness_um: float
+    rms_um: float
+    angle_deg: float
+    n_points: int
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict."""
+        return {"straightness_um": self.straightness_um, "rms_um": self.rms_um,
+                "angle_deg": self.angle_deg, "n_points": self.n_points}
+
+
+def evaluate_straight(points: ArrayLike) -> StraightEval:
+    """Evaluate straight points (plain orthogonal least squares, :func:`metro.line.fit_line`)."""
+    from metro.line import fit_line
+
+    p = as_points_2d(points, min_points=MIN_FEATURE_POINTS)
+    line = fit_line(p, robust=False)
+    res = line.residuals_mm(p)
+    return StraightEval(straightness_um=float((res.max() - res.min()) * 1e3),
+                        rms_um=float(np.sqrt(np.mean(res * res)) * 1e3),
+                        angle_deg=float(np.mod(line.angle_deg, 180.0)), n_points=len(p))
+
+
+# ----------------------------------------------------------------------------- comparison
+
+_HEADLINE = {"circle": ("radius_error_um", "ront_um", "ront_mzci_um"),
+             "corner": ("corner_deviation_um", "inscribed_d4_deviation_um", "overshoot_um"),
+             "straight": ("straightness_um",)}
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class FeatureComparison:
+    """One feature, measured and predicted side by side (``measured`` is None when the
+    measured cloud has too few points on it; ``note`` says why)."""
+
+    feature: Feature
+    measured: CircleEval | CornerEval | StraightEval | None
+    predicted: CircleEval | CornerEval | StraightEval | None
+    note: str = ""
+
+    def difference(self) -> dict[str, float]:
+        """Measured minus predicted for the headline numbers (µm; the ellipse too)."""
+        if self.measured is None or self.predicted is None:
+            return {}
+        m, p = self.measured.to_dict(), self.predicted.to_dict()
+        out = {k: m[k] - p[k] for k in _HEADLINE[self.feature.kind]}
+        if self.feature.kind == "circle":
+            out["ellipse_amplitude_um"] = (m["ellipse"]["amplitude_um"]
+                                           - p["ellipse"]["amplitude_um"])
+            d = m["ellipse"]["major_axis_deg"] - p["ellipse"]["major_axis_deg"]
+            out["ellipse_major_axis_deg"] = float((d + 90.0) % 180.0 - 90.0)
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict: ``kind``, ``name``, ``nominal``, ``measured``, ``predicted``, ..."""
+        return {"kind": self.feature.kind, "name": self.feature.name,
+                "named": self.feature.named, "segments": list(self.feature.segments),
+                "nominal": self.feature.nominal_dict(),
+                "measured": None if self.measured is None else self.measured.to_dict(),
+                "predicted": None if self.predicted is None else self.predicted.to_dict(),
+                "difference": self.difference(), "note": self.note}
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Comparison:
+    """The result of :func:`compare`: alignment and per-feature comparisons."""
+
+    alignment: Alignment
+    features: list[FeatureComparison]
+    measured_mm: NDArray[np.float64] = field(repr=False)
+    predicted: PredictedContour = field(repr=False)
+    band_mm: float = 0.5
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict: ``alignment``, ``features``, ``predicted`` summary."""
+        return {"alignment": self.alignment.to_dict(), "predicted": self.predicted.to_dict(),
+                "band_mm": self.band_mm, "features": [f.to_dict() for f in self.features]}
+
+    def plot(self, ax: Any = None) -> Any:
+        """Overlay plot (:func:`metro.plot_compare.plot_compare_overlay`)."""
+        from metro.plot_compare import plot_compare_overlay
+
+        return plot_compare_overlay(self, ax=ax)
+
+
+def feature_points(feature: Feature, pred: PredictedContour, measured_mm: NDArray,
+                   *, band_mm: float) -> tuple[NDArray, NDArray]:
+    """(measured points, predicted positions) of a feature: the measured points within
+    ``band_mm`` of the feature's reference path (and, for a corner, of its vertex's leg
+    window), and the simulated (x, y) of the feature's samples."""
+    ref = pred.reference_mm()[feature.rows]
+    pos = pred.position_mm()[feature.rows]
+    if len(np.unique(ref, axis=0)) < 2:
+        return measured_mm[:0], pos
+    if feature.kind == "circle":
+        d = np.abs(np.linalg.norm(measured_mm - feature.center_mm, axis=1) - feature.radius_mm)
+        return measured_mm[d <= band_mm], pos
+    d = np.abs(closest_on_polyline(measured_mm, ref).distance_mm)
+    sel = d <= band_mm
+    if feature.kind == "corner":
+        sel &= np.linalg.norm(measured_mm - feature.vertex_mm, axis=1) <= feature.leg_length_mm
+    else:
+        u = feature.end_mm - feature.start_mm
+        s = (measured_mm - feature.start_mm) @ u / (u @ u)
+        sel &= (s >= 0) & (s <= 1)
+    return measured_mm[sel], pos
+
+
+def _evaluate(feature: Feature, pts: NDArray) -> Any:
+    if feature.kind == "circle":
+        return evaluate_circle(pts, nominal_radius_mm=feature.radius_mm)
+    if feature.kind == "corner":
+        return evaluate_corner(pts, vertex_mm=feature.vertex_mm,
+                               leg_length_mm=feature.leg_length_mm,
+                               exclude_mm=feature.exclude_mm, kind=feature.corner_kind)
+    return evaluate_straight(pts)
+
+
+def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "best-fit",
+            align_to: str = "reference", features: list[str] | None = None,
+            band_mm: float = 0.5, leg_length_mm: float = 10.0, exclude_mm: float = 3.0
+            ) -> Comparison:
+    """Compare a measured point cloud with a predicted contour, feature by feature.
+
+    Parameters
+    ----------
+    measured : array_like, shape (N, 2)
+        Measured points, mm.
+    predicted : PredictedContour
+        From :func:`metro.predicted_io.read_predicted_csv`.
+    align : {"best-fit", "nominal"}
+        Rigid best fit, or none (both in machine coordinates).
+    align_to : {"reference", "predicted"}
+        Align to the programmed reference path (default) or to the simulated contour.
+    features : list of str, optional
+        ``circle:D44[@X,Y]`` / ``corner:X,Y[:inner|outer]`` specs; default: identified from
+        the predicted path's segments.
+    band_mm : float
+        Measured points farther than this from a feature's reference path are not its.
+    leg_length_mm, exclude_mm : float
+        Corner leg window of named corners (see :func:`metro.corner.measure_corner`).
+
+    Returns
+    -------
+    Comparison
+
+    Raises
+    ------
+    InputError
+        Bad options, a named feature the path does not have, no feature at all, or no
+        feature with measured points on it.
+    """
+    if align_to not in ALIGN_TARGETS:
+        raise InputError(f"--align-to: expected one of {', '.join(ALIGN_TARGETS)}, "
+                         f"got {align_to!r}")
+    if not band_mm > 0:
+        raise InputError(f"--band: expected a positive number of mm, got {band_mm}")
+    meas = as_points_2d(measured, name="measured points")
+    if not isinstance(predicted, PredictedContour):
+        raise InputError(f"predicted: expected a PredictedContour, got "
+                         f"{type(predicted).__name__}")
+    target = predicted.reference_mm() if align_to == "reference" else predicted.position_mm()
+    alignment = align_rigid(meas, target, method=align, target=align_to)
+    aligned = alignment.apply(meas)
+    auto = identify_features(predicted, leg_length_mm=leg_length_mm, exclude_mm=exclude_mm)
+    if features:
+        feats = _named_features(predicted, [parse_feature(f) for f in features],
+                                band_mm=band_mm, auto=auto, leg_length_mm=leg_length_mm,
+                                exclude_mm=exclude_mm)
+    else:
+        feats = auto
+    if not feats:
+        raise InputError(f"{predicted.source}: no circle, corner or straight found on the "
+                         "predicted path; name one with --feature")
+    out = []
+    for f in feats:
+        m_pts, p_pts = feature_points(f, predicted, aligned, band_mm=band_mm)
+        pe = _evaluate(f, p_pts)
+        if len(m_pts) < MIN_FEATURE_POINTS:
+            out.append(FeatureComparison(
+                feature=f, measured=None, predicted=pe,
+                note=f"{len(m_pts)} measured points within {band_mm:g} mm (need "
+                     f"{MIN_FEATURE_POINTS}): not measured"))
+            continue
+        out.append(FeatureComparison(feature=f, measured=_evaluate(f, m_pts), predicted=pe))
+    if all(fc.measured is None for fc in out):
+        raise InputError(f"no feature of {predicted.source} has {MIN_FEATURE_POINTS} or more "
+                         f"measured points within {band_mm:g} mm after the {align} alignment "
+                         f"(RMS {alignment.rms_um:.4g} µm): is it the same part?")
+    return Comparison(alignment=alignment, features=out, measured_mm=aligned,
+                      predicted=predicted, band_mm=float(band_mm))

@@ -1,0 +1,65 @@
+"""CLI tests of ``feeddrive tune`` (CliRunner: exit code, parsed JSON, stderr text)."""
+
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from feeddrive.cli import cli
+from metro.clikit import CliState
+
+FAST = ["tune", "--ideal", "--radius", "5", "--feed", "3000", "--matched",
+        "--td-range", "0", "0", "--ff-range", "0", "0", "--kv-range", "20", "120",
+        "--grid", "3", "--maxiter", "2", "--popsize", "5"]
+
+
+class _Runner:
+    def invoke(self, _cli, args):
+        return CliRunner().invoke(cli, args, obj=CliState("feeddrive"))
+
+
+@pytest.fixture(scope="module")
+def runner():
+    return _Runner()
+
+
+def test_json_document_keys(runner):
+    r = runner.invoke(cli, [*FAST, "--json"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert doc["schema"] == "feeddrive.tune/1"
+    for block in ("recommended", "current"):
+        assert isinstance(doc[block]["objective_um"], float)
+        for axis in ("x", "y"):
+            assert {"kp", "kd", "kff", "kv_per_s"} <= set(doc[block][axis])
+    c = doc["constraints"]
+    assert {"peak_current_a", "imax_a", "damping_ratio", "binding"} <= set(c)
+    assert c["imax_a"] == 132.0
+    assert c["binding"] == "damping_ratio"
+    # the current setting: Kp 2730.7 of the preset
+    assert doc["current"]["x"]["kp"] == pytest.approx(2730.7)
+    assert doc["recommended"]["objective_um"] < doc["current"]["objective_um"]
+
+
+def test_text_and_report(runner, tmp_path):
+    out = tmp_path / "rep"
+    r = runner.invoke(cli, [*FAST, "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    assert "binding constraint: damping_ratio" in r.stdout
+    assert "checks (thesis rules of thumb vs the search)" in r.stdout
+    assert {p.name for p in out.iterdir()} == {"report.md", "report.json", "map_kp.png",
+                                               "map_kd_kff.png"}
+    doc = json.loads((out / "report.json").read_text())
+    assert doc["schema"] == "feeddrive.tune/1"
+
+
+def test_bad_range_exits_3(runner):
+    r = runner.invoke(cli, ["tune", "--kv-range", "0", "10"])
+    assert r.exit_code == 3
+    assert "error: kv_per_s: expected a low bound > 0, got 0" in r.stderr
+
+
+def test_bad_test_name_exits_2(runner):
+    r = runner.invoke(cli, ["tune", "--test", "square"])
+    assert r.exit_code == 2
+    assert "'square' is not one of 'circle', 'corner'" in r.stderr
