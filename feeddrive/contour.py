@@ -60,6 +60,7 @@ from feeddrive.path import Element, Line, Path, as_elements
 CONVENTIONS = ("left", "material")
 MATERIAL_SIDES = ("left", "right")
 _TWO_PI = 2.0 * math.pi
+_SIDE_TOL_MM = 1e-9  # distances closer than this tie; sides closer than this are undecided
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -145,9 +146,13 @@ def _line_distance(px, py, k: int, pk: _Packed) -> NDArray[np.float64]:
     ax, ay, ux, uy = pk.ax[k], pk.ay[k], pk.ux[k], pk.uy[k]
     dx = px - ax
     dy = py - ay
-    t = np.clip(dx * ux + dy * uy, 0.0, pk.length[k])
+    along = dx * ux + dy * uy
+    t = np.clip(along, 0.0, pk.length[k])
     dist = _norm(dx - t * ux, dy - t * uy)
-    return np.copysign(dist, (ux * dy - uy * dx) + 0.0)
+    cross = ux * dy - uy * dx
+    # on the line's extension beyond an end the side is undecided: the neighbour decides
+    undecided = (np.abs(cross) <= _SIDE_TOL_MM) & (t != along)
+    return np.copysign(dist, cross + 0.0), undecided
 
 
 def _arc_distance(px, py, k: int, pk: _Packed) -> NDArray[np.float64]:
@@ -157,7 +162,8 @@ def _arc_distance(px, py, k: int, pk: _Packed) -> NDArray[np.float64]:
     dy = py - cy
     left = sense * (r - _norm(dx, dy))
     if sweep >= _TWO_PI:
-        return left  # full circle: the radial distance everywhere
+        # full circle: the radial distance everywhere
+        return left, np.zeros(left.shape, dtype=bool)
     # inside the sweep: ahead of the start radius and behind the end radius (cross
     # products in the sense of travel); for sweeps over half a turn, either of the two
     sx, sy, ex, ey = pk.sx[k] - cx, pk.sy[k] - cy, pk.ex[k] - cx, pk.ey[k] - cy
@@ -169,12 +175,25 @@ def _arc_distance(px, py, k: int, pk: _Packed) -> NDArray[np.float64]:
     if out.size:
         ox, oy = dx[out], dy[out]
         dist[out] = np.minimum(_norm(ox - sx, oy - sy), _norm(ox - ex, oy - ey))
-    return np.copysign(dist, left + 0.0)
+    return np.copysign(dist, left + 0.0), np.zeros(dist.shape, dtype=bool)
 
 
-def _signed(px, py, k: int, pk: _Packed) -> NDArray[np.float64]:
+def _signed(px, py, k: int, pk: _Packed) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Signed distance to element ``k`` and where its sign is undecided."""
     f = _arc_distance if pk.is_arc[k] else _line_distance
     return f(px, py, k, pk)
+
+
+def _better(d, und, cur, cur_und) -> NDArray[np.bool_]:
+    """Where a candidate beats the current nearest element.
+
+    Closer wins; at a tie (equal distances to a shared vertex) a decided sign beats an
+    undecided one, so that a point straight ahead of a corner takes its side from the
+    next element (the outside of the turn) instead of a default ``+``.
+    """
+    ad, ac = np.abs(d), np.abs(cur)
+    tie = np.abs(ad - ac) <= _SIDE_TOL_MM
+    return (ad < ac) & ~tie | tie & cur_und & ~und
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -291,20 +310,22 @@ def contour_error(
     py = np.ascontiguousarray(pts[:, 1])
     n = px.size
     signed = np.full(n, np.inf)
+    undecided = np.zeros(n, dtype=bool)
     which = np.zeros(n, dtype=np.int64)
 
     if segment is None or m == 1:
-        signed = _signed(px, py, 0, pk)
+        signed, undecided = _signed(px, py, 0, pk)
         for i in range(1, m):
             # prune with the bounding box: its distance is a lower bound of the element's
             gx = np.maximum(np.maximum(pk.xmin[i] - px, px - pk.xmax[i]), 0.0)
             gy = np.maximum(np.maximum(pk.ymin[i] - py, py - pk.ymax[i]), 0.0)
-            cand = np.flatnonzero(gx * gx + gy * gy < signed * signed)
+            cand = np.flatnonzero(gx * gx + gy * gy <= signed * signed)  # ties: see _better
             if cand.size == 0:
                 continue
-            d = _signed(px[cand], py[cand], i, pk)
-            better = np.abs(d) < np.abs(signed[cand])
+            d, und = _signed(px[cand], py[cand], i, pk)
+            better = _better(d, und, signed[cand], undecided[cand])
             signed[cand[better]] = d[better]
+            undecided[cand[better]] = und[better]
             which[cand[better]] = i
     else:
         hint = np.asarray(segment)
@@ -328,18 +349,20 @@ def contour_error(
                 for lo, hi in runs:
                     a, b = int(starts[lo]), int(starts[hi + 1])
                     if a < b:
-                        d = _signed(px[a:b], py[a:b], i, pk)
-                        cur = signed[a:b]
-                        better = np.abs(d) < np.abs(cur)
+                        d, und = _signed(px[a:b], py[a:b], i, pk)
+                        cur, cur_und = signed[a:b], undecided[a:b]
+                        better = _better(d, und, cur, cur_und)
                         cur[better] = d[better]
+                        cur_und[better] = und[better]
                         which[a:b][better] = i
                 continue
             idx = np.concatenate([order[starts[j]:starts[j + 1]] for j in neigh])
             if idx.size == 0:
                 continue
-            d = _signed(px[idx], py[idx], i, pk)
-            better = np.abs(d) < np.abs(signed[idx])
+            d, und = _signed(px[idx], py[idx], i, pk)
+            better = _better(d, und, signed[idx], undecided[idx])
             signed[idx[better]] = d[better]
+            undecided[idx[better]] = und[better]
             which[idx[better]] = i
     if convention == "material" and material_side == "left":
         signed = -signed

@@ -12,7 +12,7 @@
   by running the studies (:mod:`feeddrive.validate_claims`): the positioning and speed
   step study, the circle study, the corner study;
 - the measured quotas of table 5.4 and the table 5.5 excerpt (circle fits with
-  :func:`metro.circle.fit_circle`).
+  :func:`metro.circle.fit_circle`; :mod:`feeddrive.validate_tables`).
 
 The machine data of sec. 4.1/4.3 and table 5.1 (``chapter4-inputs.csv``) are rows
 too (kind ``input``): the preset must hold them to the printed digits.
@@ -37,9 +37,9 @@ from typing import Any
 
 from feeddrive.errors import InputError
 
-__all__ = ["VERDICTS", "KINDS", "Row", "ValidationReport", "printed_agrees", "printed_shown",
-           "read_thesis_csv", "preset_value", "input_rows", "constant_values", "constant_rows",
-           "validate_thesis"]
+__all__ = ["VERDICTS", "KINDS", "Row", "ValidationReport", "StudyRows", "printed_agrees",
+           "printed_shown", "read_thesis_csv", "preset_value", "input_rows", "constant_values",
+           "constant_rows", "validate_thesis"]
 
 VERDICTS = ("agrees", "differs")
 KINDS = ("input", "constant", "claim", "measurement")
@@ -274,6 +274,16 @@ def constant_rows(machine: Any) -> list[Row]:
     return rows
 
 
+@dataclass(frozen=True, kw_only=True, eq=False)
+class StudyRows:
+    """Rows plus the study results they came from and notes on what was left out."""
+
+    rows: list[Row]
+    studies: dict[str, Any] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    fits: dict[str, Any] = field(default_factory=dict)
+
+
 # ------------------------------------------------------------------ the report
 @dataclass(frozen=True, kw_only=True, eq=False)
 class ValidationReport:
@@ -343,7 +353,7 @@ def validate_thesis(machine: Any = None, *, quick: bool = False,
     >>> rep.row("Ub").verdict, rep.constants_agree
     ('agrees', True)
     """
-    from feeddrive import validate_claims
+    from feeddrive import validate_claims, validate_tables
     from feeddrive.params import load_machine
 
     if machine is None:
@@ -351,8 +361,8 @@ def validate_thesis(machine: Any = None, *, quick: bool = False,
     rows = input_rows(machine) + constant_rows(machine)
     claims = validate_claims.claim_rows(machine, quick=quick, progress=progress)
     rows += claims.rows
-    rows += validate_claims.table_5_4_rows()
-    t55 = validate_claims.table_5_5_rows(machine, quick=quick)
+    rows += validate_tables.table_5_4_rows()
+    t55 = validate_tables.table_5_5_rows(machine, quick=quick)
     rows += t55.rows
     return ValidationReport(machine=machine.name, quick=bool(quick), rows=tuple(rows),
                             studies={**claims.studies, **t55.studies}, circles=t55.fits,

@@ -225,3 +225,20 @@ def test_deviation_map_plot():
     np.testing.assert_allclose(np.hypot(*np.asarray(shown).T), 9.0, atol=1e-3)
     np.testing.assert_allclose(ax.collections[0].get_array(), err)
     assert "x100" in ax.get_title()
+
+
+@pytest.mark.parametrize("hinted", [False, True])
+def test_point_straight_ahead_of_a_corner_takes_the_outside_sign(hinted):
+    """(0,0) -> (10,0) -> (10,10) turns left: a point overshooting the corner along +x
+    is right of travel (outside the turn), whatever element is tried first. On the first
+    segment's extension its side is undecided; the second segment decides (-)."""
+    path = [Line(start_mm=(0, 0), end_mm=(10, 0)), Line(start_mm=(10, 0), end_mm=(10, 10))]
+    pts = np.array([[10.5, 0.0], [10.0, -0.25], [10.3, -0.4]])
+    seg = np.array([0, 0, 1]) if hinted else None
+    err = contour_error(pts, path, segment=seg)
+    # exact: distances to the vertex (10, 0); all three lie right of both legs
+    np.testing.assert_allclose(err.error_mm, [-0.5, -0.25, -0.5], rtol=0, atol=1e-12)
+    assert list(err.element) == [1, 0, 1] or err.error_mm[1] == -0.25
+    # one lone segment cannot decide: the documented default is +
+    lone = contour_error(pts[:1], path[:1])
+    assert lone.error_mm[0] == 0.5

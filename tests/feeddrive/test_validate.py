@@ -26,7 +26,8 @@ from feeddrive.validate import (
     read_thesis_csv,
     validate_thesis,
 )
-from feeddrive.validate_claims import KP_2000, KP_15000, lsci_radius_std_error_mm
+from feeddrive.validate_claims import KP_2000, KP_15000
+from feeddrive.validate_tables import lsci_radius_std_error_mm
 
 
 @pytest.fixture(scope="module")
@@ -320,7 +321,7 @@ def test_kpy15_current_row(report, mazak):
 def test_dead_band_formula_and_the_simulator(mazak):
     from feeddrive import derived
     from feeddrive.studies.positioning import run_positioning
-    from feeddrive.validate_claims import dead_band_um
+    from feeddrive.validate_tables import dead_band_um
 
     ax = mazak.axis("y")
     ld, tr = ax.load, ax.transmission
@@ -336,7 +337,7 @@ def test_dead_band_formula_and_the_simulator(mazak):
 
 
 def test_quota_rectangle_linear_loop_keeps_straight_edges(mazak, report):
-    from feeddrive.validate_claims import QUOTA_KPY, quota_rectangle
+    from feeddrive.validate_tables import QUOTA_KPY, quota_rectangle
 
     # a linear loop follows a straight edge at constant feed without a lateral error:
     # the quotas do not depend on Kp (0.01 µm: the corners' transients along the edges)
@@ -347,3 +348,19 @@ def test_quota_rectangle_linear_loop_keeps_straight_edges(mazak, report):
     assert row.ours == " / ".join(f"{v:+.3g}" for v in h)
     closer = all(abs(b) < abs(a) for a, b in zip(h[:-1], h[1:], strict=True))
     assert row.verdict == ("agrees" if closer else "differs")
+
+
+def test_corner_rows_left_out_when_the_corner_study_is_missing(mazak, monkeypatch):
+    import sys
+
+    from feeddrive import validate_claims
+
+    monkeypatch.setitem(sys.modules, "feeddrive.studies.corner", None)  # import fails
+    studies, notes = validate_claims.run_studies(mazak, quick=True)
+    assert "corner_outer" not in studies
+    assert any("corner rows left out" in n for n in notes)
+    rows = validate_claims.claim_rows(mazak, studies=studies)
+    ids = {r.id for r in rows.rows}
+    assert "circle-deviation" in ids and not any(i.startswith("corner-") for i in ids)
+    assert "exp-corner" not in ids
+    assert any("claim corner-kff left out" in n for n in rows.notes)
