@@ -148,22 +148,28 @@ class SearchBounds:
 
 @dataclass(frozen=True, kw_only=True)
 class Floors:
-    """Constraint floors: damping ratio, gain margin [dB], phase margin [deg]."""
+    """Constraint floors: damping ratio, gain margin [dB], phase margin [deg], and the
+    acceleration ceiling [m/s²] (None: each axis's rapid acceleration of the preset)."""
 
     damping_ratio: float = 1.0
     gain_margin_db: float = 6.0
     phase_margin_deg: float = 45.0
+    accel_max_m_s2: float | None = None
 
     def __post_init__(self) -> None:
         for name in ("damping_ratio", "gain_margin_db", "phase_margin_deg"):
             v = getattr(self, name)
             if not (isinstance(v, int | float) and math.isfinite(v) and v >= 0):
                 raise InputError(f"{name}: expected a finite number >= 0, got {v!r}")
+        a = self.accel_max_m_s2
+        if a is not None and not (isinstance(a, int | float) and a > 0):
+            raise InputError(f"accel_max_m_s2: expected a number > 0, got {a!r}")
 
-    def to_dict(self) -> dict[str, float]:
+    def to_dict(self) -> dict[str, float | None]:
         """JSON-safe."""
         return {"damping_ratio": self.damping_ratio, "gain_margin_db": self.gain_margin_db,
-                "phase_margin_deg": self.phase_margin_deg}
+                "phase_margin_deg": self.phase_margin_deg,
+                "accel_max_m_s2": self.accel_max_m_s2}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -378,7 +384,8 @@ def tune(machine: Any, settings: TuneSettings | None = None, *, executor: Any = 
     st = settings or TuneSettings()
     bnd = st.bounds
     problem = build_problem(machine, st.tests, objective=st.objective, ideal=st.ideal,
-                            inertia=st.inertia, kv_min_per_s=bnd.kv_per_s[0])
+                            inertia=st.inertia, kv_min_per_s=bnd.kv_per_s[0],
+                            accel_max_m_s2=st.floors.accel_max_m_s2)
     current = _current(machine)
     free = bnd.free()
     n_grid = st.grid_n
@@ -663,7 +670,7 @@ def _checks(st: TuneSettings, doc: dict[str, Any]) -> list[dict[str, Any]]:
     out.append({"rule": "matched (or per-axis adjusted) Kp for contouring (sec. 4.6)",
                 "found": f"Kv_y/Kv_x = {ratio:.3f} (current {ratio0:.3f}): "
                          + ("matched" if matched else "adjusted" if adjusted else "unchanged"),
-                "applies": "circle" in kinds and not b.matched
+                "applies": bool(kinds & {"circle", "program"}) and not b.matched
                 and b.kv_per_s[1] > b.kv_per_s[0],
                 "agree": bool(matched or adjusted)})
     out.append({"rule": "Kd > 0 and Kff > 0 for corners (sec. 4.7, 5.5)",

@@ -24,6 +24,12 @@ circle, objective ``roundness``
     max - min of the radial error over the same samples (peak to valley about the
     programmed centre; the ellipse of unequal gains shows up here, a uniform radius
     loss does not).
+program (any objective)
+    max |contour error| of the cutting moves (:func:`feeddrive.contour.contour_error` to
+    the cut elements, with the time hint, as :func:`feeddrive.program_sim.
+    simulate_program` measures it) over the samples where a cutting move is executed;
+    the program is planned with :func:`feeddrive.plan.plan_program` and sampled with
+    :func:`feeddrive.plan.sample_plan` (one run, not split in pieces).
 corner (any objective)
     ``corner_deviation_um`` of :mod:`feeddrive.studies.corner`: the largest distance of
     the tool to the path S-C-E while it is within L/2 of the corner C (distances to the
@@ -35,8 +41,9 @@ The objective of a set is the largest measure over the tests (the worst test).
 Constraint measures per set: peak motor current (whole run, every test, both axes),
 DAC saturation (the command reached the end of the DAC's code range), the largest
 |table acceleration| over the measured samples (circle: the last revolution, whose start
-is a velocity step no CNC commands; corner: the whole run), and the damping ratio of each
-axis, ``(1 + Kv Td) / (2 sqrt(Kv tau))`` (:func:`feeddrive.derived.damping_ratio`).
+is a velocity step no CNC commands; corner: the whole run; program: the cut samples),
+and the damping ratio of each axis, ``(1 + Kv Td) / (2 sqrt(Kv tau))``
+(:func:`feeddrive.derived.damping_ratio`).
 """
 
 from __future__ import annotations
@@ -54,7 +61,7 @@ __all__ = ["PARAMS", "TEST_KINDS", "OBJECTIVES", "TuneTest", "TuneProblem", "bui
            "evaluate", "evaluate_chunk", "corner_deviation_um"]
 
 PARAMS = ("kv_x", "kv_y", "td_x", "td_y", "ff_x", "ff_y")
-TEST_KINDS = ("circle", "corner")
+TEST_KINDS = ("circle", "corner", "program")
 OBJECTIVES = ("contour", "roundness", "corner")
 AXES = ("x", "y")
 
@@ -84,6 +91,7 @@ class TuneTest:
     leg_mm: float = 20.0
     mode: str = "exact-stop"
     direction: str = "ccw"
+    program_path: str = ""
 
     def __post_init__(self) -> None:
         if self.kind not in TEST_KINDS:
@@ -92,6 +100,8 @@ class TuneTest:
             raise InputError(f"mode: expected one of exact-stop, continuous, got {self.mode!r}")
         if self.direction not in ("ccw", "cw"):
             raise InputError(f"direction: expected one of ccw, cw, got {self.direction!r}")
+        if self.kind == "program" and not self.program_path:
+            raise InputError("program: expected the path of a G-code file")
         for name in ("feed_mm_min", "radius_mm", "leg_mm"):
             v = getattr(self, name)
             if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
@@ -102,6 +112,10 @@ class TuneTest:
         """Short name, e.g. ``circle R22 F2000``."""
         if self.kind == "circle":
             return f"circle R{self.radius_mm:g} F{self.feed_mm_min:g}"
+        if self.kind == "program":
+            from pathlib import Path
+
+            return f"program {Path(self.program_path).name}"
         return f"corner L{self.leg_mm:g} F{self.feed_mm_min:g} {self.mode}"
 
     def to_dict(self) -> dict[str, Any]:
@@ -110,6 +124,8 @@ class TuneTest:
                              "feed_mm_min": self.feed_mm_min}
         if self.kind == "circle":
             d.update(radius_mm=self.radius_mm, direction=self.direction)
+        elif self.kind == "program":
+            d = {"kind": self.kind, "label": self.label, "program": str(self.program_path)}
         else:
             d.update(leg_mm=self.leg_mm, mode=self.mode)
         return d
@@ -121,6 +137,8 @@ class _Reference:
     velocity_mm_s: NDArray[np.float64]  # (2, K)
     measured: NDArray[np.bool_]  # (K,)
     test: TuneTest
+    cut_elements: tuple = ()  # program: the cutting moves' elements
+    cut_hint: NDArray[np.int64] | None = None  # program: element index of measured samples
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -192,11 +210,13 @@ class TuneProblem:
 
 def build_problem(machine: Any, tests: list[TuneTest] | tuple[TuneTest, ...], *,
                   objective: str = "contour", ideal: bool = False, inertia: str = "motor",
-                  kv_min_per_s: float = 10.0) -> TuneProblem:
+                  kv_min_per_s: float = 10.0,
+                  accel_max_m_s2: float | None = None) -> TuneProblem:
     """Drive constants, factors and sampled references of ``tests`` on ``machine``.
 
     ``kv_min_per_s`` (the lowest Kv of the search) sets the start transient that circle
-    runs simulate before their measured revolution.
+    runs simulate before their measured revolution. ``accel_max_m_s2`` replaces the
+    acceleration limit of both axes (default: each axis's rapid acceleration).
     """
     from feeddrive import derived, units
     from feeddrive.simulate import drives_from_machine
@@ -223,7 +243,8 @@ def build_problem(machine: Any, tests: list[TuneTest] | tuple[TuneTest, ...], *,
     ts = float(machine.cnc.ts_s)
     refs = tuple(_reference(machine, t, ts_s=ts, settle_s=10.0 / float(kv_min_per_s))
                  for t in tests)
-    accel = np.array([machine.axis(a).load.rapid_accel_m_s2 for a in AXES], dtype=float)
+    accel = np.array([machine.axis(a).load.rapid_accel_m_s2 if accel_max_m_s2 is None
+                      else float(accel_max_m_s2) for a in AXES], dtype=float)
     return TuneProblem(base=base, kp_per_kv=kp_per_kv, kd_per_td_kp=kd_per,
                        kff_per_ff=kff_per_ff, tau_s=np.asarray(base.tau_s[0], dtype=float),
                        accel_limit_m_s2=accel, objective=objective, ideal=bool(ideal),
@@ -251,6 +272,8 @@ def _reference(machine: Any, test: TuneTest, *, ts_s: float, settle_s: float) ->
         measured[-n_rev:] = True
         return _Reference(position_mm=ref.T.copy(), velocity_mm_s=vel.T.copy(),
                           measured=measured, test=test)
+    if test.kind == "program":
+        return _program_reference(machine, test, ts_s=ts_s)
     from feeddrive.studies.corner import corner_reference
 
     ax = machine.axis("x").load.cutting_accel_m_s2 * 1000.0
@@ -262,6 +285,39 @@ def _reference(machine: Any, test: TuneTest, *, ts_s: float, settle_s: float) ->
     vel = np.concatenate([rr["velocity_mm_s"], np.zeros((2, extra))], 1)
     return _Reference(position_mm=pos, velocity_mm_s=vel,
                       measured=np.ones(pos.shape[1], dtype=bool), test=test)
+
+
+def _program_reference(machine: Any, test: TuneTest, *, ts_s: float) -> _Reference:
+    """A G-code program planned and sampled as ``feeddrive program`` does; the measured
+    samples are those of the cutting moves while moving (as in
+    :func:`feeddrive.program_sim.simulate_program`)."""
+    from feeddrive.gcode import read_gcode
+    from feeddrive.plan import plan_program, sample_plan
+
+    plan = plan_program(read_gcode(test.program_path), machine)
+    r = sample_plan(plan, ts_s=ts_s)
+    is_cut = np.array([pm.move.cutting for pm in plan.moves])
+    if not is_cut.any():
+        raise InputError(f"{test.program_path}: the program has no cutting (G1/G2/G3) moves")
+    measured = is_cut[r.segment] & r.moving
+    cut_idx = np.flatnonzero(is_cut)
+    pos_in_cut = np.cumsum(is_cut) - 1
+    return _Reference(position_mm=np.stack([r.x_mm, r.y_mm]),
+                      velocity_mm_s=np.stack([r.vx_mm_s, r.vy_mm_s]), measured=measured,
+                      test=test, cut_elements=tuple(plan.moves[i].move.segment for i in cut_idx),
+                      cut_hint=pos_in_cut[r.segment[measured]])
+
+
+def program_contour_um(position_mm: NDArray[np.float64], ref: _Reference) -> NDArray[np.float64]:
+    """Max |contour error| [µm] of each set (rows of (n, 2, K)) on the cut samples."""
+    from feeddrive.contour import contour_error
+
+    out = np.empty(position_mm.shape[0])
+    for b in range(position_mm.shape[0]):
+        pts = position_mm[b][:, ref.measured].T
+        ce = contour_error(pts, list(ref.cut_elements), segment=ref.cut_hint, window=2)
+        out[b] = np.max(np.abs(ce.error_um))
+    return out
 
 
 def corner_deviation_um(position_mm: NDArray[np.float64], leg_mm: float) -> NDArray[np.float64]:
@@ -319,6 +375,8 @@ def evaluate(problem: TuneProblem, settings: NDArray[np.float64]) -> dict[str, N
                 per_test[:, j] = rad.max(axis=-1) - rad.min(axis=-1)
             else:
                 per_test[:, j] = np.abs(rad).max(axis=-1)
+        elif ref.test.kind == "program":
+            per_test[:, j] = program_contour_um(pos, ref)
         else:
             per_test[:, j] = corner_deviation_um(pos, ref.test.leg_mm)
         peak = np.maximum(peak, np.nan_to_num(res.metrics.peak_current_a, nan=np.inf))

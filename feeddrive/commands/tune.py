@@ -58,11 +58,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 
 
 def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: float,
-           corner_feed: float | None, corner_mode: str) -> list[Any]:
+           corner_feed: float | None, corner_mode: str, programs: tuple[str, ...]) -> list[Any]:
     from feeddrive.tune_objective import TuneTest
 
-    out = []
-    for kind in test or ("circle",):
+    out = [TuneTest(kind="program", program_path=str(p)) for p in programs]
+    for kind in test or (() if programs else ("circle",)):
         if kind == "circle":
             out.append(TuneTest(kind="circle", radius_mm=radius_mm, feed_mm_min=feed_mm_min))
         else:
@@ -83,7 +83,10 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
     "3 input error, 4 no feasible setting or a simulation failed."))
 @preset_options
 @click.option("--test", "test", multiple=True, type=click.Choice(["circle", "corner"]),
-              help="Test to tune for (repeatable; default: circle).")
+              help="Test to tune for (repeatable; default: circle unless --program).")
+@click.option("--program", "programs", multiple=True,
+              type=click.Path(exists=True, dir_okay=False),
+              help="G-code program to tune for (repeatable): max |contour error| of its cuts.")
 @click.option("--radius", "radius_mm", type=float, default=30.0, show_default=True,
               help="Circle radius R [mm].")
 @click.option("--feed", "feed_mm_min", type=float, default=2000.0, show_default=True,
@@ -111,6 +114,9 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
               help="Floor of the gain margin [dB] (loop with one period of delay).")
 @click.option("--pm-min", "pm_min_deg", type=float, default=45.0, show_default=True,
               help="Floor of the phase margin [deg].")
+@click.option("--accel-max", "accel_max_m_s2", type=float, default=None,
+              help="Acceleration limit of both axes [m/s2] (default: the preset's rapid "
+                   "acceleration per axis).")
 @click.option("--ideal", is_flag=True,
               help="Linear loop: no quantisation, saturation, current limit or friction.")
 @click.option("--inertia", type=click.Choice(["motor", "total"]), default="motor",
@@ -135,10 +141,12 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
 @out_options
 @click.pass_context
 def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: tuple[str, ...],
-            radius_mm: float, feed_mm_min: float, leg_mm: float, corner_feed: float | None,
-            corner_mode: str, objective: str, kv_range: tuple[float, float],
+            programs: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: float,
+            corner_feed: float | None, corner_mode: str, objective: str,
+            kv_range: tuple[float, float],
             td_range: tuple[float, float], ff_range: tuple[float, float], matched: bool,
-            damping_min: float, gm_min_db: float, pm_min_deg: float, ideal: bool,
+            damping_min: float, gm_min_db: float, pm_min_deg: float,
+            accel_max_m_s2: float | None, ideal: bool,
             inertia: str, grid_n: int, maxiter: int, popsize: int, seed: int, chunk_size: int,
             backend: str, workers: int | None, scheduler: str | None, as_json: bool,
             out_dir: Any, overwrite: bool) -> None:
@@ -147,12 +155,13 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
 
     machine = load(preset, overrides)
     settings = TuneSettings(
-        tests=tuple(_tests(test, radius_mm, feed_mm_min, leg_mm, corner_feed, corner_mode)),
+        tests=tuple(_tests(test, radius_mm, feed_mm_min, leg_mm, corner_feed, corner_mode,
+                           programs)),
         objective=objective,
         bounds=SearchBounds(kv_per_s=kv_range, td_s=td_range, ff_percent=ff_range,
                             matched=matched),
         floors=Floors(damping_ratio=damping_min, gain_margin_db=gm_min_db,
-                      phase_margin_deg=pm_min_deg),
+                      phase_margin_deg=pm_min_deg, accel_max_m_s2=accel_max_m_s2),
         ideal=ideal, inertia=inertia, grid_n=grid_n, maxiter=maxiter, popsize=popsize,
         seed=seed, chunk_size=chunk_size)
     if scheduler:

@@ -63,3 +63,21 @@ def test_bad_test_name_exits_2(runner):
     r = runner.invoke(cli, ["tune", "--test", "square"])
     assert r.exit_code == 2
     assert "'square' is not one of 'circle', 'corner'" in r.stderr
+
+
+def test_program_option(runner, tmp_path):
+    nc = tmp_path / "sq.nc"
+    nc.write_bytes(b"G21 G90 G64\nG00 X0 Y0\nM03\nG01 X8. F3000.\nY8.\nX0.\nY0.\nM05\nM30\n")
+    args = ["tune", "--program", str(nc), "--ideal", "--matched", "--td-range", "0", "0",
+            "--ff-range", "0", "0", "--kv-range", "40", "60", "--grid", "2", "--maxiter", "1",
+            "--popsize", "5", "--json"]
+    # G64 corners without slow-down: the table accelerates beyond the 1.5 m/s2 of the
+    # preset at every Kv in the box -> no feasible setting, exit 4
+    r = runner.invoke(cli, args)
+    assert r.exit_code == 4
+    assert "error: tune: no evaluated setting meets the constraints" in r.stderr
+    r = runner.invoke(cli, [*args, "--accel-max", "50"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert [t["kind"] for t in doc["settings"]["tests"]] == ["program"]
+    assert doc["recommended"]["objective_um"] <= doc["current"]["objective_um"]

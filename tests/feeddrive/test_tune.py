@@ -174,3 +174,45 @@ def test_bad_options_are_refused(machine):
         TuneTest(kind="square")
     with pytest.raises(InputError, match="test: expected at least one test"):
         build_problem(machine, ())
+
+
+SQUARE_NC = b"""%
+O0001 (10 MM SQUARE)
+G21 G90 G17 G64
+G00 X0 Y0
+M03
+G01 X10. F3000.
+Y10.
+X0.
+Y0.
+M05
+M30
+%
+"""
+
+
+def test_program_measure_matches_simulate_program(machine, tmp_path):
+    # the program measure equals feeddrive.program_sim's contour error on the cut
+    # samples (same plan, same reference, same drives: to round-off)
+    from feeddrive.gcode import read_gcode
+    from feeddrive.plan import plan_program, sample_plan
+    from feeddrive.program_sim import simulate_program
+
+    nc = tmp_path / "square.nc"
+    nc.write_bytes(SQUARE_NC)
+    p = build_problem(machine, (TuneTest(kind="program", program_path=str(nc)),),
+                      inertia="total", kv_min_per_s=20.0)
+    kv = derived.axis_constants(machine, "x").kv_per_s
+    ev = evaluate(p, np.array([[kv, kv, 0, 0, 0, 0]]))
+    plan = plan_program(read_gcode(nc), machine)
+    ref = sample_plan(plan, ts_s=machine.cnc.ts_s)
+    sim = simulate_program(plan, ref, machine, split="none")
+    cut = np.array([pm.move.cutting for pm in plan.moves])[ref.segment] & ref.moving
+    assert ev["objective_um"][0] == pytest.approx(np.max(np.abs(sim.contour_error_um[cut])),
+                                                  rel=1e-9)
+    with pytest.raises(InputError, match="program: expected the path of a G-code file"):
+        TuneTest(kind="program")
+    rapid = tmp_path / "rapid.nc"
+    rapid.write_bytes(b"G21 G90\nG00 X10. Y5.\nM30\n")
+    with pytest.raises(InputError, match="rapid.nc: the program has no cutting"):
+        build_problem(machine, (TuneTest(kind="program", program_path=str(rapid)),))

@@ -99,7 +99,14 @@ def test_uniform_grid_is_a_free_lower_bound(specs):
             obstacles.append(b)
     exact = largest_free_rectangle(sheet, obstacles, max_lines=1000)
     coarse = largest_free_rectangle(sheet, obstacles, max_lines=3)
-    assert coarse.method == ("uniform-grid" if obstacles else "vertex-grid")
+    # the vertex grid is used while the distinct vertex coordinates fit in max_lines per axis
+    # (an obstacle flush with the sheet's edges adds only one line per axis)
+    xs = {0.0, 12.0} | {c for o in obstacles for c in (o.bounds[0], o.bounds[2])}
+    ys = {0.0, 7.0} | {c for o in obstacles for c in (o.bounds[1], o.bounds[3])}
+    expected = "uniform-grid" if max(len(xs), len(ys)) > 3 else "vertex-grid"
+    assert coarse.method == expected
+    if expected == "vertex-grid":
+        assert coarse.area_mm2 == pytest.approx(exact.area_mm2, rel=1e-12)
     assert coarse.area_mm2 <= exact.area_mm2 + 1e-9
     rect = box(coarse.x_mm, coarse.y_mm, coarse.x_mm + coarse.width_mm,
                coarse.y_mm + coarse.height_mm)
