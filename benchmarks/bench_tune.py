@@ -23,11 +23,11 @@ import time
 
 import numpy as np
 
-from feeddrive.executor import make_executor
 from feeddrive.params import load_machine
 from feeddrive.simulate import simulate
 from feeddrive.tune import evaluate_sets
 from feeddrive.tune_objective import TuneTest, build_problem
+from metro.executor import make_executor
 
 
 def main() -> None:

@@ -320,9 +320,9 @@ def evaluate_sets(problem: TuneProblem, settings: NDArray[np.float64], *,
     """:func:`feeddrive.tune_objective.evaluate` in chunks through an executor.
 
     The rows are cut into chunks of ``chunk_size`` (each one simulator batch), run by
-    ``executor`` (:mod:`feeddrive.executor`; default in-process) and joined in order.
+    ``executor`` (:mod:`metro.executor`; default in-process) and joined in order.
     """
-    from feeddrive.executor import SerialExecutor, chunk_slices
+    from metro.executor import SerialExecutor, chunk_slices
 
     s = np.atleast_2d(np.asarray(settings, dtype=float))
     slices = chunk_slices(s.shape[0], chunk_size)
@@ -355,7 +355,7 @@ def tune(machine: Any, settings: TuneSettings | None = None, *, executor: Any = 
     ----------
     machine : feeddrive.params.Machine
     settings : TuneSettings, optional
-    executor : feeddrive.executor.Executor, optional
+    executor : metro.executor.Executor, optional
         Where the sweep chunks run (default: in this process).
     progress : bool
         tqdm progress bar on stderr (parameter sets simulated).

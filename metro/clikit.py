@@ -206,6 +206,27 @@ def out_options(func: Callable) -> Callable:
                         help="Write the report (Markdown, JSON, plots) to this folder.")(func)
 
 
+def executor_options(default: str = "auto") -> Callable[[Callable], Callable]:
+    """``--backend``, ``--workers``, ``--scheduler``: where a sweep or batch runs.
+
+    The values go to :func:`metro.executor.make_executor`; ``--scheduler`` implies the
+    Dask backend.
+    """
+
+    def decorate(func: Callable) -> Callable:
+        func = click.option("--scheduler", default=None, metavar="ADDRESS",
+                            help="Dask scheduler, e.g. tcp://host:8786 (implies --backend "
+                                 "dask; needs pip install 'laserkit[distributed]').")(func)
+        func = click.option("--workers", type=click.IntRange(1, 1024), default=None,
+                            help="Processes of the process backend (default: CPU count).")(func)
+        return click.option("--backend", type=click.Choice(["auto", "serial", "process", "dask"]),
+                            default=default, show_default=True,
+                            help="Where the work runs: in this process, in local processes, "
+                                 "or on a Dask cluster.")(func)
+
+    return decorate
+
+
 # ----------------------------------------------------------------------------- JSON
 
 def _json_default(obj: Any) -> Any:

@@ -8,7 +8,7 @@ from typing import Any
 import click
 
 from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import echo_json, json_option, out_options
+from metro.clikit import echo_json, executor_options, json_option, out_options
 
 SCHEMA = "feeddrive.tune/1"
 UNITS = {
@@ -130,13 +130,7 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the search.")
 @click.option("--chunk-size", type=click.IntRange(1, 100000), default=64, show_default=True,
               help="Parameter sets per simulator batch (bounds the memory).")
-@click.option("--backend", type=click.Choice(["auto", "serial", "process", "dask"]),
-              default="serial", show_default=True,
-              help="Where the sweep chunks run (dask needs pip install .[distributed]).")
-@click.option("--workers", type=click.IntRange(1, 1024), default=None,
-              help="Processes of the process backend (default: CPU count).")
-@click.option("--scheduler", default=None, metavar="ADDRESS",
-              help="Dask scheduler, e.g. tcp://host:8786 (implies --backend dask).")
+@executor_options(default="serial")
 @json_option
 @out_options
 @click.pass_context
@@ -150,8 +144,8 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
             inertia: str, grid_n: int, maxiter: int, popsize: int, seed: int, chunk_size: int,
             backend: str, workers: int | None, scheduler: str | None, as_json: bool,
             out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.executor import make_executor
     from feeddrive.tune import Floors, SearchBounds, TuneSettings, tune
+    from metro.executor import make_executor
 
     machine = load(preset, overrides)
     settings = TuneSettings(

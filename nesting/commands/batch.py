@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, EXIT_INTERNAL
+from metro.clikit import EXIT_CODES_HELP, EXIT_INTERNAL, executor_options
 from nesting.commands._options import DXF_SUFFIXES, IMAGE_SUFFIXES, load_plan, plan_options
 
 COLUMNS = ("file", "status", "utilisation_percent", "sheet_width_mm", "sheet_height_mm",
@@ -43,6 +43,29 @@ def _row(path: Path, u: Any) -> dict[str, Any]:
             "ignored_count": d["ignored_count"], "error": ""}
 
 
+def analyse_one(item: tuple[str, Any, bool]) -> tuple[dict[str, Any], int | None]:
+    """One plan of a batch: its CSV row, and the exit code of its failure (None if ok).
+
+    Module-level so that the process and Dask backends can pickle it.
+    """
+    from nesting.utilisation import utilisation
+
+    name, plan_opts, remnant = item
+    path = Path(name)
+    try:
+        return _row(path, utilisation(load_plan(path, plan_opts), remnant=remnant)), None
+    except click.UsageError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - batch goes on past a failed plan
+        code = getattr(exc, "exit_code", None)
+        if not isinstance(code, int):
+            code = 3 if isinstance(exc, OSError) else EXIT_INTERNAL
+        message = " ".join(str(exc).split())
+        if code == EXIT_INTERNAL:
+            message = f"internal error: {type(exc).__name__}: {message}"
+        return {"file": name, "status": "failed", "error": message}, code
+
+
 @click.command(name="batch", epilog=EXIT_CODES_HELP)
 @click.argument("pattern", metavar="DIR_OR_GLOB")
 @plan_options
@@ -50,9 +73,11 @@ def _row(path: Path, u: Any) -> dict[str, Any]:
               help="Write the summary CSV here (default: stdout).")
 @click.option("--overwrite", is_flag=True, help="Replace an existing --csv file.")
 @click.option("--no-remnant", is_flag=True, help="Skip the largest-free-rectangle search.")
+@executor_options(default="auto")
 @click.pass_context
 def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | None,
-            overwrite: bool, no_remnant: bool) -> None:
+            overwrite: bool, no_remnant: bool, backend: str, workers: int | None,
+            scheduler: str | None) -> None:
     """Utilisation of every plan in a folder or matching a glob (DXF and images).
 
     Goes on past a plan that fails (its row says why) and exits with the failure's code at
@@ -65,31 +90,25 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
     from tqdm import tqdm
 
     from metro.clikit import atomic_write, check_new_output
-    from nesting.utilisation import utilisation
+    from metro.executor import make_executor
 
     check_new_output(csv_path, overwrite)
     files = find_plans(pattern)
     if not files:
         raise click.UsageError(f"no DXF or image plans found in {pattern!r}")
     quiet = getattr(ctx.obj, "verbosity", 0) < 0
+    items = [(str(path), plan_opts, not no_remnant) for path in files]
+    bar = tqdm(total=len(items), unit="plan", file=sys.stderr,
+               disable=quiet or not sys.stderr.isatty())
+    with make_executor("dask" if scheduler else backend, n_chunks=len(items),
+                       max_workers=workers, scheduler=scheduler) as ex, bar:
+        results = ex.map(analyse_one, items, progress=bar.update)
     rows, codes = [], []
-    bar = tqdm(files, unit="plan", file=sys.stderr, disable=quiet or not sys.stderr.isatty())
-    for path in bar:
-        bar.set_postfix_str(path.name, refresh=False)
-        try:
-            u = utilisation(load_plan(path, plan_opts), remnant=not no_remnant)
-            rows.append(_row(path, u))
-        except click.UsageError:
-            raise
-        except Exception as exc:  # noqa: BLE001 - batch goes on past a failed plan
-            code = getattr(exc, "exit_code", None)
-            if not isinstance(code, int):
-                code = 3 if isinstance(exc, OSError) else EXIT_INTERNAL
+    for (row, code), path in zip(results, files, strict=True):
+        rows.append(row)
+        if code is not None:
             codes.append(code)
-            message = " ".join(str(exc).split())
-            if code == EXIT_INTERNAL:
-                message = f"internal error: {type(exc).__name__}: {message}"
-            rows.append({"file": str(path), "status": "failed", "error": message})
+            message = row["error"]
             click.echo(f"nesting: error: {message}" if str(path) in message
                        else f"nesting: error: {path}: {message}", err=True)
     buf = io.StringIO()

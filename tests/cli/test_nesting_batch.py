@@ -50,3 +50,12 @@ def test_batch_glob_to_stdout(folder):
 def test_batch_nothing_found(tmp_path):
     res = run(["batch", str(tmp_path / "*.dxf")])
     assert res.exit_code == 2 and "no DXF or image plans found" in res.stderr
+
+
+def test_batch_in_processes_gives_the_serial_rows(folder):
+    """The process backend (metro.executor) returns the same rows, in file order."""
+    serial = run(["batch", folder, "--no-remnant", "--backend", "serial"])
+    pooled = run(["batch", folder, "--no-remnant", "--backend", "process", "--workers", "2"])
+    assert serial.exit_code == pooled.exit_code == 3
+    assert pooled.stdout == serial.stdout
+    assert "b.dxf: not a readable DXF file" in pooled.stderr

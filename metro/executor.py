@@ -1,5 +1,8 @@
 """Run a sweep in chunks: in-process, in local processes, or on a Dask cluster.
 
+Shared by all three packages (``feeddrive tune`` sweeps, ``nesting batch`` plans); it
+lives in metro, the package the other two already build on (see :mod:`metro.clikit`).
+
 A sweep (many parameter sets, tests or programs) is cut into chunks; each chunk is one
 call of a module-level function (picklable) and the results come back **in the order
 of the chunks**, whichever backend ran them, so a sweep gives the same numbers either
@@ -40,7 +43,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from feeddrive.errors import InputError
+from metro.errors import InputError
 
 __all__ = ["BACKENDS", "Executor", "SerialExecutor", "ProcessExecutor", "DaskExecutor",
            "make_executor", "chunk_slices"]

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from feeddrive.errors import InputError
-from feeddrive.executor import ProcessExecutor, SerialExecutor, chunk_slices, make_executor
 from feeddrive.params import load_machine
 from feeddrive.tune import evaluate_sets
 from feeddrive.tune_objective import TuneTest, build_problem
+from metro.errors import InputError
+from metro.executor import ProcessExecutor, SerialExecutor, chunk_slices, make_executor
 
 SETS = np.array([[40.0, 45.0, 0.0, 0.0, 0.0, 0.0],
                  [60.0, 60.0, 0.001, 0.001, 20.0, 20.0],
@@ -59,7 +59,7 @@ def test_process_pool_same_results(problem, reference):
 
 def test_dask_local_cluster_same_results(problem, reference):
     distributed = pytest.importorskip("distributed")
-    from feeddrive.executor import DaskExecutor
+    from metro.executor import DaskExecutor
 
     with distributed.LocalCluster(n_workers=1, processes=False, threads_per_worker=1,
                                   dashboard_address=None) as cluster, \
@@ -72,7 +72,7 @@ def test_dask_local_cluster_same_results(problem, reference):
 
 def test_dask_errors(monkeypatch):
     pytest.importorskip("distributed")
-    from feeddrive.executor import DaskExecutor
+    from metro.executor import DaskExecutor
 
     with pytest.raises(InputError, match="scheduler: cannot connect to tcp://127.0.0.1:1"):
         DaskExecutor(scheduler="tcp://127.0.0.1:1", timeout_s=0.5)
