@@ -10,10 +10,11 @@ least-squares problem ``min sum (n_i . (p'_i + dtheta J (p'_i - c) + dt - q_i))^
 the small rotation about the points' centroid ``c`` and the translation.
 
 Degenerate geometry: points on one circle (or arc) do not fix the rotation about the
-circle's centre; the rotation is then held at 0 (``rotation_determined`` is False), so a
-measured ellipse keeps its direction in the CMM's frame instead of being turned to match
-the target. Points on one straight line do not fix the translation along it; the
-least-squares step is then the minimum-norm one (no slide).
+circle's centre; the rotation is then held at 0 (``rotation_determined`` is False; the
+test: a turn moves the points normal to the path by less than 2 % of their lever arm,
+beyond what a translation does), so a measured ellipse keeps its direction in the
+CMM's frame instead of being turned to match the target. Points on one straight line
+do not fix the translation along it; the least-squares step is then the minimum-norm one (no slide).
 
 Robustness: from the third iteration on, points whose distance differs from the median
 by more than ``max(5 x 1.4826 x MAD, trim_floor_mm)`` are left out of the fit (stray
@@ -37,22 +38,31 @@ from numpy.typing import ArrayLike, NDArray
 from metro.circle import as_points_2d
 from metro.errors import ComputationError, InputError
 
-__all__ = ["METHODS", "Alignment", "ClosestPoints", "align_rigid", "closest_on_polyline"]
+__all__ = ["METHODS", "Alignment", "ClosestPoints", "align_rigid", "closest_on_polyline",
+           "gap_length_mm"]
 
 METHODS = ("best-fit", "nominal")
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
+# the rotation counts as determined when a turn of 1 rad moves the points normal to the
+# path (less what a translation does) by more than 2 % of their RMS lever arm: a sampled
+# circle's facets (normals off radial by pi / M for M vertices) stay far below that
+_MIN_LEVER = 0.02
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
 class ClosestPoints:
-    """Nearest points of a polyline: ``point_mm`` (N, 2), unit ``normal`` (N, 2) of the
-    segment (left of its direction), signed ``distance_mm`` (N,) along the normal, and the
-    index of the segment (``segment_index``, into the de-duplicated vertices)."""
+    """Nearest points of a polyline: ``point_mm`` (N, 2); unit ``normal`` (N, 2) there (left
+    of the direction of travel, interpolated between the vertices' normals);
+    ``distance_mm`` (N,): the distance to the nearest point, signed + on the normal's
+    side; ``normal_offset_mm`` (N,): the component along
+    the normal (the same except beyond the polyline's ends), and the index of the segment
+    (``segment_index``, into the de-duplicated vertices)."""
 
     point_mm: NDArray[np.float64]
     normal: NDArray[np.float64]
     distance_mm: NDArray[np.float64]
+    normal_offset_mm: NDArray[np.float64]
     segment_index: NDArray[np.int64]
 
 
@@ -61,8 +71,16 @@ def _dedup(vertices: NDArray) -> NDArray:
     return vertices[keep]
 
 
-def closest_on_polyline(points: ArrayLike, vertices: ArrayLike, *, k: int = 6
-                        ) -> ClosestPoints:
+def gap_length_mm(vertices: ArrayLike) -> float:
+    """Steps longer than this are gaps, not path: 10 x the median step of the polyline
+    (a jump between elements or a rapid move of a path sampled at the CNC period)."""
+    v = _dedup(np.asarray(vertices, dtype=float))
+    steps = np.linalg.norm(np.diff(v, axis=0), axis=1)
+    return float(10 * np.median(steps)) if len(steps) else np.inf
+
+
+def closest_on_polyline(points: ArrayLike, vertices: ArrayLike, *, k: int = 6,
+                        max_segment_mm: float | None = None) -> ClosestPoints:
     """Nearest point of the polyline ``vertices`` to each of ``points``.
 
     Parameters
@@ -73,6 +91,9 @@ def closest_on_polyline(points: ArrayLike, vertices: ArrayLike, *, k: int = 6
     k : int
         Segments adjacent to the ``k`` nearest vertices are examined (enough for a
         polyline sampled evenly compared with its curvature).
+    max_segment_mm : float, optional
+        Segments longer than this are gaps (not part of the path); see
+        :func:`gap_length_mm`. Default: none.
 
     Examples
     --------
@@ -98,14 +119,50 @@ def closest_on_polyline(points: ArrayLike, vertices: ArrayLike, *, k: int = 6
     s = np.clip(np.einsum("ncd,ncd->nc", p[:, None, :] - ac, sc) / length2[cand], 0.0, 1.0)
     q = ac + s[..., None] * sc
     d2 = np.sum((p[:, None, :] - q) ** 2, axis=2)
+    if max_segment_mm is not None:
+        gap = length2 > max_segment_mm ** 2
+        if np.all(gap):
+            raise InputError("path: every step is longer than max_segment_mm")
+        d2 = np.where(gap[cand], np.inf, d2)
+        lost = np.all(np.isinf(d2), axis=1)
+        if np.any(lost) and kk < len(v):              # only gaps nearby: look farther
+            wide = closest_on_polyline(p[lost], v, k=min(len(v), 8 * kk),
+                                       max_segment_mm=max_segment_mm)
+            d2 = d2.copy()
+            out = closest_on_polyline(p[~lost], v, k=kk, max_segment_mm=max_segment_mm) \
+                if np.any(~lost) else None
+            merged = {f: np.zeros((len(p),) + getattr(wide, f).shape[1:],
+                                  dtype=getattr(wide, f).dtype)
+                      for f in ("point_mm", "normal", "distance_mm", "normal_offset_mm",
+                                "segment_index")}
+            for f in merged:
+                merged[f][lost] = getattr(wide, f)
+                if out is not None:
+                    merged[f][~lost] = getattr(out, f)
+            return ClosestPoints(**merged)
+        if np.any(lost):
+            raise InputError("path: no point of the path near some points (only gaps)")
     best = np.argmin(d2, axis=1)
     rows = np.arange(len(p))
     j = cand[rows, best]
     qb = q[rows, best]
-    t = seg[j] / np.sqrt(length2[j])[:, None]
-    n = t @ _J.T                                          # left normal
-    dist = np.einsum("nd,nd->n", p - qb, n)
-    return ClosestPoints(point_mm=qb, normal=n, distance_mm=dist, segment_index=j)
+    # normals interpolated between vertex normals (the mean of the adjacent segments'
+    # left normals), so that a sampled smooth curve has smooth normals: on a sampled
+    # circle they are radial at the vertices, not tilted by half a facet
+    seg_n = (seg / np.sqrt(length2)[:, None]) @ _J.T
+    vn = np.vstack([seg_n[:1], seg_n[:-1] + seg_n[1:], seg_n[-1:]])
+    vn_len = np.linalg.norm(vn, axis=1)
+    flat = vn_len < 1e-9                                   # a reversal: use the segment's
+    vn[flat] = np.vstack([seg_n[:1], seg_n])[flat]
+    vn /= np.linalg.norm(vn, axis=1)[:, None]
+    sb = s[rows, best][:, None]
+    n = (1 - sb) * vn[j] + sb * vn[j + 1]
+    n_len = np.linalg.norm(n, axis=1)
+    n = np.where(n_len[:, None] > 1e-9, n / np.maximum(n_len, 1e-300)[:, None], seg_n[j])
+    off = np.einsum("nd,nd->n", p - qb, n)
+    dist = np.where(off < 0, -1.0, 1.0) * np.sqrt(d2[rows, best])
+    return ClosestPoints(point_mm=qb, normal=n, distance_mm=dist, normal_offset_mm=off,
+                         segment_index=j)
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -176,25 +233,25 @@ def _trim(dist: NDArray, floor_mm: float) -> NDArray[np.bool_]:
     return np.abs(dist - med) <= max(5 * 1.4826 * mad, floor_mm)
 
 
-def _icp(p: NDArray, v: NDArray, rot: float, t: NDArray, *, max_iter: int, trim_floor_mm: float
-         ) -> tuple[float, NDArray, NDArray, int, bool]:
+def _icp(p: NDArray, v: NDArray, rot: float, t: NDArray, *, max_iter: int, trim_floor_mm: float,
+         gap: float | None) -> tuple[float, NDArray, NDArray, int, bool]:
     determined = True
     used = np.ones(len(p), dtype=bool)
     it = 0
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is reported
         c, s = np.cos(rot), np.sin(rot)
         cur = p @ np.array([[c, -s], [s, c]]).T + t
-        cp = closest_on_polyline(cur, v)
+        cp = closest_on_polyline(cur, v, max_segment_mm=gap)
         if it >= 3:
             used = _trim(cp.distance_mm, trim_floor_mm)
-        cu, n, r = cur[used], cp.normal[used], cp.distance_mm[used]
+        cu, n, r = cur[used], cp.normal[used], cp.normal_offset_mm[used]
         centre = cu.mean(axis=0)
         arm = np.einsum("nd,nd->n", (cu - centre) @ _J.T, n)
         trans = n
         # is the rotation fixed by the geometry? its column, less what translation explains
         coef = np.linalg.lstsq(trans, arm, rcond=None)[0]
         lever = np.sqrt(np.sum((cu - centre) ** 2))
-        determined = bool(np.linalg.norm(arm - trans @ coef) > 1e-3 * max(lever, 1e-12))
+        determined = bool(np.linalg.norm(arm - trans @ coef) > _MIN_LEVER * max(lever, 1e-12))
         design = np.column_stack([arm, trans]) if determined else trans
         step = np.linalg.lstsq(design, -r, rcond=None)[0]
         dth = float(step[0]) if determined else 0.0
@@ -207,13 +264,13 @@ def _icp(p: NDArray, v: NDArray, rot: float, t: NDArray, *, max_iter: int, trim_
             break
     c, s = np.cos(rot), np.sin(rot)
     cur = p @ np.array([[c, -s], [s, c]]).T + t
-    dist = closest_on_polyline(cur, v).distance_mm
+    dist = closest_on_polyline(cur, v, max_segment_mm=gap).distance_mm
     return rot, t, dist, it, determined
 
 
 def align_rigid(points: ArrayLike, path: ArrayLike, *, method: str = "best-fit",
                 max_iter: int = 100, trim_floor_mm: float = 0.05,
-                target: str = "reference") -> Alignment:
+                target: str = "reference", max_segment_mm: float | None = None) -> Alignment:
     """Align measured points to a path by a rigid transform.
 
     Parameters
@@ -231,6 +288,8 @@ def align_rigid(points: ArrayLike, path: ArrayLike, *, method: str = "best-fit",
         Smallest trimming threshold (see the module docstring).
     target : str
         Label recorded on the result.
+    max_segment_mm : float, optional
+        Path steps longer than this are gaps (see :func:`closest_on_polyline`).
 
     Returns
     -------
@@ -254,7 +313,7 @@ def align_rigid(points: ArrayLike, path: ArrayLike, *, method: str = "best-fit",
     p = as_points_2d(points, name="measured points")
     v = _dedup(as_points_2d(path, name="path", min_points=2))
     if method == "nominal":
-        dist = closest_on_polyline(p, v).distance_mm
+        dist = closest_on_polyline(p, v, max_segment_mm=max_segment_mm).distance_mm
         return Alignment(method=method, rotation_deg=0.0, translation_mm=np.zeros(2),
                          rms_um=float(np.sqrt(np.mean(dist ** 2)) * 1e3),
                          max_um=float(np.max(np.abs(dist)) * 1e3), n_points=len(p),
@@ -263,7 +322,7 @@ def align_rigid(points: ArrayLike, path: ArrayLike, *, method: str = "best-fit",
     best = None
     for k, t0 in enumerate(starts + [v.mean(axis=0) - p.mean(axis=0)]):
         rot, t, dist, it, det = _icp(p, v, 0.0, t0.copy(), max_iter=max_iter,
-                                     trim_floor_mm=trim_floor_mm)
+                                     trim_floor_mm=trim_floor_mm, gap=max_segment_mm)
         used = _trim(dist, trim_floor_mm)
         rms = float(np.sqrt(np.mean(dist[used] ** 2)))
         if best is None or rms < best[0]:

@@ -8,8 +8,12 @@ Steps (:func:`compare`):
    machine coordinates (``align="nominal"``). Aligning to the reference, not to the
    simulated contour, is what a CMM does (the part is evaluated in the coordinate system
    of its nominal features); it keeps the errors to be compared out of the transform.
-   ``align_to="predicted"`` aligns to the simulated contour instead.
-2. **Identify the features** from the reference path's segments (``segment`` column):
+   With the best fit, the simulated contour is aligned to the reference the same way
+   (``predicted_alignment``), so both are evaluated in the datum frame of their own fit.
+   ``align_to="predicted"`` aligns the measured points to the simulated contour instead
+   (and leaves the simulated contour as it is).
+2. **Identify the features** from the reference path's segments (``segment`` column),
+   leaving out rapid moves (:func:`rapid_segments`; the alignment leaves them out too):
    each segment's reference points are fitted by a straight line and by a circle
    (:func:`metro.circle.fit_circle`); consecutive arcs with one centre and radius are one
    circle (kept when they cover at least 180 degrees), two consecutive lines meeting at
@@ -34,289 +38,32 @@ ISO 12181-1/-2:2011 (roundness), ISO 12780 (straightness), thesis sections 4.6, 
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from metro.align import Alignment, align_rigid, closest_on_polyline
+from metro.align import Alignment, align_rigid, closest_on_polyline, gap_length_mm
 from metro.circle import as_points_2d, fit_circle
+from metro.compare_features import (
+    MIN_FEATURE_POINTS,
+    Feature,
+    cut_mask,
+    identify_features,
+    named_features,
+    parse_feature,
+    rapid_segments,
+)
 from metro.errors import InputError
 from metro.predicted_io import PredictedContour
 
 __all__ = ["ALIGN_TARGETS", "CircleEval", "Comparison", "CornerEval", "Feature",
-           "FeatureComparison", "StraightEval", "compare", "evaluate_circle",
-           "evaluate_corner", "evaluate_straight", "identify_features", "parse_feature"]
+           "FeatureComparison", "StraightEval", "compare", "cut_mask", "evaluate_circle",
+           "evaluate_corner", "evaluate_straight", "identify_features", "parse_feature",
+           "rapid_segments"]
 
 ALIGN_TARGETS = ("reference", "predicted")
-FEATURE_KINDS = ("circle", "corner", "straight")
-MIN_FEATURE_POINTS = 10
-
-
-# ----------------------------------------------------------------------------- features
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class Feature:
-    """A feature of the predicted path: its kind, nominal geometry and samples.
-
-    Attributes
-    ----------
-    kind : {"circle", "corner", "straight"}
-    name : str
-    rows : ndarray of int
-        Row indices of the predicted samples that belong to the feature.
-    center_mm, radius_mm : circle centre and nominal radius (circles).
-    vertex_mm : corner vertex (corners); ``corner_kind`` ``inner``/``outer`` or None.
-    start_mm, end_mm : ends of a straight.
-    leg_length_mm, exclude_mm : the corner's leg window (see :mod:`metro.corner`).
-    named : bool
-        Given with ``--feature`` (True) or identified from the segments.
-    segments : tuple of int
-    """
-
-    kind: str
-    name: str
-    rows: NDArray[np.int64]
-    center_mm: NDArray[np.float64] | None = None
-    radius_mm: float | None = None
-    vertex_mm: NDArray[np.float64] | None = None
-    corner_kind: str | None = None
-    start_mm: NDArray[np.float64] | None = None
-    end_mm: NDArray[np.float64] | None = None
-    leg_length_mm: float = 10.0
-    exclude_mm: float = 3.0
-    named: bool = False
-    segments: tuple[int, ...] = ()
-
-    def __post_init__(self) -> None:
-        if self.kind not in FEATURE_KINDS:
-            raise InputError(f"feature kind: expected one of {', '.join(FEATURE_KINDS)}, "
-                             f"got {self.kind!r}")
-
-    def nominal_dict(self) -> dict[str, Any]:
-        """The nominal geometry as a JSON-safe dict."""
-        def lst(a: Any) -> Any:
-            return None if a is None else [float(v) for v in a]
-
-        if self.kind == "circle":
-            return {"center_mm": lst(self.center_mm), "radius_mm": float(self.radius_mm),
-                    "diameter_mm": 2 * float(self.radius_mm)}
-        if self.kind == "corner":
-            return {"vertex_mm": lst(self.vertex_mm), "corner_kind": self.corner_kind,
-                    "leg_length_mm": self.leg_length_mm, "exclude_mm": self.exclude_mm}
-        return {"start_mm": lst(self.start_mm), "end_mm": lst(self.end_mm),
-                "length_mm": float(np.linalg.norm(self.end_mm - self.start_mm))}
-
-
-_CIRCLE_SPEC = re.compile(r"^circle:(?P<rest>.+)$", re.IGNORECASE)
-_CORNER_SPEC = re.compile(r"^corner:(?P<rest>.+)$", re.IGNORECASE)
-
-
-def parse_feature(text: str) -> dict[str, Any]:
-    """Parse ``--feature circle:D44[@X,Y]`` or ``--feature corner:X,Y[:inner|outer]``.
-
-    Returns a dict with ``kind`` and the nominal values (``diameter_mm``, ``center_mm``
-    or ``vertex_mm``, ``corner_kind``).
-
-    Examples
-    --------
-    >>> parse_feature("circle:D44@0,0")["center_mm"]
-    [0.0, 0.0]
-    >>> parse_feature("corner:20,0")["vertex_mm"]
-    [20.0, 0.0]
-    """
-    from metro.corner import parse_corner_spec
-    from metro.roundness import parse_nominal
-
-    s = (text or "").strip()
-    m = _CIRCLE_SPEC.match(s)
-    if m:
-        try:
-            nom = parse_nominal(m.group("rest"))
-        except InputError:
-            raise InputError(f"--feature {text!r}: expected circle:D<diameter>[@X,Y] in mm, "
-                             "e.g. circle:D44@0,0") from None
-        return {"kind": "circle", "diameter_mm": nom.diameter_mm,
-                "center_mm": None if nom.center_mm is None else nom.center_mm.tolist()}
-    m = _CORNER_SPEC.match(s)
-    if m:
-        try:
-            spec = parse_corner_spec(m.group("rest"))
-        except InputError:
-            raise InputError(f"--feature {text!r}: expected corner:X,Y[:inner|outer] in mm, "
-                             "e.g. corner:20,0") from None
-        return {"kind": "corner", "vertex_mm": [float(v) for v in spec.vertex_mm],
-                "corner_kind": spec.kind}
-    raise InputError(f"--feature {text!r}: expected circle:D<diameter>[@X,Y] or "
-                     "corner:X,Y[:inner|outer]")
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class _Element:
-    segment: int
-    rows: NDArray[np.int64]
-    kind: str                      # "line" | "arc" | "other"
-    start: NDArray[np.float64]
-    end: NDArray[np.float64]
-    length_mm: float
-    center: NDArray[np.float64] | None = None
-    radius: float | None = None
-
-
-def _elements(pred: PredictedContour, tol_mm: float) -> list[_Element]:
-    from metro.line import fit_line
-
-    ref = pred.reference_mm()
-    out = []
-    for s in pred.segments():
-        rows = np.flatnonzero(pred.segment == s)
-        p = ref[rows]
-        keep = np.r_[True, np.any(np.abs(np.diff(p, axis=0)) > 1e-12, axis=1)]
-        q = p[keep]
-        if len(q) < 3:
-            continue
-        length = float(np.sum(np.linalg.norm(np.diff(q, axis=0), axis=1)))
-        line = fit_line(q, robust=False)
-        if np.max(np.abs(line.residuals_mm(q))) <= tol_mm:
-            out.append(_Element(segment=int(s), rows=rows, kind="line", start=q[0], end=q[-1],
-                                length_mm=length))
-            continue
-        circ = fit_circle(q, method="lsci")
-        if np.max(np.abs(circ.deviations_mm(q))) <= tol_mm:
-            out.append(_Element(segment=int(s), rows=rows, kind="arc", start=q[0], end=q[-1],
-                                length_mm=length, center=circ.center_mm,
-                                radius=float(circ.radius_mm)))
-        else:
-            out.append(_Element(segment=int(s), rows=rows, kind="other", start=q[0],
-                                end=q[-1], length_mm=length))
-    return out
-
-
-def _coverage_deg(points: NDArray, center: NDArray) -> float:
-    a = np.sort(np.mod(np.arctan2(points[:, 1] - center[1], points[:, 0] - center[0]),
-                       2 * np.pi))
-    gap = np.max(np.diff(np.r_[a, a[0] + 2 * np.pi]))
-    return float(np.degrees(2 * np.pi - gap))
-
-
-def identify_features(pred: PredictedContour, *, tol_mm: float = 0.002,
-                      min_straight_mm: float = 10.0, leg_length_mm: float = 10.0,
-                      exclude_mm: float = 3.0) -> list[Feature]:
-    """Circles, corners and straights of the predicted file's reference path.
-
-    Parameters
-    ----------
-    pred : PredictedContour
-    tol_mm : float
-        A segment is a line (an arc) when its reference points lie within this of the
-        fitted line (circle).
-    min_straight_mm : float
-        Shortest line reported as a straight.
-    leg_length_mm, exclude_mm : float
-        Corner leg window (shortened on short legs).
-
-    Returns
-    -------
-    list of Feature
-        Circles first, then corners, then straights, each in cutting order.
-    """
-    ref = pred.reference_mm()
-    els = _elements(pred, tol_mm)
-    circles: list[Feature] = []
-    i = 0
-    while i < len(els):
-        e = els[i]
-        if e.kind != "arc":
-            i += 1
-            continue
-        group = [e]
-        while (i + len(group) < len(els) and els[i + len(group)].kind == "arc"
-               and np.linalg.norm(els[i + len(group)].center - e.center) <= tol_mm
-               and abs(els[i + len(group)].radius - e.radius) <= tol_mm):
-            group.append(els[i + len(group)])
-        rows = np.concatenate([g.rows for g in group])
-        if _coverage_deg(ref[rows], e.center) >= 180.0:
-            n = len(circles) + 1
-            circles.append(Feature(
-                kind="circle", name=f"circle {n} (D{2 * e.radius:.6g})", rows=rows,
-                center_mm=np.asarray(e.center), radius_mm=float(e.radius),
-                segments=tuple(g.segment for g in group)))
-        i += len(group)
-    corners: list[Feature] = []
-    for a, b in zip(els[:-1], els[1:], strict=True):
-        if a.kind != "line" or b.kind != "line" or b.segment != a.segment + 1:
-            continue
-        if np.linalg.norm(a.end - b.start) > 10 * tol_mm:
-            continue
-        u = (a.end - a.start) / np.linalg.norm(a.end - a.start)
-        w = (b.end - b.start) / np.linalg.norm(b.end - b.start)
-        interior = 180.0 - np.degrees(np.arccos(np.clip(u @ w, -1.0, 1.0)))
-        if not 30.0 <= interior <= 150.0:
-            continue
-        leg = min(leg_length_mm, 0.95 * min(a.length_mm, b.length_mm))
-        exc = min(exclude_mm, leg / 3)
-        if leg < 1.0:
-            continue
-        vertex = a.end
-        pos = ref[np.r_[a.rows, b.rows]]
-        near = np.linalg.norm(pos - vertex, axis=1) <= leg
-        rows = np.r_[a.rows, b.rows][near]
-        corners.append(Feature(
-            kind="corner", name=f"corner {len(corners) + 1} ({vertex[0]:.6g}, {vertex[1]:.6g})",
-            rows=rows, vertex_mm=np.asarray(vertex, dtype=float), leg_length_mm=float(leg),
-            exclude_mm=float(exc), segments=(a.segment, b.segment)))
-    straights = [
-        Feature(kind="straight", name=f"straight {k + 1} (segment {e.segment})", rows=e.rows,
-                start_mm=np.asarray(e.start), end_mm=np.asarray(e.end), segments=(e.segment,),
-                exclude_mm=exclude_mm)
-        for k, e in enumerate(x for x in els if x.kind == "line"
-                              and x.length_mm >= min_straight_mm)]
-    return circles + corners + straights
-
-
-def _named_features(pred: PredictedContour, specs: list[dict[str, Any]], *, band_mm: float,
-                    auto: list[Feature], leg_length_mm: float, exclude_mm: float
-                    ) -> list[Feature]:
-    ref = pred.reference_mm()
-    out = []
-    for spec in specs:
-        if spec["kind"] == "circle":
-            r = spec["diameter_mm"] / 2
-            center = spec["center_mm"]
-            if center is None:
-                cands = [f for f in auto if f.kind == "circle"
-                         and abs(2 * f.radius_mm - spec["diameter_mm"]) <= 1.0]
-                if not cands:
-                    raise InputError(f"--feature circle:D{spec['diameter_mm']:g}: no circle of "
-                                     "about that diameter on the predicted path; give the "
-                                     "centre as circle:D<diameter>@X,Y")
-                center = min(cands, key=lambda f: abs(2 * f.radius_mm - spec["diameter_mm"])
-                             ).center_mm
-            center = np.asarray(center, dtype=float)
-            rows = np.flatnonzero(np.abs(np.linalg.norm(ref - center, axis=1) - r) <= band_mm)
-            name = f"circle D{spec['diameter_mm']:g} @ {center[0]:g},{center[1]:g}"
-            if len(rows) < MIN_FEATURE_POINTS:
-                raise InputError(f"--feature {name}: the predicted path does not follow this "
-                                 f"circle (fewer than {MIN_FEATURE_POINTS} samples within "
-                                 f"{band_mm:g} mm)")
-            out.append(Feature(kind="circle", name=name, rows=rows, center_mm=center,
-                               radius_mm=float(r), named=True,
-                               segments=tuple(int(s) for s in np.unique(pred.segment[rows]))))
-        else:
-            v = np.asarray(spec["vertex_mm"], dtype=float)
-            rows = np.flatnonzero(np.linalg.norm(ref - v, axis=1) <= leg_length_mm)
-            name = f"corner {v[0]:g},{v[1]:g}"
-            if len(rows) < MIN_FEATURE_POINTS or np.min(np.linalg.norm(ref - v, axis=1)) \
-                    > band_mm:
-                raise InputError(f"--feature corner:{v[0]:g},{v[1]:g}: the predicted path does "
-                                 f"not pass within {band_mm:g} mm of this vertex")
-            out.append(Feature(kind="corner", name=name, rows=rows, vertex_mm=v,
-                               corner_kind=spec.get("corner_kind"), named=True,
-                               leg_length_mm=leg_length_mm, exclude_mm=exclude_mm,
-                               segments=tuple(int(s) for s in np.unique(pred.segment[rows]))))
-    return out
 
 
 # ----------------------------------------------------------------------------- evaluation
@@ -496,10 +243,19 @@ class Comparison:
     measured_mm: NDArray[np.float64] = field(repr=False)
     predicted: PredictedContour = field(repr=False)
     band_mm: float = 0.5
+    gap_mm: float | None = None
+    predicted_alignment: Alignment | None = None
+    predicted_mm: NDArray[np.float64] | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dict: ``alignment``, ``features``, ``predicted`` summary."""
-        return {"alignment": self.alignment.to_dict(), "predicted": self.predicted.to_dict(),
+        """JSON-safe dict: ``alignment`` (of the measured points), ``predicted_alignment``
+        (of the simulated contour to the same reference; null unless best-fit to the
+        reference), ``predicted`` summary, ``features``."""
+        pa = self.predicted_alignment
+        return {"alignment": self.alignment.to_dict(),
+                "predicted_alignment": None if pa is None else pa.to_dict(),
+                "predicted": self.predicted.to_dict(),
+                "rapid_segments": rapid_segments(self.predicted),
                 "band_mm": self.band_mm, "features": [f.to_dict() for f in self.features]}
 
     def plot(self, ax: Any = None) -> Any:
@@ -510,18 +266,21 @@ class Comparison:
 
 
 def feature_points(feature: Feature, pred: PredictedContour, measured_mm: NDArray,
-                   *, band_mm: float) -> tuple[NDArray, NDArray]:
+                   *, band_mm: float, positions_mm: NDArray | None = None
+                   ) -> tuple[NDArray, NDArray]:
     """(measured points, predicted positions) of a feature: the measured points within
     ``band_mm`` of the feature's reference path (and, for a corner, of its vertex's leg
-    window), and the simulated (x, y) of the feature's samples."""
+    window), and the simulated (x, y) of the feature's samples (from ``positions_mm``,
+    the aligned positions, when given)."""
     ref = pred.reference_mm()[feature.rows]
-    pos = pred.position_mm()[feature.rows]
+    pos = (pred.position_mm() if positions_mm is None else positions_mm)[feature.rows]
     if len(np.unique(ref, axis=0)) < 2:
         return measured_mm[:0], pos
     if feature.kind == "circle":
         d = np.abs(np.linalg.norm(measured_mm - feature.center_mm, axis=1) - feature.radius_mm)
         return measured_mm[d <= band_mm], pos
-    d = np.abs(closest_on_polyline(measured_mm, ref).distance_mm)
+    d = np.abs(closest_on_polyline(measured_mm, ref, max_segment_mm=gap_length_mm(ref)
+                                   ).distance_mm)
     sel = d <= band_mm
     if feature.kind == "corner":
         sel &= np.linalg.norm(measured_mm - feature.vertex_mm, axis=1) <= feature.leg_length_mm
@@ -540,6 +299,16 @@ def _evaluate(feature: Feature, pts: NDArray) -> Any:
                                leg_length_mm=feature.leg_length_mm,
                                exclude_mm=feature.exclude_mm, kind=feature.corner_kind)
     return evaluate_straight(pts)
+
+
+def _try_evaluate(feature: Feature, pts: NDArray, which: str, notes: list[str]) -> Any:
+    from metro.errors import ComputationError
+
+    try:
+        return _evaluate(feature, pts)
+    except (InputError, ComputationError) as exc:
+        notes.append(f"{which}: {exc}")
+        return None
 
 
 def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "best-fit",
@@ -585,12 +354,25 @@ def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "b
     if not isinstance(predicted, PredictedContour):
         raise InputError(f"predicted: expected a PredictedContour, got "
                          f"{type(predicted).__name__}")
-    target = predicted.reference_mm() if align_to == "reference" else predicted.position_mm()
-    alignment = align_rigid(meas, target, method=align, target=align_to)
+    cut = cut_mask(predicted)
+    if not np.any(cut):
+        raise InputError(f"{predicted.source}: every segment looks like a rapid move")
+    target = (predicted.reference_mm() if align_to == "reference"
+              else predicted.position_mm())[cut]
+    gap = gap_length_mm(predicted.reference_mm()[cut])
+    alignment = align_rigid(meas, target, method=align, target=align_to, max_segment_mm=gap)
     aligned = alignment.apply(meas)
+    positions = predicted.position_mm()
+    pred_alignment = None
+    if align == "best-fit" and align_to == "reference":
+        # the simulated part is evaluated as a measured one would be: in the datum frame
+        # of its own best fit to the nominal path
+        pred_alignment = align_rigid(positions[cut], target, method=align,
+                                     target="reference", max_segment_mm=gap)
+        positions = pred_alignment.apply(positions)
     auto = identify_features(predicted, leg_length_mm=leg_length_mm, exclude_mm=exclude_mm)
     if features:
-        feats = _named_features(predicted, [parse_feature(f) for f in features],
+        feats = named_features(predicted, [parse_feature(f) for f in features],
                                 band_mm=band_mm, auto=auto, leg_length_mm=leg_length_mm,
                                 exclude_mm=exclude_mm)
     else:
@@ -600,18 +382,22 @@ def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "b
                          "predicted path; name one with --feature")
     out = []
     for f in feats:
-        m_pts, p_pts = feature_points(f, predicted, aligned, band_mm=band_mm)
-        pe = _evaluate(f, p_pts)
+        m_pts, p_pts = feature_points(f, predicted, aligned, band_mm=band_mm,
+                                      positions_mm=positions)
+        notes = []
+        pe = _try_evaluate(f, p_pts, "predicted", notes)
         if len(m_pts) < MIN_FEATURE_POINTS:
-            out.append(FeatureComparison(
-                feature=f, measured=None, predicted=pe,
-                note=f"{len(m_pts)} measured points within {band_mm:g} mm (need "
-                     f"{MIN_FEATURE_POINTS}): not measured"))
-            continue
-        out.append(FeatureComparison(feature=f, measured=_evaluate(f, m_pts), predicted=pe))
+            notes.append(f"{len(m_pts)} measured points within {band_mm:g} mm (need "
+                         f"{MIN_FEATURE_POINTS}): not measured")
+            me = None
+        else:
+            me = _try_evaluate(f, m_pts, "measured", notes)
+        out.append(FeatureComparison(feature=f, measured=me, predicted=pe,
+                                     note="; ".join(notes)))
     if all(fc.measured is None for fc in out):
         raise InputError(f"no feature of {predicted.source} has {MIN_FEATURE_POINTS} or more "
                          f"measured points within {band_mm:g} mm after the {align} alignment "
                          f"(RMS {alignment.rms_um:.4g} µm): is it the same part?")
     return Comparison(alignment=alignment, features=out, measured_mm=aligned,
-                      predicted=predicted, band_mm=float(band_mm))
+                      predicted=predicted, band_mm=float(band_mm), gap_mm=gap,
+                      predicted_alignment=pred_alignment, predicted_mm=positions)
