@@ -3,23 +3,138 @@
 For one or two channels numpy's per-call overhead (about a microsecond per operation)
 dominates: the loop of :mod:`feeddrive.simulate` costs ~100 operations per period. This
 module runs the *same* algorithm (same operations in the same order, see
-:class:`feeddrive.stepper.AnalogStepper`) channel by channel with Python floats, which is
-several times faster for N <= 4. Only for ``L = 0`` (the first-order mechanics); the
-caller falls back to the vector loop otherwise. Tests check both paths agree.
+:class:`feeddrive.stepper.AnalogStepper`) channel by channel with Python floats. Only
+for ``L = 0`` (the first-order mechanics); the caller falls back to the vector loop
+otherwise. Tests check both paths agree.
+
+Speed. Per period the loop does only what the *dynamics* need; everything that is a
+function of the recorded state is reconstructed afterwards with numpy, bit for bit the
+same IEEE operations:
+
+- the common period — shaft moving, current inside the clamp at both ends, no event —
+  takes a fast path: the exact step with ``Ml = Kf sign(w)`` folded into precomputed
+  constants, no function calls (comparisons instead of ``min``/``max``/``sign``);
+- a shaft held by stiction for the whole period (``w = 0`` stays) is another fast path
+  (the position is held, only its index is remembered);
+- any other period (clamp at the start or the end, stiction deciding, a mode change
+  needing sub-steps) runs the full step (:func:`full_step`), which records its own
+  current, acceleration and extremes;
+- only ``x``, ``w`` and ``u`` are recorded per period; the current and acceleration
+  at the period starts and the extremes at the period ends of the fast periods are
+  computed vectorised from ``w_k``, ``u_k`` and ``w_{k+1}`` after the loop;
+- the divergence check runs every ``check_every`` periods as an outer loop (no modulo
+  per period); a diverged channel stops there (its signals are zero from the detection
+  on and its metrics NaN anyway).
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from typing import Any
 
 import numpy as np
 
-__all__ = ["run_scalar"]
+__all__ = ["run_scalar", "full_step", "channel_constants"]
 
 
 def _sign(x: float) -> float:
     return (x > 0.0) - (x < 0.0)
+
+
+def channel_constants(p: dict[str, Any], c: int) -> dict[str, Any]:
+    """The constants of channel ``c`` of an AnalogStepper's ``p``, as Python floats."""
+    cst: dict[str, Any] = {k: float(p[k][c]) for k in ("ci_w", "ci_u", "imax", "kt", "bv",
+                                                       "kg_j", "tf")}
+    for name in ("free", "clamp", "sfree", "sclamp"):
+        f01, _, f0, fh0, f11, _, f1, fh1 = (float(a[c]) for a in p[name][:8])
+        cst[name] = (f01, f0, fh0, f11, f1, fh1)
+    return cst
+
+
+def full_step(c: dict[str, float], cl: bool, fr_: bool, ns: int, x: float, w: float,
+               stuck: bool, u: float) -> tuple:
+    """One period in full (AnalogStepper.step + _substeps, L = 0) for one channel.
+
+    Returns ``x1, w1, stuck1, i0, a0, i_peak, a_lo, a_hi, clamped``.
+    """
+    imax, kt, bv, kg_j, tf = c["imax"], c["kt"], c["bv"], c["kg_j"], c["tf"]
+    ci_w, ci_u = c["ci_w"], c["ci_u"]
+    i_free = ci_w * w + ci_u * u
+    clamp0 = cl and abs(i_free) > imax
+    if clamp0:
+        i0 = u0 = math.copysign(imax, i_free)
+        p01, g0, h0, p11, g1, h1 = c["clamp"]
+    else:
+        i0, u0 = i_free, u
+        p01, g0, h0, p11, g1, h1 = c["free"]
+    hold = False
+    if fr_:
+        td = kt * i0 - bv * w
+        ml = tf * _sign(w) + min(max(td, -tf), tf) * stuck
+        hold = stuck and abs(td) <= tf
+        a0 = kg_j * (td - ml)
+        x1 = x + p01 * w + g0 * u0 + h0 * ml
+        w1 = p11 * w + g1 * u0 + h1 * ml
+        if hold:
+            x1, w1 = x, 0.0
+        event = (not hold) and w * w1 < 0
+    else:
+        ml = 0.0
+        a0 = kg_j * (kt * i0 - bv * w)
+        x1 = x + p01 * w + g0 * u0
+        w1 = p11 * w + g1 * u0
+        event = False
+    stuck1 = hold if fr_ else stuck
+    i_end = ci_w * w1 + ci_u * u
+    clamped = False
+    if cl:
+        clamp1 = abs(i_end) > imax
+        event = event or (clamp1 != clamp0)
+        clamped = clamp0 or clamp1
+        if clamp1:
+            i_end = math.copysign(imax, i_end)
+    a1 = 0.0 if hold else kg_j * (kt * i_end - bv * w1 - ml)
+    ipk = max(abs(i0), abs(i_end))
+    lo, hi = min(a0, a1), max(a0, a1)
+    if ns > 1 and event:
+        s01, s0, sh0, s11, s1, sh1 = c["sfree"]
+        z01, z0, zh0, z11, z1, zh1 = c["sclamp"]
+        xs, ws, st = x, w, stuck
+        i_u = ci_u * u
+        for s in range(ns + 1):
+            i_now = ci_w * ws + i_u
+            u0 = u
+            q01, q0, qh0, q11, q1, qh1 = s01, s0, sh0, s11, s1, sh1
+            if cl and abs(i_now) > imax:
+                i_now = u0 = math.copysign(imax, i_now)
+                clamped = True
+                q01, q0, qh0, q11, q1, qh1 = z01, z0, zh0, z11, z1, zh1
+            if fr_:
+                td = kt * i_now - bv * ws
+                hs = st and abs(td) <= tf
+                mls = td if hs else tf * _sign(td if st else ws)
+                acc = kg_j * (td - mls)
+            else:
+                acc = kg_j * (kt * i_now - bv * ws)
+            ipk = max(ipk, abs(i_now))
+            lo, hi = min(lo, acc), max(hi, acc)
+            if s == ns:
+                break
+            xn = xs + q01 * ws + q0 * u0
+            wn = q11 * ws + q1 * u0
+            if fr_:
+                xn += qh0 * mls
+                wn += qh1 * mls
+                stop = hs or ws * wn < 0
+                if hs:
+                    xn = xs
+                if stop:
+                    wn = 0.0
+                st = stop
+            xs, ws = xn, wn
+        x1, w1, stuck1 = xs, ws, st
+    return x1, w1, stuck1, i0, a0, ipk, lo, hi, clamped
 
 
 def run_scalar(*, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any, gains: dict[str, Any],
@@ -31,144 +146,162 @@ def run_scalar(*, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any, gains: di
     channel (K where none) and the first step a divergence was detected.
     """
     k_n, n = r.shape
-    p = stepper.p
-    ns = stepper.ns
-    cl, fr_ = nl.current_limit, nl.friction
     out = {"peak_i": np.zeros(n), "limited": np.zeros(n, dtype=bool),
            "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf),
            "diverged_k": np.full(n, k_n, dtype=np.int64), "bad_k": np.full(n, k_n, np.int64)}
     for c in range(n):
-        g = {k: float(a[c]) for k, a in gains.items()}
-        kp, kd_ts, kff = g["kp"], g["kd_ts"], g["kff"]
-        blu, kc, umax, code_max = g["blu"], g["kc"], g["umax"], g["code_max"]
-        use_kd, use_kff = kd_ts != 0.0, kff != 0.0
-        ci_w, ci_u = float(p["ci_w"][c]), float(p["ci_u"][c])
-        imax, kt, bv, kg_j, tf = (float(p[k][c]) for k in ("imax", "kt", "bv", "kg_j", "tf"))
-        f01, _, f0, fh0, f11, _, f1, fh1 = (float(a[c]) for a in p["free"][:8])
-        c01, _, c0, ch0, c11, _, c1, ch1 = (float(a[c]) for a in p["clamp"][:8])
-        s01, _, s0, sh0, s11, _, s1, sh1 = (float(a[c]) for a in p["sfree"][:8])
-        z01, _, z0, zh0, z11, _, z1, zh1 = (float(a[c]) for a in p["sclamp"][:8])
-        rc, vc = r[:, c].tolist(), v[:, c].tolist()
-        bnd = float(bound[c])
-        x, w, stuck = rc[0], 0.0, bool(fr_)
-        e_prev = None
-        pipe = [0.0] * delay
-        peak, lim, alo, ahi = 0.0, False, math.inf, -math.inf
-        rx, rw, ri, ru, ra = (rec[k] for k in ("x", "w", "i", "u", "a"))
-        dead = False
-        for k in range(k_n):
-            xm = blu * round(x / blu) if nl.encoder_quantisation else x
-            e = rc[k] - xm
-            if e_prev is None:
-                e_prev = e
+        _run_channel(c, r=r, v=v, stepper=stepper, nl=nl, gains=gains, delay=delay,
+                     bound=bound, check_every=check_every, rec=rec, out=out)
+    return out
+
+
+def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
+                 gains: dict[str, Any], delay: int, bound: np.ndarray, check_every: int,
+                 rec: dict[str, np.ndarray], out: dict[str, np.ndarray]) -> None:
+    k_n = r.shape[0]
+    p = stepper.p
+    ns = stepper.ns
+    cl, fr_ = bool(nl.current_limit), bool(nl.friction)
+    enc, dq, ds = bool(nl.encoder_quantisation), bool(nl.dac_quantisation), \
+        bool(nl.dac_saturation)
+    g = {k: float(a[c]) for k, a in gains.items()}
+    kp, kd_ts, kff = g["kp"], g["kd_ts"], g["kff"]
+    blu, kc, umax, code_max = g["blu"], g["kc"], g["umax"], g["code_max"]
+    code_hi = code_max - 1.0
+    use_kd, use_kff = kd_ts != 0.0, kff != 0.0
+    cst = channel_constants(p, c)
+    ci_w, ci_u, tf, kt, bv = cst["ci_w"], cst["ci_u"], cst["tf"], cst["kt"], cst["bv"]
+    # the fast path needs |i| <= imax at both ends; without the clamp any current is fine
+    imax_fast = cst["imax"] if cl else math.inf
+    p01, g0, h0, p11, g1, h1 = cst["free"]
+    # Ml = tf sign(w) on a moving shaft: h0 * Ml and h1 * Ml for w > 0 and w < 0
+    h0p, h1p = h0 * tf, h1 * tf
+    h0m, h1m = h0 * -tf, h1 * -tf
+    if not fr_:
+        h0p = h1p = h0m = h1m = 0.0
+    sign_ev = ns > 1 and fr_    # a speed reversal is an event that needs sub-steps
+    rc, vc = r[:, c].tolist(), v[:, c].tolist()
+    bnd = float(bound[c])
+    x, w, stuck = rc[0], 0.0, fr_
+    e_prev = rc[0] - (blu * round(x / blu) if enc else x)   # the kd term is 0 at k = 0
+    pipe = deque([0.0] * delay)
+    xs_, ws_, us_ = [], [], []
+    rxa, rwa, rua = xs_.append, ws_.append, us_.append
+    holds = []
+    holda = holds.append
+    full_k, full_rec = [], []
+    fka, fra = full_k.append, full_rec.append
+    k_stop = k_n
+    for k0 in range(0, k_n, check_every):
+        k1 = min(k0 + check_every, k_n)
+        for k in range(k0, k1):
+            # ---- measure, control law, DAC (as in feeddrive.simulate)
+            e = rc[k] - (blu * round(x / blu) if enc else x)
             u = kp * e
             if use_kd:
                 u = u + kd_ts * (e - e_prev)
+                e_prev = e
             if use_kff:
                 u = u + kff * vc[k]
-            e_prev = e
-            if nl.dac_quantisation:
-                code = float(round(u / kc))
-                if nl.dac_saturation:
-                    code = min(max(code, -code_max), code_max - 1.0)
+            if dq:
+                code = round(u / kc)
+                if ds:
+                    if code < -code_max:
+                        code = -code_max
+                    elif code > code_hi:
+                        code = code_hi
                 u = code * kc
-            elif nl.dac_saturation:
-                u = min(max(u, -umax), umax)
+            elif ds:
+                if u < -umax:
+                    u = -umax
+                elif u > umax:
+                    u = umax
             if delay:
                 pipe.append(u)
-                u = pipe.pop(0)
-            rx[k, c] = x
-            rw[k, c] = w
-            ru[k, c] = u
-            # ---- one period (AnalogStepper.step, L = 0)
+                u = pipe.popleft()
+            rxa(x)
+            rwa(w)
+            rua(u)
+            # ---- one period: fast paths, else the full step
+            # (a stuck shaft has w == 0 exactly: stiction and sub-steps set w = 0.0)
             i_free = ci_w * w + ci_u * u
-            i0 = u0 = None
-            clamp0 = cl and abs(i_free) > imax
-            if clamp0:
-                i0 = u0 = math.copysign(imax, i_free)
-                p01, g0, h0, p11, g1, h1 = c01, c0, ch0, c11, c1, ch1
-            else:
-                i0, u0 = i_free, u
-                p01, g0, h0, p11, g1, h1 = f01, f0, fh0, f11, f1, fh1
-            hold = False
-            if fr_:
-                td = kt * i0 - bv * w
-                ml = tf * _sign(w) + min(max(td, -tf), tf) * stuck
-                hold = stuck and abs(td) <= tf
-                a0 = kg_j * (td - ml)
-                x1 = x + p01 * w + g0 * u0 + h0 * ml
-                w1 = p11 * w + g1 * u0 + h1 * ml
-                if hold:
-                    x1, w1 = x, 0.0
-                event = (not hold) and w * w1 < 0
-            else:
-                ml = 0.0
-                a0 = kg_j * (kt * i0 - bv * w)
-                x1 = x + p01 * w + g0 * u0
-                w1 = p11 * w + g1 * u0
-                event = False
-            stuck1 = hold if fr_ else stuck
-            i_end = ci_w * w1 + ci_u * u
-            clamped = False
-            if cl:
-                clamp1 = abs(i_end) > imax
-                event = event or (clamp1 != clamp0)
-                clamped = clamp0 or clamp1
-                if clamp1:
-                    i_end = math.copysign(imax, i_end)
-            a1 = 0.0 if hold else kg_j * (kt * i_end - bv * w1 - ml)
-            ipk = max(abs(i0), abs(i_end))
-            lo, hi = min(a0, a1), max(a0, a1)
-            if ns > 1 and event:
-                # ---- sub-steps (AnalogStepper._substeps, L = 0)
-                xs, ws, st = x, w, stuck
-                i_u = ci_u * u
-                for s in range(ns + 1):
-                    i_now = ci_w * ws + i_u
-                    u0 = u
-                    q01, q0, qh0, q11, q1, qh1 = s01, s0, sh0, s11, s1, sh1
-                    if cl and abs(i_now) > imax:
-                        i_now = u0 = math.copysign(imax, i_now)
-                        clamped = True
-                        q01, q0, qh0, q11, q1, qh1 = z01, z0, zh0, z11, z1, zh1
-                    if fr_:
-                        td = kt * i_now - bv * ws
-                        hs = st and abs(td) <= tf
-                        mls = td if hs else tf * _sign(td if st else ws)
-                        acc = kg_j * (td - mls)
-                    else:
-                        acc = kg_j * (kt * i_now - bv * ws)
-                    ipk = max(ipk, abs(i_now))
-                    lo, hi = min(lo, acc), max(hi, acc)
-                    if s == ns:
-                        break
-                    xn = xs + q01 * ws + q0 * u0
-                    wn = q11 * ws + q1 * u0
-                    if fr_:
-                        xn += qh0 * mls
-                        wn += qh1 * mls
-                        stop = hs or ws * wn < 0
-                        if hs:
-                            xn = xs
-                        if stop:
-                            wn = 0.0
-                        st = stop
-                    xs, ws = xn, wn
-                x1, w1, stuck1 = xs, ws, st
-            ri[k, c] = i0
-            ra[k, c] = a0
-            peak = max(peak, ipk)
-            alo, ahi = min(alo, lo), max(ahi, hi)
-            lim = lim or clamped
-            x, w, stuck = x1, w1, stuck1
-            if k % check_every == check_every - 1 or k == k_n - 1:
-                bad = not (abs(rc[k] - x) <= bnd) or not math.isfinite(w)
-                if bad and not dead:
-                    dead = True
-                    out["bad_k"][c] = k
-                    out["diverged_k"][c] = max(0, k - check_every + 1)
-                if dead:
-                    x, w = rc[k], 0.0
-        out["peak_i"][c], out["limited"][c] = peak, lim
-        out["a_lo"][c], out["a_hi"][c] = alo, ahi
-    return out
+            if -imax_fast <= i_free <= imax_fast:
+                if w > 0.0:
+                    x1 = x + p01 * w + g0 * u + h0p
+                    w1 = p11 * w + g1 * u + h1p
+                    i_end = ci_w * w1 + ci_u * u
+                    # w > 0: the speed changes sign iff w1 < 0 (w1 >= 0 decides quickly)
+                    if -imax_fast <= i_end <= imax_fast and (
+                            w1 >= 0.0 or not sign_ev or w * w1 >= 0.0):
+                        x, w = x1, w1
+                        continue
+                elif w < 0.0:
+                    x1 = x + p01 * w + g0 * u + h0m
+                    w1 = p11 * w + g1 * u + h1m
+                    i_end = ci_w * w1 + ci_u * u
+                    if -imax_fast <= i_end <= imax_fast and (
+                            w1 <= 0.0 or not sign_ev or w * w1 >= 0.0):
+                        x, w = x1, w1
+                        continue
+                elif stuck:
+                    if -tf <= kt * i_free - bv * w <= tf:
+                        holda(k)        # held by stiction: x, w = 0 and stuck unchanged
+                        continue
+                else:
+                    x1 = x + p01 * w + g0 * u
+                    w1 = p11 * w + g1 * u
+                    i_end = ci_w * w1 + ci_u * u
+                    if -imax_fast <= i_end <= imax_fast:
+                        x, w = x1, w1
+                        continue
+            x, w, stuck, *rest = full_step(cst, cl, fr_, ns, x, w, stuck, u)
+            fka(k)
+            fra(rest)
+        if not (abs(rc[k1 - 1] - x) <= bnd) or not math.isfinite(w):
+            out["bad_k"][c] = k1 - 1
+            out["diverged_k"][c] = max(0, k1 - 1 - check_every + 1)
+            k_stop = k1      # signals are zeroed from diverged_k on, metrics are NaN
+            break
+    _finish(c, k_stop, xs_, ws_, us_, w, holds, full_k, full_rec, cst, fr_, cl, rec, out)
+
+
+def _finish(c: int, k_stop: int, xs_: list, ws_: list, us_: list, w_end: float,
+            holds: list, full_k: list, full_rec: list, cst: dict, fr_: bool, cl: bool,
+            rec: dict[str, np.ndarray], out: dict[str, np.ndarray]) -> None:
+    """Reconstruct i0, a0 and the extremes of the fast periods; fill the records."""
+    x = np.array(xs_)
+    w = np.array(ws_)
+    u = np.array(us_)
+    w1 = np.empty_like(w)
+    w1[:-1] = w[1:]
+    w1[-1:] = w_end
+    ci_w, ci_u, kt, bv, kg_j, tf = (cst[k] for k in ("ci_w", "ci_u", "kt", "bv", "kg_j", "tf"))
+    # the moving fast path (AnalogStepper.step without clamp and stiction)
+    i0 = ci_w * w + ci_u * u
+    ml = tf * np.sign(w)
+    a0 = kg_j * (kt * i0 - bv * w - ml)
+    i_end = ci_w * w1 + ci_u * u
+    a1 = kg_j * (kt * i_end - bv * w1 - ml)
+    ipk = np.maximum(np.abs(i0), np.abs(i_end))
+    lo, hi = np.minimum(a0, a1), np.maximum(a0, a1)
+    if holds:   # held by stiction: a = 0 throughout, i constant
+        hk = np.asarray(holds)
+        a0[hk] = 0.0
+        ipk[hk] = np.abs(i0[hk])
+        lo[hk] = 0.0
+        hi[hk] = 0.0
+    limited = False
+    if full_k:
+        fk = np.asarray(full_k)
+        f_i0, f_a0, f_pk, f_lo, f_hi, f_cl = np.array(full_rec, dtype=float).T
+        i0[fk], a0[fk], ipk[fk], lo[fk], hi[fk] = f_i0, f_a0, f_pk, f_lo, f_hi
+        limited = bool(f_cl.any())
+    rec["x"][:k_stop, c] = x
+    rec["w"][:k_stop, c] = w
+    rec["u"][:k_stop, c] = u
+    rec["i"][:k_stop, c] = i0
+    rec["a"][:k_stop, c] = a0
+    out["peak_i"][c] = max(0.0, float(ipk.max()))
+    out["a_lo"][c] = float(lo.min())
+    out["a_hi"][c] = float(hi.max())
+    out["limited"][c] = limited and cl

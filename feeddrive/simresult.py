@@ -118,32 +118,47 @@ class SimulationMetrics:
 def compute_metrics(*, ts_s: float, reference_mm: NDArray, position_mm: NDArray,
                     peak_current_a: NDArray, current_limited: NDArray, accel_min: NDArray,
                     accel_max: NDArray, settle_band_um: float, diverged: NDArray,
-                    ) -> SimulationMetrics:
-    """Metrics from signals of shape (B, A, K); see :class:`SimulationMetrics`."""
+                    following_error_um: NDArray | None = None) -> SimulationMetrics:
+    """Metrics from signals of shape (B, A, K); see :class:`SimulationMetrics`.
+
+    ``following_error_um`` (``(reference - position) * 1000``), when the caller has it,
+    saves recomputing it; the metrics are the same (scaling by 1000 is monotone).
+    Works with at most two temporaries of the size of ``position_mm``.
+    """
     k = reference_mm.shape[-1]
     # reference_mm may have B = 1 (shared by all sets): reference-only quantities are
     # computed once, the rest broadcasts
-    err = reference_mm - position_mm
+    if following_error_um is None:
+        following_error_um = np.subtract(reference_mm, position_mm)
+        following_error_um *= 1000.0
+    fe = following_error_um
+    max_err = np.maximum(fe.max(axis=-1), -fe.min(axis=-1))       # max |fe|, no temporary
     r_final = reference_mm[..., -1]
     r_start = reference_mm[..., 0]
     direction = np.sign(r_final - r_start)
-    over = np.max(direction[..., None] * (position_mm - r_final[..., None]), axis=-1)
+    dev = np.subtract(position_mm, r_final[..., None])
+    band = np.abs(dev)
+    band *= 1000.0
+    outside = band > settle_band_um
+    del band
+    dev *= direction[..., None]
+    over = dev.max(axis=-1)
+    del dev
     overshoot = np.where(direction != 0, np.maximum(over, 0.0), 0.0) * 1000.0
     moving = np.abs(np.diff(reference_mm, axis=-1)) > 0
     any_moving = moving.any(axis=-1)
     k_end = np.broadcast_to(np.where(any_moving, k - np.argmax(moving[..., ::-1], axis=-1), 0),
                             position_mm.shape[:-1])
-    outside = np.abs(position_mm - r_final[..., None]) * 1000.0 > settle_band_um
     any_out = outside.any(axis=-1)
     last_out = np.where(any_out, k - 1 - np.argmax(outside[..., ::-1], axis=-1), -1)
     settled_at = np.maximum(last_out + 1, k_end)
     settle = np.where((last_out < k - 1) & (k_end < k - 1), (settled_at - k_end) * ts_s, np.nan)
     nan_if = np.where(diverged, np.nan, 1.0)
     return SimulationMetrics(
-        max_following_error_um=np.max(np.abs(err), axis=-1) * 1000.0 * nan_if,
+        max_following_error_um=max_err * nan_if,
         overshoot_um=overshoot * nan_if,
         settling_time_s=settle * nan_if,
-        final_positioning_error_um=err[..., -1] * 1000.0 * nan_if,
+        final_positioning_error_um=fe[..., -1] * nan_if,
         peak_current_a=peak_current_a * nan_if,
         current_limit_reached=np.asarray(current_limited, dtype=bool) & ~diverged,
         acceleration_min_m_s2=accel_min * nan_if,

@@ -52,8 +52,14 @@ each sample instant (with ``L = 0`` the current jumps with the DAC voltage); pea
 current and acceleration range cover the whole period.
 
 Engines: for up to 4 channels with ``L = 0`` a pure-Python loop
-(:mod:`feeddrive.scalar_loop`) runs the same operations several times faster than
-numpy; ``engine="vector"`` forces the numpy loop.
+(:mod:`feeddrive.scalar_loop`) runs the same operations on Python floats, about 40x
+faster than the numpy loop for one channel (6 s at 1 ms: ~12 ms); it only advances the
+state per period and rebuilds current and acceleration with numpy afterwards.
+``engine="vector"`` forces the numpy loop (a batch of 1000 sets x 2 axes x 6 s: ~2 s
+on 2 cores). Both give the same numbers bit for bit (``benchmarks/bench_simulate.py``).
+
+Memory: a batch result holds seven (B, A, K) float arrays (1000 x 2 x 6000: ~0.1 GB
+each); the unit conversions are done in place and the metrics need two temporaries.
 
 Example
 -------
@@ -170,8 +176,18 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
             raise InputError(f"velocity_mm_s: expected the shape of reference_mm {ref.shape}, "
                              f"got {vel.shape}")
     n = nb * na
-    r = np.ascontiguousarray(ref.reshape(n, k_n).T) / 1000.0      # (K, N) metres
-    v = np.ascontiguousarray(vel.reshape(n, k_n).T) / 1000.0
+
+    def per_step(arr: np.ndarray) -> np.ndarray:
+        # (B, A, K) mm -> (K, B or 1, A) m, contiguous; a reference shared by all sets
+        # stays (K, 1, A) and broadcasts (no B-fold copy of a big batch's reference)
+        base = arr[:1] if arr.strides[0] == 0 else arr
+        return np.ascontiguousarray(np.moveaxis(base, -1, 0)) / 1000.0
+
+    r3, v3 = per_step(ref), per_step(vel)
+    rbs = (nb, na)
+
+    def r_at(k: int) -> np.ndarray:
+        return np.broadcast_to(r3[k], rbs).reshape(n)
     stepper = AnalogStepper(drives, ts_s, substeps=int(substeps),
                             current_limit=nl.current_limit, friction=nl.friction)
 
@@ -181,6 +197,7 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     kp, kd, kff = flat("kp_v_per_m"), flat("kd_v_s_per_m"), flat("kff_v_s_per_m")
     blu, kc, umax = flat("blu_m"), flat("kc_v_per_bit"), flat("umax_v")
     code_max = 2.0 ** (flat("dac_bits") - 1)
+    code_lo, code_hi = -code_max, code_max - 1.0
     kg = flat("kg_m_per_rad")
     use_kd, use_kff = bool(np.any(kd)), bool(np.any(kff))
     imax_lim = flat("imax_a") * (1.0 - 1e-12)
@@ -190,10 +207,11 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
 
     # records (K, N); the state as separate contiguous arrays x [m], w [rad/s], i [A]
     rec_x, rec_w, rec_i, rec_u, rec_a = (np.empty((k_n, n)) for _ in range(5))
-    x = r[0].copy()
+    x = r_at(0).copy()
     w = np.zeros(n)
     cur = np.zeros(n)
     peak_i = np.zeros(n)
+    i1_max = np.zeros(n)
     limited = np.zeros(n, dtype=bool)
     a_lo = np.full(n, np.inf)
     a_hi = np.full(n, -np.inf)
@@ -212,6 +230,8 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         gains = {"kp": kp, "kd_ts": kd_ts if use_kd else np.zeros(n),
                  "kff": kff if use_kff else np.zeros(n), "blu": blu, "kc": kc, "umax": umax,
                  "code_max": code_max}
+        r = np.broadcast_to(r3, (k_n, *rbs)).reshape(k_n, n)      # (K, N) metres
+        v = np.broadcast_to(v3, (k_n, *rbs)).reshape(k_n, n)
         with np.errstate(over="ignore", invalid="ignore"):
             out = run_scalar(r=r, v=v, stepper=stepper, nl=nl, gains=gains, ts_s=ts_s,
                              delay=int(delay_samples), bound=bound, check_every=_CHECK_EVERY,
@@ -235,20 +255,21 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     try:
         with np.errstate(over="ignore", invalid="ignore"):
             for k in range(k_n_loop):
-                xm = blu * np.round(x / blu) if nl.encoder_quantisation else x
-                e = r[k] - xm
+                # np.rint is what np.round does for decimals = 0, without its wrapper
+                xm = blu * np.rint(x / blu) if nl.encoder_quantisation else x
+                e = (r3[k] - xm.reshape(rbs)).reshape(n)
                 if e_prev is None:
                     e_prev = e
                 u = kp * e
                 if use_kd:
-                    u = u + kd_ts * (e - e_prev)
+                    u += kd_ts * (e - e_prev)
                 if use_kff:
-                    u = u + kff * v[k]
+                    u += kff * np.broadcast_to(v3[k], rbs).reshape(n)
                 e_prev = e
                 if nl.dac_quantisation:
-                    code = np.round(u / kc)
-                    if nl.dac_saturation:
-                        code = np.clip(code, -code_max, code_max - 1.0)
+                    code = np.rint(u / kc)
+                    if nl.dac_saturation:   # = np.clip(code, -code_max, code_max - 1)
+                        np.minimum(np.maximum(code, code_lo, out=code), code_hi, out=code)
                     u = code * kc
                 elif nl.dac_saturation:
                     u = np.clip(u, -umax, umax)
@@ -261,11 +282,11 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
                 x, w, cur, stuck, i0, a0, i1, a1, extra = stepper.step(x, w, cur, stuck, u)
                 rec_i[k] = i0
                 rec_a[k] = a0
-                np.maximum(peak_i, np.abs(i1), out=peak_i)
+                abs_i1 = np.abs(i1)
+                np.maximum(peak_i, abs_i1, out=peak_i)
+                np.maximum(i1_max, abs_i1, out=i1_max)   # any(|i1| >= lim) at the end
                 np.minimum(a_lo, a1, out=a_lo)
                 np.maximum(a_hi, a1, out=a_hi)
-                if nl.current_limit:
-                    limited |= np.abs(i1) >= imax_lim
                 if extra is not None:
                     idx_e, ipk, alo, ahi, cls = extra
                     peak_i[idx_e] = np.maximum(peak_i[idx_e], ipk)
@@ -273,7 +294,7 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
                     a_hi[idx_e] = np.maximum(a_hi[idx_e], ahi)
                     limited[idx_e] |= cls
                 if k % _CHECK_EVERY == _CHECK_EVERY - 1 or k == k_n - 1:
-                    bad = ~(np.abs(r[k] - x) <= bound) | ~np.isfinite(w)
+                    bad = ~(np.abs(r_at(k) - x) <= bound) | ~np.isfinite(w)
                     bad &= ~diverged
                     if bad.any():
                         idx = int(np.flatnonzero(bad)[0])
@@ -282,7 +303,7 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
                         diverged |= bad
                         diverged_k = np.where(bad, max(0, k - _CHECK_EVERY + 1), diverged_k)
                     if diverged.any():
-                        x = np.where(diverged, r[k], x)
+                        x = np.where(diverged, r_at(k), x)
                         w = np.where(diverged, 0.0, w)
                         cur = np.where(diverged, 0.0, cur)
                 if bar is not None and k % 200 == 0:
@@ -291,37 +312,46 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         if bar is not None:
             bar.close()
     if k_n_loop:  # extremes at the starts of the (monotone) periods, reduced once
-        peak_i = np.maximum(peak_i, np.abs(rec_i).max(0))
+        # max |i| as max(max i, -min i): no (K, N) temporary
+        abs_i = np.maximum(rec_i.max(0), -rec_i.min(0))
+        peak_i = np.maximum(peak_i, abs_i)
         a_lo = np.minimum(a_lo, rec_a.min(0))
         a_hi = np.maximum(a_hi, rec_a.max(0))
         if nl.current_limit:
-            limited |= (np.abs(rec_i) >= imax_lim).any(0)
-
-    kidx = np.arange(k_n)[:, None]
-    dead = kidx >= diverged_k[None, :]
-    for arr in (rec_x, rec_w, rec_i, rec_u, rec_a):
-        arr[dead] = 0.0
+            limited |= (abs_i >= imax_lim) | (i1_max >= imax_lim)
 
     def shaped(arr: np.ndarray) -> np.ndarray:
         # (K, N) -> (B, A, K) as a view (a copy would double the memory of a big batch)
         return arr.T.reshape(nb, na, k_n)
 
-    x_mm = shaped(rec_x) * 1000.0
     ref_mm = ref  # a read-only broadcast view when all sets share the reference
-    if diverged.any():
+    if diverged.any():  # zero from the detection on, channel by channel (few)
+        dead = np.zeros((k_n, n), dtype=bool)
+        for c in np.flatnonzero(diverged):
+            dead[diverged_k[c]:, c] = True
+            for arr in (rec_x, rec_w, rec_i, rec_u, rec_a):
+                arr[diverged_k[c]:, c] = 0.0
         ref_mm = np.where(shaped(dead.astype(float)) > 0, 0.0, ref_mm)
+    # unit conversions in place (the records are not used afterwards): same values as
+    # ``x * 1000`` etc., without one more (K, N) array each
+    rec_x *= 1000.0
+    x_mm = shaped(rec_x)
+    rec_w *= kg[None, :]
+    rec_w *= 1000.0
+    err_um = np.subtract(ref_mm, x_mm)
+    err_um *= 1000.0
     dv = diverged.reshape(nb, na)
     metrics = compute_metrics(
         ts_s=ts_s, reference_mm=ref_mm[:1] if ref_mm.strides[0] == 0 else ref_mm,
-        position_mm=x_mm,
+        position_mm=x_mm, following_error_um=err_um,
         peak_current_a=peak_i.reshape(nb, na), current_limited=limited.reshape(nb, na),
         accel_min=a_lo.reshape(nb, na), accel_max=a_hi.reshape(nb, na),
         settle_band_um=settle_band_um, diverged=dv)
     return SimulationResult(
         t_s=np.arange(k_n) * ts_s, axes=drives.axes,
         reference_mm=ref_mm, position_mm=x_mm,
-        following_error_um=(ref_mm - x_mm) * 1000.0,
-        velocity_mm_s=shaped(rec_w * kg[None, :]) * 1000.0,
+        following_error_um=err_um,
+        velocity_mm_s=shaped(rec_w),
         reference_velocity_mm_s=vel,
         acceleration_m_s2=shaped(rec_a), current_a=shaped(rec_i), command_v=shaped(rec_u),
         metrics=metrics, diverged=dv,

@@ -15,6 +15,10 @@ So each period is first taken in one exact step (matrix exponential, closed form
 exact sub-steps, the mode chosen at the start of each. Peak current and acceleration
 range are exact (endpoints of monotone pieces). With ``L > 0`` the current is a state and
 ``i(t)``, ``w(t)`` need not be monotone: every period uses the sub-steps.
+
+When only a few channels (up to 24) need sub-steps in a period — the usual case in a big
+batch — they are sub-stepped one by one with :func:`feeddrive.scalar_loop.full_step`
+(the same operations on Python floats, bit for bit) instead of numpy calls on tiny arrays.
 """
 
 from __future__ import annotations
@@ -24,8 +28,12 @@ from typing import Any
 import numpy as np
 
 from feeddrive.plant import DriveArrays, propagators
+from feeddrive.scalar_loop import channel_constants, full_step
 
 __all__ = ["AnalogStepper"]
+
+#: up to this many channels needing sub-steps in one period go through the scalar step
+_SCALAR_EVENTS = 24
 
 _COLS = ((0, 1), (0, 2), (0, 3), (0, 4), (1, 1), (1, 2), (1, 3), (1, 4),
          (2, 1), (2, 2), (2, 3), (2, 4))
@@ -60,6 +68,7 @@ class AnalogStepper:
         full = propagators(drives, ts_s)
         sub = propagators(drives, ts_s / self.ns) if self.ns > 1 else full
         self.any_l = bool(full.has_l.any())
+        self._channels: dict[int, dict[str, Any]] = {}   # per-channel floats (few events)
         n = full.has_l.size
         self.p = {
             "free": _coefs(full.free), "clamp": _coefs(full.clamped),
@@ -153,6 +162,9 @@ class AnalogStepper:
         extra = None
         if self.ns > 1 and event is not None and event.any():
             idx = np.flatnonzero(event)
+            if idx.size <= _SCALAR_EVENTS:
+                return self._few_events(idx, x, w, stuck, u, x1, w1, cur, stuck1, i0, a0,
+                                        i_end, a1)
             sub = {k: (v[idx] if isinstance(v, np.ndarray) else [c[idx] for c in v])
                    for k, v in p.items() if k not in ("free", "clamp")}
             xs, ws, _, ss, _, _, ips, alos, ahis, cls = self._substeps(
@@ -163,6 +175,37 @@ class AnalogStepper:
                 stuck1[idx] = ss
             extra = (idx, ips, alos, ahis, cls)
         return x1, w1, cur, stuck1, i0, a0, i_end, a1, extra
+
+    def _few_events(self, idx: np.ndarray, x: np.ndarray, w: np.ndarray, stuck: np.ndarray,
+                    u: np.ndarray, x1: np.ndarray, w1: np.ndarray, cur: np.ndarray,
+                    stuck1: np.ndarray, i0: np.ndarray, a0: np.ndarray, i_end: np.ndarray,
+                    a1: np.ndarray) -> tuple:
+        """Sub-step a few channels (``L = 0``) with the scalar full step.
+
+        A handful of channels per period is the common case of a big batch; numpy's
+        per-call overhead makes :meth:`_substeps` on them cost ~0.5 ms whatever their
+        number, the Python-float version (same operations, bit for bit) ~15 us each.
+        Its extremes include the trial step's, which the caller merges anyway.
+        """
+        cl, fr = self.current_limit, self.friction
+        m = idx.size
+        ips, alos, ahis = np.empty(m), np.empty(m), np.empty(m)
+        cls = np.zeros(m, dtype=bool)
+        xs, ws, ss = np.empty(m), np.empty(m), np.zeros(m, dtype=bool)
+        cache = self._channels
+        for j, (c, xj, wj, sj, uj) in enumerate(zip(idx.tolist(), x[idx].tolist(),
+                                                    w[idx].tolist(), stuck[idx].tolist(),
+                                                    u[idx].tolist(), strict=True)):
+            cst = cache.get(c)
+            if cst is None:
+                cst = cache[c] = channel_constants(self.p, c)
+            xs[j], ws[j], ss[j], _, _, ips[j], alos[j], ahis[j], cls[j] = full_step(
+                cst, cl, fr, self.ns, xj, wj, sj, uj)
+        x1[idx], w1[idx] = xs, ws
+        if fr:
+            stuck1 = stuck1.copy()
+            stuck1[idx] = ss
+        return x1, w1, cur, stuck1, i0, a0, i_end, a1, (idx, ips, alos, ahis, cls)
 
     # ------------------------------------------------------------------ sub-steps
     def _substeps(self, p: dict[str, Any], x: np.ndarray, w: np.ndarray, cur: np.ndarray,
