@@ -339,7 +339,7 @@ def circle_errors(
     a = _step_angle(r, f, ts)
     word = ReferenceWord.of(a, method=method)
     n = 2.0 * math.pi / a
-    k = max(int(round(n)), 1)
+    k = max(_samples(round(n), ts, "circle"), 1)
     pts = recursion((r, 0.0), (0.0, 0.0), np.full(k, a), method=method)
     drift = math.hypot(pts[-1, 0], pts[-1, 1]) - r
     turned = word.actual_step_rad
@@ -350,6 +350,12 @@ def circle_errors(
         radius_drift_um=drift * 1000.0,
         feed_error_pct=(turned / a - 1.0) * 100.0,
     )
+
+
+def _samples(n: float, ts_s: float, what: str) -> int:
+    from feeddrive.trajectory import check_sample_count
+
+    return check_sample_count(n, ts_s=ts_s, what=what)
 
 
 def sagitta_mm(radius_mm: ArrayLike, step_angle_rad: ArrayLike) -> NDArray[np.float64]:
@@ -469,7 +475,7 @@ def arc_length_profile(
         raise InputError(f"profile: expected one of {', '.join(PROFILES)}, got {profile!r}")
     if profile == "constant":
         step = f / 60.0 * ts
-        k = math.ceil(length / step - 1e-9)
+        k = _samples(math.ceil(length / step - 1e-9), ts, "path")
         s = np.minimum(np.arange(k + 1) * step, length)
         s[-1] = length
         return s
@@ -570,7 +576,8 @@ def circular_interpolation(
     a = _step_angle(r, _positive("feed_mm_min", feed_mm_min), _positive("ts_s", ts_s))
     arc = circle(centre_mm=centre_mm, radius_mm=r, start_angle_rad=start_angle_rad,
                  direction=direction)
-    k = int(round(2 * math.pi / a)) if n_steps is None else int(n_steps)
+    k = round(2 * math.pi / a) if n_steps is None else int(n_steps)
+    k = _samples(k, float(ts_s), "circle")
     if k < 1:
         raise InputError(f"n_steps: must be >= 1, got {n_steps}")
     pts = recursion(arc.start_mm, arc.centre_mm, np.full(k, arc.sign * a), method=method)

@@ -508,7 +508,10 @@ def sample_plan(plan: Plan, *, ts_s: float, settle_s: float = 0.05) -> Reference
     piece(plan.total_time_s, last, last_s, 0.0, 0.0, math.inf, False, False)
 
     t0a = np.array(t0s)
-    n_k = int(math.ceil((plan.total_time_s + settle_s) / ts_s - 1e-9)) + 1
+    from feeddrive.trajectory import check_sample_count
+
+    n_k = check_sample_count(math.ceil((plan.total_time_s + settle_s) / ts_s - 1e-9) + 1,
+                             ts_s=ts_s, what="program")
     t = np.arange(n_k) * ts_s
     idx = np.searchsorted(t0a, t, side="right") - 1
     idx = np.clip(idx, 0, len(t0a) - 1)

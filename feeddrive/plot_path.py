@@ -187,7 +187,15 @@ def plot_circle_polar(study: Any, *, ax: Any = None) -> Any:
     ax.plot(np.linspace(0, 2 * np.pi, 361), np.full(361, offset), color="0.6", lw=0.6,
             label="0 µm")
     ax.set_rlim(0, offset + 1.2 * span)
-    ax.set_title(f"radial error (offset {offset:.3g} µm, ring = 0 µm)")
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+    # radial ticks at round deviations, labelled with the deviation itself (the plotted
+    # radius minus the offset), not with the plotted radius
+    top = offset + 1.2 * span
+    ticks = offset + MaxNLocator(6).tick_values(-offset, 1.2 * span)
+    ax.set_rticks([t for t in ticks if 0 <= t <= top])
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda r, _pos: f"{r - offset:.3g}"))
+    ax.set_title("radial error [µm] (grey ring = 0 µm)")
     ax.legend(loc="lower right", fontsize="small")
     return ax
 

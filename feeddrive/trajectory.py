@@ -34,7 +34,24 @@ from numpy.typing import NDArray
 
 from feeddrive.errors import InputError
 
-__all__ = ["Profile", "trapezoidal", "s_curve", "speed_step"]
+__all__ = ["Profile", "trapezoidal", "s_curve", "speed_step", "MAX_SAMPLES",
+           "check_sample_count"]
+
+MAX_SAMPLES = 10_000_000
+"""Most samples one reference may have (2.8 h at Ts = 1 ms; 80 MB per signal and axis).
+
+Longer references are refused as bad input (a typo such as ``--distance 1e9``) instead of
+exhausting the memory."""
+
+
+def check_sample_count(n_samples: float, *, ts_s: float, what: str) -> int:
+    """Return ``n_samples`` as an int, or raise InputError when it exceeds MAX_SAMPLES."""
+    if not math.isfinite(n_samples) or n_samples > MAX_SAMPLES:
+        raise InputError(
+            f"{what}: would need {n_samples:.3g} samples at Ts = {ts_s:g} s "
+            f"({n_samples * ts_s / 3600:.3g} h), more than the {MAX_SAMPLES:.3g} allowed; "
+            "check the distance, radius, feed or revolutions")
+    return int(n_samples)
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -130,7 +147,8 @@ def _evaluate(segments: list[tuple[float, float, float]], t: NDArray[np.float64]
 
 
 def _sample_times(motion_time_s: float, ts_s: float, dwell_s: float) -> NDArray[np.float64]:
-    n = int(math.ceil((motion_time_s + dwell_s) / ts_s - 1e-9)) + 1
+    n = check_sample_count(math.ceil((motion_time_s + dwell_s) / ts_s - 1e-9) + 1, ts_s=ts_s,
+                           what="reference")
     return np.arange(n) * ts_s
 
 

@@ -31,9 +31,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from metro.errors import InputError
+from metro.errors import ComputationError, InputError
 
 METHODS = ("lsci", "mzci", "mici", "mcci")
+#: A MICI linear programme that fails on points with a larger angular gap than this is
+#: reported as undefined (see :func:`reference_circles`) rather than raised.
+MICI_EDGE_GAP_DEG = 170.0
 
 __all__ = ["METHODS", "CircleFit", "ReferenceCircles", "as_points_2d", "fit_circle",
            "reference_circles"]
@@ -220,7 +223,20 @@ def reference_circles(points: ArrayLike) -> ReferenceCircles:
     mici = None
     reason = surrounds(pts, lsci.center_mm)
     if reason is None:
-        mici = fit_chebyshev(pts, kind="mici", start_mm=lsci.center_mm)
+        try:
+            mici = fit_chebyshev(pts, kind="mici", start_mm=lsci.center_mm)
+        except ComputationError as exc:
+            # a half circle (a gap of 180 degrees less the noise) is on the edge of
+            # definition: the MICI centre may run off to the open side and the linear
+            # programme fail. Say so instead of failing the other three circles.
+            d = pts - lsci.center_mm
+            ang = np.sort(np.arctan2(d[:, 1], d[:, 0]))
+            gap = float(np.degrees(np.max(np.diff(np.r_[ang, ang[0] + 2 * np.pi]))))
+            if gap < MICI_EDGE_GAP_DEG:
+                raise
+            undefined["mici"] = (f"the points cover barely 180 degrees around the centre "
+                                 f"(largest gap {gap:.1f} degrees): the maximum inscribed "
+                                 f"circle is not determined (the {exc.args[0].split(':')[0]})")
     else:
         undefined["mici"] = reason
     return ReferenceCircles(

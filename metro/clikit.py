@@ -24,6 +24,7 @@ so ``--help`` starts fast; heavy imports live inside the command functions.
 from __future__ import annotations
 
 import contextlib
+import functools
 import importlib
 import json
 import logging
@@ -280,6 +281,19 @@ def echo_json(payload: dict[str, Any], *, schema: str, units: dict[str, str]) ->
 
 # ----------------------------------------------------------------------------- files
 
+@functools.cache
+def _umask() -> int:
+    """The process's umask (read once: ``os.umask`` can only be read by setting it)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _chmod_default(path: str | os.PathLike, *, folder: bool = False) -> None:
+    """Give a ``mkstemp``/``mkdtemp`` file (0600) or folder (0700) the usual umask mode."""
+    os.chmod(path, (0o777 if folder else 0o666) & ~_umask())
+
+
 def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
     path = Path(path)
@@ -289,6 +303,7 @@ def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
         text_args = {} if mode == "wb" else {"encoding": "utf-8", "newline": ""}
         with os.fdopen(fd, mode, **text_args) as fh:
             fh.write(data)
+        _chmod_default(tmp)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -316,9 +331,11 @@ def report_folder(out_dir: str | os.PathLike, *, overwrite: bool = False) -> Ite
     check_new_output(out_dir, overwrite)
     parent = out_dir.resolve().parent
     if not parent.is_dir():
-        raise click.UsageError(f"cannot write {out_dir}: folder {parent} does not exist")
+        why = "is not a folder" if parent.exists() else "does not exist"
+        raise click.UsageError(f"cannot write {out_dir}: {parent} {why}")
     tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".tmp"))
     try:
+        _chmod_default(tmp, folder=True)
         yield tmp
         if out_dir.exists():
             old = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".old"))
@@ -341,6 +358,7 @@ def save_figure(fig: Any, path: str | os.PathLike, *, dpi: int = 150) -> Path:
     os.close(fd)
     try:
         fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
+        _chmod_default(tmp)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -356,3 +374,76 @@ def use_agg() -> None:
     import matplotlib
 
     matplotlib.use("Agg")
+
+
+# ----------------------------------------------------------------------------- output
+
+def progress_wanted(ctx: click.Context | None = None) -> bool:
+    """True when a command should show a progress bar: stderr is a TTY and no ``-q``."""
+    ctx = ctx if ctx is not None else click.get_current_context(silent=True)
+    state = ctx.find_root().obj if ctx is not None else None
+    return sys.stderr.isatty() and getattr(state, "verbosity", 0) >= 0
+
+
+class ReportWriter:
+    """The temporary report folder handed to the ``write`` callback of :func:`emit`.
+
+    ``folder`` is the temporary folder (it becomes ``--out`` when the command succeeds);
+    :meth:`figure` saves and closes a matplotlib figure there, :meth:`text` writes a file,
+    :meth:`markdown` writes ``report.md``. ``report.json`` is written by :func:`emit`.
+    """
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = Path(folder)
+
+    def figure(self, fig: Any, name: str) -> str:
+        """Save ``fig`` as ``name`` in the report folder; return ``name``."""
+        save_figure(fig, self.folder / name)
+        return name
+
+    def text(self, name: str, data: str | bytes) -> Path:
+        """Write ``data`` to the file ``name`` of the report folder."""
+        return atomic_write(self.folder / name, data)
+
+    def markdown(self, lines: str | list[str]) -> Path:
+        """Write ``report.md`` (a string, or lines joined with newlines)."""
+        return self.text("report.md", lines if isinstance(lines, str) else "\n".join(lines))
+
+
+def write_report(out_dir: str | os.PathLike, doc: dict[str, Any], *, schema: str,
+                 units: dict[str, str], overwrite: bool,
+                 write: Callable[[ReportWriter], None]) -> Path:
+    """Write a report folder: ``write(writer)`` adds plots and Markdown, then ``report.json``.
+
+    Everything is written inside :func:`report_folder`: an exception leaves no folder.
+    """
+    use_agg()
+    with report_folder(out_dir, overwrite=overwrite) as tmp:
+        write(ReportWriter(tmp))
+        atomic_write(tmp / "report.json", json_document(doc, schema=schema, units=units))
+    return Path(out_dir)
+
+
+def emit(doc: dict[str, Any], *, schema: str, units: dict[str, str], as_json: bool,
+         summary_lines: Callable[[dict[str, Any]], list[str]],
+         out_dir: str | os.PathLike | None = None, overwrite: bool = False,
+         write: Callable[[ReportWriter], None] | None = None) -> None:
+    """Finish a command: write the ``--out`` report, then print JSON or the summary.
+
+    With ``out_dir`` the report folder is written first (:func:`write_report`, ``write``
+    adds the plots and ``report.md``; ``report.json`` is the same document as ``--json``).
+    Then either one JSON document on stdout (``as_json``), or ``summary_lines(doc)`` one
+    per line followed by ``report written to OUT`` when a report was written.
+    """
+    if out_dir is not None:
+        if write is None:
+            raise TypeError("emit: out_dir needs a write callback")
+        write_report(out_dir, doc, schema=schema, units=units, overwrite=overwrite,
+                     write=write)
+    if as_json:
+        echo_json(doc, schema=schema, units=units)
+        return
+    for line in summary_lines(doc):
+        click.echo(line)
+    if out_dir is not None:
+        click.echo(f"report written to {out_dir}")

@@ -80,6 +80,9 @@ def parse_corner_spec(text: str) -> CornerSpec:
         x, y = float(m.group(1)), float(m.group(2))
     except ValueError:
         raise InputError(f"--corner {text!r}: X and Y must be numbers") from None
+    if m.group(3) is not None and m.group(3) not in KINDS:
+        raise InputError(f"--corner {text!r}: corner kind {m.group(3)!r} unknown; expected one "
+                         f"of {', '.join(KINDS)}")
     return CornerSpec(vertex_mm=(x, y), kind=m.group(3))
 
 

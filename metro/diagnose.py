@@ -43,13 +43,16 @@ from typing import Any
 import numpy as np
 
 from metro.errors import InputError
-from metro.harmonics import Harmonics, harmonics
+from metro.harmonics import Harmonics, measured_harmonics
 from metro.roundness import RadialProfile
 
 __all__ = ["DIRECTIONS", "Diagnosis", "diagnose", "diagnose_pair", "ellipse_axis_deg"]
 
 DIRECTIONS = ("ccw", "cw")
 _STEP_WINDOW_DEG = 20.0
+#: Peak-to-valley deviation above this fraction of the radius: not a circle (the
+#: ballbar readings are first-order in deviation / radius).
+NOT_A_CIRCLE_FRACTION = 0.05
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -279,7 +282,8 @@ def diagnose(profile: RadialProfile, *, direction: str | None = None,
     Returns
     -------
     list of Diagnosis
-        Possibly empty.
+        Possibly empty. When the profile's peak-to-valley exceeds 5 % of the radius
+        (``NOT_A_CIRCLE_FRACTION``) the only finding is ``not_a_circle``.
 
     Examples
     --------
@@ -294,7 +298,18 @@ def diagnose(profile: RadialProfile, *, direction: str | None = None,
     _check_direction(direction)
     if feed_mm_min is not None and not feed_mm_min > 0:
         raise InputError(f"feed: expected a positive feed in mm/min, got {feed_mm_min}")
-    h = harmonics(profile.angle_rad, profile.deviation_mm, max_upr=50)
+    spread_mm = float(np.ptp(profile.deviation_mm)) if len(profile.deviation_mm) else 0.0
+    if spread_mm > NOT_A_CIRCLE_FRACTION * profile.radius_mm:
+        # the readings below are first order in deviation / radius: meaningless here
+        share = 100.0 * spread_mm / profile.radius_mm
+        return [Diagnosis(
+            kind="not_a_circle", size=share, unit="%",
+            evidence=(f"the points deviate from their least-squares circle by {spread_mm:.3f} mm "
+                      f"peak to valley, {share:.1f} % of its radius {profile.radius_mm:.3f} mm "
+                      f"(limit {100 * NOT_A_CIRCLE_FRACTION:g} %): not a measured circle, so no "
+                      "machine diagnosis"),
+            details={"peak_to_valley_mm": spread_mm, "radius_mm": float(profile.radius_mm)})]
+    h = measured_harmonics(profile.angle_rad, profile.deviation_mm, max_upr=50)
     sigma_a = h.residual_rms_um * np.sqrt(2.0 / max(h.n_points, 1))
     out = _two_lobe(h, profile.radius_mm, direction, feed_mm_min,
                     max(threshold_um, 4.0 * sigma_a))
@@ -319,8 +334,8 @@ def diagnose_pair(ccw: RadialProfile, cw: RadialProfile, *, threshold_um: float 
     it. Returns one finding (``servo_mismatch`` or ``squareness``), or none when
     neither run shows a diagonal ellipse.
     """
-    h1 = harmonics(ccw.angle_rad, ccw.deviation_mm)
-    h2 = harmonics(cw.angle_rad, cw.deviation_mm)
+    h1 = measured_harmonics(ccw.angle_rad, ccw.deviation_mm)
+    h2 = measured_harmonics(cw.angle_rad, cw.deviation_mm)
     ax1, ax2 = ellipse_axis_deg(h1), ellipse_axis_deg(h2)
     a1, a2 = h1.amplitude(2), h2.amplitude(2)
     if min(a1, a2) < threshold_um:

@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from metro.errors import InputError
 
-__all__ = ["Harmonics", "harmonics"]
+__all__ = ["MEASUREMENT_MAX_COND", "Harmonics", "harmonics", "measured_harmonics"]
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -80,22 +80,29 @@ def _least_squares(design: np.ndarray, e: np.ndarray) -> np.ndarray:
 
 
 _MAX_COND = 1e4
+#: Condition limit for amplitudes that are read as measurements (reports, diagnostics):
+#: the noise of a coefficient grows with the design's condition number (it is sqrt(2) on
+#: the full circle), so 10 keeps it within about 7 times the full circle's. With the
+#: numerical limit 1e4, 1 µm of noise on a 270 degree arc gave 2-lobe "amplitudes" of
+#: 175 µm for a 5 µm ellipse.
+MEASUREMENT_MAX_COND = 10.0
 
 
-def _determinable(design: np.ndarray, k_max: int) -> int:
+def _determinable(design: np.ndarray, k_max: int, max_cond: float = _MAX_COND) -> int:
     """Largest K <= k_max whose design (columns 1, cos 1..K, sin 1..K) has a condition
-    number under 1e4: on a partial arc high harmonics are not separable."""
+    number under ``max_cond``: on a partial arc high harmonics are not separable."""
     gram = design.T @ design
     for kk in range(k_max, 0, -1):
         cols = np.r_[0, 1:kk + 1, k_max + 1:k_max + 1 + kk]
         ev = np.linalg.eigvalsh(gram[np.ix_(cols, cols)])
-        if ev[0] > 0 and np.sqrt(ev[-1] / ev[0]) <= _MAX_COND:
+        if ev[0] > 0 and np.sqrt(ev[-1] / ev[0]) <= max_cond:
             return kk
     raise InputError("harmonics: the points do not determine even the first harmonic "
                      "(the arc is too short)")
 
 
-def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 50) -> Harmonics:
+def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 50,
+              max_condition: float = _MAX_COND) -> Harmonics:
     """Least-squares harmonic analysis of a radial profile.
 
     Parameters
@@ -107,7 +114,12 @@ def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 5
     max_upr : int
         Highest harmonic; lowered to ``(N - 1) // 2`` when there are too few points, and,
         on partial arcs or very uneven spacing, to the highest one the points determine
-        (design condition number at most 1e4; ``upr`` says how far it went).
+        (design condition number at most ``max_condition``; ``upr`` says how far it
+        went).
+    max_condition : float
+        Condition limit of the least-squares design on partial arcs. The default 1e4 is
+        numerical (the coefficients are exact for noise-free data); for amplitudes read as
+        measurements of noisy points use :data:`MEASUREMENT_MAX_COND` (10).
 
     Returns
     -------
@@ -132,6 +144,8 @@ def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 5
                          f"got {a.size} and {e.size}")
     if int(max_upr) < 1:
         raise InputError(f"harmonics: max_upr must be 1 or more, got {max_upr}")
+    if not max_condition >= 1:
+        raise InputError(f"harmonics: max_condition must be 1 or more, got {max_condition}")
     k_max = int(min(max_upr, (a.size - 1) // 2))
     k = np.arange(1, k_max + 1)
     order = np.argsort(np.mod(a, 2 * np.pi))
@@ -146,7 +160,7 @@ def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 5
     else:
         arg = np.outer(a, k)
         design = np.hstack([np.ones((a.size, 1)), np.cos(arg), np.sin(arg)])
-        k_max = _determinable(design, k_max)
+        k_max = _determinable(design, k_max, float(max_condition))
         k = k[:k_max]
         design = design[:, np.r_[0, 1:k_max + 1, len(arg[0]) + 1:len(arg[0]) + 1 + k_max]]
         coef = _least_squares(design, e)
@@ -159,4 +173,35 @@ def harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *, max_upr: int = 5
                      phase_deg=phase,
                      mean_um=float(coef[0] * 1e3),
                      residual_rms_um=float(np.sqrt(np.mean(resid * resid)) * 1e3),
+                     n_points=int(a.size), coverage_deg=float(np.degrees(2 * np.pi - gap)))
+
+
+def measured_harmonics(angle_rad: ArrayLike, deviation_mm: ArrayLike, *,
+                       max_upr: int = 50) -> Harmonics:
+    """Harmonics read as measurements: :func:`harmonics` with ``MEASUREMENT_MAX_COND``.
+
+    On an arc too short to determine even 1 UPR at that condition (about 150 degrees or
+    less) the result has no harmonics (``upr`` empty: every amplitude reads 0), only the
+    mean and the residual RMS about it, instead of amplitudes amplified from the noise.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, np.pi / 2, 40)
+    >>> measured_harmonics(t, 0.001 * np.cos(2 * t)).upr.size
+    0
+    """
+    try:
+        return harmonics(angle_rad, deviation_mm, max_upr=max_upr,
+                         max_condition=MEASUREMENT_MAX_COND)
+    except InputError as exc:
+        if "do not determine" not in str(exc):
+            raise
+    a = np.asarray(angle_rad, dtype=float).ravel()
+    e = np.asarray(deviation_mm, dtype=float).ravel()
+    s = np.sort(np.mod(a, 2 * np.pi))
+    gap = np.max(np.diff(np.r_[s, s[0] + 2 * np.pi]))
+    mean = float(np.mean(e))
+    return Harmonics(upr=np.zeros(0, dtype=np.int64), amplitude_um=np.zeros(0),
+                     phase_deg=np.zeros(0), mean_um=mean * 1e3,
+                     residual_rms_um=float(np.sqrt(np.mean((e - mean) ** 2)) * 1e3),
                      n_points=int(a.size), coverage_deg=float(np.degrees(2 * np.pi - gap)))

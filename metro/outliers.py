@@ -3,9 +3,9 @@
 The scale of the residuals is the median absolute deviation, scaled to a standard
 deviation for normal noise (1.4826 MAD); a point is an outlier when its residual is more
 than ``k`` such scales from the median. :func:`local_residuals` gives residuals of ordered
-points without a global fit: the distance of each point from a quadratic fitted (least
-squares, in the local tangent frame) to its 8 nearest neighbours along the contour, the
-point itself left out, so that a lone outlier cannot hide in its own fit.
+points without a global fit: the distance of each point from a circle (or line) fitted
+(algebraically, in the local tangent frame) to its 8 nearest neighbours on each side along
+the contour, the point itself left out, so that a lone outlier cannot hide in its own fit.
 """
 
 from __future__ import annotations
@@ -68,11 +68,12 @@ def robust_scale(values: ArrayLike) -> float:
 
 def local_residuals(points: ArrayLike, *, closed: bool, half_window: int = 8,
                     robust: bool = True) -> NDArray[np.float64]:
-    """Signed distance (mm) of each ordered point from a quadratic through its neighbours.
+    """Signed distance (mm) of each ordered point from a circle through its neighbours.
 
     For point i the ``2 * half_window`` neighbours along the contour (wrapping for closed
     contours, a shifted window at the ends of open ones) are expressed in the frame of the
-    chord across the window; ``n = a + b s + c s^2`` is fitted to them (Tukey-biweight
+    chord across the window; ``n = a + b s + c (s^2 + n^2)`` (a circle, or a line when
+    c = 0: exact for arcs at any point spacing) is fitted to them (Tukey-biweight
     re-weighted least squares when ``robust``, so that a few outliers among the neighbours,
     e.g. two adjacent ones, do not bend it) and the residual is the point's offset from the
     fit at its own position. Curvature is absorbed, so for noise sigma the residuals
@@ -99,7 +100,11 @@ def local_residuals(points: ArrayLike, *, closed: bool, half_window: int = 8,
     d = p[nb] - p[:, None, :]
     s = np.einsum("nkd,nd->nk", d, tangent)
     h = np.einsum("nkd,nd->nk", d, normal)
-    design = np.stack([np.ones_like(s), s, s * s], axis=-1)          # (n, k, 3)
+    # h = a + b s + c (s^2 + h^2) is a circle (c = 1 / (2 h0)) or, with c = 0, a line:
+    # it absorbs the curvature exactly, where a quadratic in s leaves a bias of order
+    # s^4 / R^3 that changes with the point spacing (tens of µm for 100 points on a
+    # diameter of 44 mm, enough to flag noise-free points next to a gap).
+    design = np.stack([np.ones_like(s), s, s * s + h * h], axis=-1)  # (n, k, 3)
     weights = np.ones_like(s)
     eye = 1e-30 * np.eye(3)
     for _ in range(6 if robust else 1):
@@ -116,7 +121,9 @@ def local_residuals(points: ArrayLike, *, closed: bool, half_window: int = 8,
         few = np.count_nonzero(weights, axis=1) < 4
         if np.any(few):
             weights[few] = 1.0
-    return -coef[:, 0]
+    # the fitted curve crosses the point's normal (s = 0) at h = a + c h^2
+    a, c = coef[:, 0], coef[:, 2]
+    return -(a + c * a * a)
 
 
 def flag_outliers(residuals_mm: ArrayLike, *, k: float = 5.0, floor_um: float = 0.0,

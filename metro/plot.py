@@ -44,12 +44,16 @@ def reference_circle_deviation_mm(center_mm: Any, radius_mm: float, angle_rad: A
     """Radial position of a circle, seen from ``origin_mm``, minus ``base_radius_mm``.
 
     Exact: the ray from the origin at each angle meets the circle at
-    ``u.d + sqrt(R^2 - |d|^2 + (u.d)^2)`` with ``d = centre - origin``.
+    ``u.d + sqrt(R^2 - |d|^2 + (u.d)^2)`` with ``d = centre - origin``. NaN (a gap in
+    the plotted line) where the ray misses the circle, as it can for the MCCI of a short
+    arc whose centre lies far from the origin.
     """
     d = np.asarray(center_mm, dtype=float) - np.asarray(origin_mm, dtype=float)
     a = np.asarray(angle_rad, dtype=float)
     ud = np.cos(a) * d[0] + np.sin(a) * d[1]
-    return ud + np.sqrt(radius_mm**2 - d @ d + ud**2) - base_radius_mm
+    disc = radius_mm**2 - d @ d + ud**2
+    root = np.sqrt(np.where(disc >= 0, disc, np.nan))
+    return ud + root - base_radius_mm
 
 
 def plot_polar_deviation(evaluation: Any, *, ax: Any = None, magnification: float | None = None,
@@ -58,7 +62,9 @@ def plot_polar_deviation(evaluation: Any, *, ax: Any = None, magnification: floa
 
     Draws the base circle, the tolerance zone (width ``t`` centred on the base circle,
     from ``tolerance_um`` or the evaluation's), the measured profile and the four
-    reference circles, all with their deviations magnified ``magnification`` times.
+    reference circles, all with their deviations magnified ``magnification`` times. On a
+    partial arc (a gap over 10 degrees) the reference circles are drawn over the measured
+    span only and the measured line is not closed across the gap.
 
     Parameters
     ----------
@@ -78,11 +84,26 @@ def plot_polar_deviation(evaluation: Any, *, ax: Any = None, magnification: floa
     base = prof.radius_mm
     tol = evaluation.tolerance_um if tolerance_um is None else tolerance_um
     grid = np.linspace(0, 2 * np.pi, 721)
-    refs = {m: reference_circle_deviation_mm(fit.center_mm, fit.radius_mm, grid,
+    # a partial arc: the reference circles over the measured span only (off it, e.g. the
+    # MCCI of a short arc runs far from the base circle and would set the magnification),
+    # and the measured line not closed across the gap
+    a_meas, e_meas = np.asarray(prof.angle_rad), np.asarray(prof.deviation_mm)
+    gaps = np.diff(np.r_[a_meas, a_meas[0] + 2 * np.pi]) if len(a_meas) > 1 else \
+        np.array([2 * np.pi])
+    k = int(np.argmax(gaps))
+    partial = bool(gaps[k] > np.radians(10.0))
+    if partial:
+        start = (k + 1) % len(a_meas)
+        span = np.linspace(0.0, 2 * np.pi - gaps[k], 721) + a_meas[start]
+        a_meas, e_meas = np.roll(a_meas, -start), np.roll(e_meas, -start)
+    else:
+        span = grid
+        a_meas, e_meas = np.r_[a_meas, a_meas[:1]], np.r_[e_meas, e_meas[:1]]
+    refs = {m: reference_circle_deviation_mm(fit.center_mm, fit.radius_mm, span,
                                              origin_mm=prof.center_mm, base_radius_mm=base)
             for m, fit in evaluation.circles.available().items()}
     biggest = max(float(np.max(np.abs(prof.deviation_mm))),
-                  max(float(np.max(np.abs(v))) for v in refs.values()),
+                  max(float(np.nanmax(np.abs(v), initial=0.0)) for v in refs.values()),
                   (tol or 0.0) * 1e-3 / 2)
     mag = auto_magnification(biggest, base) if magnification is None else float(magnification)
     if not mag > 0:
@@ -100,10 +121,8 @@ def plot_polar_deviation(evaluation: Any, *, ax: Any = None, magnification: floa
         ax.fill(np.r_[outer[0], inner[0][::-1]], np.r_[outer[1], inner[1][::-1]],
                 color="tab:green", alpha=0.12, lw=0, label=f"tolerance zone {tol:g} µm")
     for m, dev in refs.items():
-        ax.plot(*xy(grid, dev), color=_COLOURS[m], lw=0.9, label=m.upper())
-    a = np.r_[prof.angle_rad, prof.angle_rad[:1]]
-    e = np.r_[prof.deviation_mm, prof.deviation_mm[:1]]
-    ax.plot(*xy(a, e), color="k", lw=1.0, marker=".", ms=2, label="measured")
+        ax.plot(*xy(span, dev), color=_COLOURS[m], lw=0.9, label=m.upper())
+    ax.plot(*xy(a_meas, e_meas), color="k", lw=1.0, marker=".", ms=2, label="measured")
     ax.set_aspect("equal")
     ax.set_xlabel("x about the centre [mm]")
     ax.set_ylabel("y about the centre [mm]")
@@ -153,6 +172,11 @@ def plot_harmonics(evaluation: Any, *, ax: Any = None) -> Any:
     ax.set_xlabel("harmonic [UPR]")
     ax.set_ylabel("amplitude [µm]")
     ax.set_title(f"{evaluation.label}: harmonics of the deviation from the LSCI")
+    if h.upr.size == 0:  # an arc too short to determine any harmonic
+        ax.set_xlim(0.3, 1.7)
+        ax.text(0.5, 0.5, f"no harmonic determinable on {h.coverage_deg:.0f} degrees of arc",
+                transform=ax.transAxes, ha="center", va="center")
+        return ax
     ax.set_xlim(0.3, h.upr.max() + 0.7)
     return ax
 

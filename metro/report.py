@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike
 from metro.circle import ReferenceCircles, as_points_2d, reference_circles
 from metro.diagnose import DIRECTIONS, Diagnosis, diagnose
 from metro.errors import InputError
-from metro.harmonics import Harmonics, harmonics
+from metro.harmonics import Harmonics, measured_harmonics
 from metro.roundness import (
     NominalCircle,
     NominalComparison,
@@ -243,7 +243,7 @@ def evaluate_circle(points: ArrayLike, *, nominal: NominalCircle | None = None,
             offset = comparison.center_offset_xy_um
     else:
         profile, quads = lsci_prof, quadrant_stats(lsci_prof)
-    harm = harmonics(lsci_prof.angle_rad, lsci_prof.deviation_mm, max_upr=50)
+    harm = measured_harmonics(lsci_prof.angle_rad, lsci_prof.deviation_mm, max_upr=50)
     # diagnostics always read the measured points: a filter or a spline would wash out
     # the steps and spikes they look for
     if pts is measured:
@@ -375,9 +375,14 @@ def _circle_markdown(ev: CircleEvaluation, plots: dict[str, str]) -> list[str]:
                      f"{q.end_deg:.0f}°) | {q.n_points} | {_fmt(q.max_um, 2)} | "
                      f"{_fmt(q.min_um, 2)} | {_fmt(q.mean_um, 2)} | {_fmt(q.rms_um, 2)} |")
     top = np.argsort(ev.harmonics.amplitude_um)[::-1][:8]
-    lines += ["", f"Largest harmonics of the deviation from the LSCI (1..{ev.harmonics.upr.max()}"
-              f" UPR, coverage {ev.harmonics.coverage_deg:.0f}°):", "",
-              "| UPR | amplitude [µm] | phase [°] |", "|---:|---:|---:|"]
+    if ev.harmonics.upr.size == 0:
+        lines += ["", f"Harmonics: none determinable on {ev.harmonics.coverage_deg:.0f}° of arc "
+                      "(the fit's condition number would exceed 10 even at 1 UPR)."]
+    else:
+        lines += ["", f"Largest harmonics of the deviation from the LSCI "
+                      f"(1..{ev.harmonics.upr.max()} UPR, coverage "
+                      f"{ev.harmonics.coverage_deg:.0f}°):", "",
+                  "| UPR | amplitude [µm] | phase [°] |", "|---:|---:|---:|"]
     for i in sorted(top, key=lambda j: ev.harmonics.upr[j]):
         lines.append(f"| {ev.harmonics.upr[i]} | {ev.harmonics.amplitude_um[i]:.3f} | "
                      f"{ev.harmonics.phase_deg[i]:.1f} |")

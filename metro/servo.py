@@ -73,7 +73,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from metro.errors import ComputationError, InputError
-from metro.harmonics import harmonics
+from metro.harmonics import measured_harmonics
 from metro.roundness import RadialProfile
 
 __all__ = ["DIRECTIONS", "KV_BASES", "ServoMismatch", "loop_response", "model_two_lobe",
@@ -451,7 +451,7 @@ def servo_mismatch(profile: RadialProfile, *, feed_mm_min: float, direction: str
     if profile.coverage_deg < 300.0:
         raise InputError(f"servo mismatch: the points cover only {profile.coverage_deg:.0f} "
                          f"degrees; a 2-lobe needs (nearly) the full circle")
-    h = harmonics(profile.angle_rad, profile.deviation_mm, max_upr=50)
+    h = measured_harmonics(profile.angle_rad, profile.deviation_mm, max_upr=50)
     amp, phase = h.amplitude(2), np.radians(h.phase(2))
     c2, s2 = amp * math.cos(phase), amp * math.sin(phase)
     se = h.residual_rms_um * math.sqrt(2.0 / max(h.n_points, 1))

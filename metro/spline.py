@@ -34,6 +34,7 @@ from metro.outliers import OutlierReport, flag_outliers, local_residuals, robust
 OUTLIER_POLICIES = ("drop", "keep")
 _CV_FACTORS = (0.3, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0)
 _FOLDS = 5
+MIN_OUTLIER_UM = 1.0  # below any CMM's probing uncertainty
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -221,7 +222,8 @@ def fit_contour(points: ArrayLike, *, closed: bool | None = None, noise_um: floa
     outliers : {"drop", "keep"}
         Leave outliers out of the fit (they are always reported) or keep them.
     k_outlier : float
-        Outlier threshold in robust standard deviations.
+        Outlier threshold in robust standard deviations (never below 3 ``noise_um``,
+        nor below ``MIN_OUTLIER_UM`` = 1 µm).
 
     Returns
     -------
@@ -256,12 +258,18 @@ def fit_contour(points: ArrayLike, *, closed: bool | None = None, noise_um: floa
     p = p_in[idx]
     keep_dupes = np.r_[True, np.any(np.diff(p, axis=0) != 0, axis=1)]
     idx, p = idx[keep_dupes], p[keep_dupes]
+    if len(p) < 12:
+        raise InputError(f"fewer than 12 distinct points ({len(p)} of {len(p_in)}): too few "
+                         "for a smoothing spline")
 
     u = _chord_u(p)
     period = float(u[-1] + np.linalg.norm(p[0] - p[-1])) if closed else None
     local_r = local_residuals(p, closed=closed)
     sigma_local = max(robust_scale(local_r) / 1.1, 1e-7)
-    floor = 3.0 * noise_um if noise_um is not None else 0.0
+    # never an outlier within MIN_OUTLIER_UM: on noise-free (CAD-resampled, rounded) points
+    # the robust scale is the rounding's, and the spline's own model error on sparse
+    # points (tenths of a µm) would be flagged
+    floor = max(3.0 * noise_um if noise_um is not None else 0.0, MIN_OUTLIER_UM)
     screen = flag_outliers(local_r, k=k_outlier, floor_um=max(floor, 3e3 * sigma_local),
                            method="local")
     pre = np.ones(len(p), dtype=bool)

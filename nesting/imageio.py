@@ -232,7 +232,8 @@ def check_size(header: ImageHeader, max_pixels: int, *, name: str) -> None:
     if header.pixels > max_pixels:
         raise InputError(
             f"{name}: image is {header.width_px}x{header.height_px} = {header.pixels} pixels, "
-            f"more than the limit of {max_pixels}; downscale it or raise max_pixels")
+            f"more than the limit of {max_pixels}; downscale it or raise the limit "
+            "(--max-pixels)")
 
 
 def _darkest(bgr: NDArray[Any]) -> NDArray[Any]:

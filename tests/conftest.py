@@ -11,8 +11,14 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import matplotlib  # noqa: E402
 import pytest  # noqa: E402
+from hypothesis import HealthCheck, settings  # noqa: E402
 
 matplotlib.use("Agg")
+
+# Data generation speed says nothing about the code under test; on a loaded machine it
+# tripped the "too slow" health check. Every other health check stays on.
+settings.register_profile("laserkit", suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("laserkit")
 
 
 @pytest.fixture(autouse=True)

@@ -86,3 +86,42 @@ def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | Non
                                       fmax_mm_min=machine.cnc.fmax_mm_min, k1_rad_per_v_s=k1,
                                       kg_m_per_rad=kg)
     return {"kp": kp, "kd": kd, "kff": kff}
+
+
+def check_stable(machine: Any, *, axes: tuple[str, ...] = ("x", "y"), kp: float | None = None,
+                 kpy: float | None = None, kd: float | None = None, kff: float | None = None,
+                 inertia: str = "total", ideal: bool = False) -> None:
+    """Refuse gains whose linear position loop is unstable (exit 4) before a simulation.
+
+    ``kp`` is X's Kp (and Y's unless ``kpy``); ``None`` keeps the preset's. With the
+    nonlinearities on, such a loop would only show a limit cycle of millimetres. An
+    ``ideal`` (linear) run needs no probe: the simulation itself diverges and says so.
+    """
+    if ideal:
+        return
+    from feeddrive.stability import check_loop_stable
+
+    kpy = kp if kpy is None else kpy
+    kp_map = {a: (kp if a == "x" else kpy) for a in axes}
+    kp_map = {a: v for a, v in kp_map.items() if v is not None}
+    check_loop_stable(machine, axes=axes, kp=kp_map or None, kd=kd, kff=kff, inertia=inertia)
+
+
+INERTIAS = ("motor", "total")  # = feeddrive.machine_drives.INERTIAS (kept light)
+
+
+def ideal_option(func: Callable) -> Callable:
+    """``--ideal``: the linear loop (no quantisation, saturation, current limit, friction)."""
+    return click.option("--ideal", is_flag=True,
+                        help="Linear loop: no quantisation, saturation, current limit or "
+                             "friction.")(func)
+
+
+def inertia_option(default: str) -> Callable[[Callable], Callable]:
+    """``--inertia motor|total``: the inertia in the speed loop's time constant tau_m."""
+    def decorate(func: Callable) -> Callable:
+        return click.option(
+            "--inertia", type=click.Choice(INERTIAS), default=default, show_default=True,
+            help="Inertia in the speed loop's tau_m: the motor's own J (the thesis's tau = "
+                 "3.0 ms) or the axis total Jt (eq. 3.35, what the load sees).")(func)
+    return decorate

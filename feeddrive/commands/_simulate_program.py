@@ -3,19 +3,20 @@
 from __future__ import annotations
 
 import math
-import sys
 from typing import Any
 
 import click
 
 from feeddrive.commands._machine_options import (
+    check_stable,
     controller_options,
+    ideal_option,
     load,
     panel_settings,
     preset_options,
 )
 from feeddrive.commands.program import dwell_option, in_position_option, read_program
-from metro.clikit import echo_json, json_option, out_options
+from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
 
 SCHEMA = "feeddrive.simulate.program/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "contour_error": "µm",
@@ -129,8 +130,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
 @controller_options
 @click.option("--kpy", type=float, default=None,
               help="Kp of the Y axis [bit/mm] when it differs from --kp.")
-@click.option("--ideal", is_flag=True,
-              help="Linear model: no quantisation, saturation, friction or current limit.")
+@ideal_option
 @click.option("--split", type=click.Choice(SPLITS), default="auto", show_default=True,
               help="Simulate long programs in pieces cut at standstills (dwells), side by "
                    "side; 'none': in one piece.")
@@ -156,6 +156,7 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
     from feeddrive.plan import plan_program, sample_plan
     from feeddrive.program_sim import feature_table, simulate_program
 
+    check_new_output(out_dir, overwrite)  # fail before the simulation runs
     machine = load(preset, overrides)
     program = read_program(program_file, machine, dwell_p_units)
     plan = plan_program(program, machine, in_position_s=in_position_s)
@@ -174,12 +175,12 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
         preset_c = machine.axis(a).controller
         controllers[a] = {k: (st[k] if st[k] is not None else getattr(preset_c, k))
                           for k in ("kp", "kd", "kff")}
-    state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0
+    check_stable(machine, kp=gains["kp"]["x"], kpy=gains["kp"]["y"], kd=gains["kd"]["x"],
+                 kff=gains["kff"]["x"], ideal=ideal)
     sim = simulate_program(plan, reference, machine, kp=gains["kp"], kd=gains["kd"],
                            kff=gains["kff"], ideal=ideal,
                            split=split, substeps=substeps,
-                           progress=not quiet and not as_json and sys.stderr.isatty())
+                           progress=progress_wanted(ctx) and not as_json)
     features = feature_table(sim)
     doc = {"machine": machine.name, "controller": controllers,
            "program": program.to_dict(), "time": plan.to_dict(),
@@ -187,52 +188,40 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
            "features": features}
     if tolerance_um is not None:
         doc["verdict"] = verdict(features, doc["simulation"], tolerance_um)
-    if out_dir is not None:
-        _write_report(sim, doc, out_dir, overwrite, magnification)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-    else:
-        for line in summary_lines(doc):
-            click.echo(line)
-        if out_dir is not None:
-            click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite,
+         write=lambda rep: _write_report(rep, sim, doc, magnification))
     if tolerance_um is not None and not doc["verdict"]["pass"]:
         ctx.exit(1)
 
 
-def _write_report(sim: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool,
-                  magnification: float | None) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float | None) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.plot_program import plot_deviation_map, plot_program_path
     from feeddrive.predicted import PredictedPath, write_predicted
 
     r = sim.reference
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        write_predicted(tmp / "predicted.csv", PredictedPath(
-            t_s=r.t_s, x_ref_mm=r.x_mm, y_ref_mm=r.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
-            segment=r.segment, contour_error_um=sim.contour_error_um))
-        fig, ax = plt.subplots(figsize=(9, 7))
-        plot_deviation_map(sim, magnification=magnification, ax=ax)
-        save_figure(fig, tmp / "deviation_map.png")
-        fig, ax = plt.subplots(figsize=(9, 7))
-        plot_program_path(sim.plan.program, ax=ax)
-        save_figure(fig, tmp / "path.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        md = [f"# Program simulation: {doc['program']['source']}", "", "```",
-              *summary_lines(doc), "```", "",
-              "Contour error: signed distance of the simulated tool position to the nearest "
-              "programmed element, + left of the direction of travel. `predicted.csv` holds "
-              "every sample (t, x_ref, y_ref, x, y, segment, contour_error); `segment` is "
-              "the move index of the table below.", "",
-              "![Deviation map](deviation_map.png)", "", "![Programmed path](path.png)", "",
-              "## Features of the cut", "", *feature_rows(doc["features"]), ""]
-        if doc["program"]["problems"]:
-            md += ["## Reader warnings", ""] + [
-                f"- {'line ' + str(p['line']) if p['line'] is not None else 'program'}: "
-                f"{p['message']} [{p['code']}]"
-                for p in doc["program"]["problems"]] + [""]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    write_predicted(rep.folder / "predicted.csv", PredictedPath(
+        t_s=r.t_s, x_ref_mm=r.x_mm, y_ref_mm=r.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
+        segment=r.segment, contour_error_um=sim.contour_error_um))
+    fig, ax = plt.subplots(figsize=(9, 7))
+    plot_deviation_map(sim, magnification=magnification, ax=ax)
+    rep.figure(fig, "deviation_map.png")
+    fig, ax = plt.subplots(figsize=(9, 7))
+    plot_program_path(sim.plan.program, ax=ax)
+    rep.figure(fig, "path.png")
+    md = [f"# Program simulation: {doc['program']['source']}", "", "```",
+          *summary_lines(doc), "```", "",
+          "Contour error: signed distance of the simulated tool position to the nearest "
+          "programmed element, + left of the direction of travel. `predicted.csv` holds "
+          "every sample (t, x_ref, y_ref, x, y, segment, contour_error); `segment` is "
+          "the move index of the table below.", "",
+          "![Deviation map](deviation_map.png)", "", "![Programmed path](path.png)", "",
+          "## Features of the cut", "", *feature_rows(doc["features"]), ""]
+    if doc["program"]["problems"]:
+        md += ["## Reader warnings", ""] + [
+            f"- {'line ' + str(p['line']) if p['line'] is not None else 'program'}: "
+            f"{p['message']} [{p['code']}]"
+            for p in doc["program"]["problems"]] + [""]
+    rep.markdown(md)

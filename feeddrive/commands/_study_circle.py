@@ -5,13 +5,19 @@ Part of the ``study`` group (``feeddrive/commands/study.py`` adds ``command`` he
 
 from __future__ import annotations
 
-import sys
 from typing import Any
 
 import click
 
-from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import echo_json, json_option, out_options
+from feeddrive.commands._machine_options import (
+    check_stable,
+    ideal_option,
+    inertia_option,
+    load,
+    preset_options,
+)
+from feeddrive.commands._output import thesis_lines, thesis_rows
+from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
 
 SCHEMA = "feeddrive.study.circle/1"
 UNITS = {
@@ -21,10 +27,6 @@ UNITS = {
     "tau_s": "s", "ts_s": "s", "settle_s": "s", "kp": "bit/mm",
     "radius_mm": "mm", "feed_mm_min": "mm/min",
 }
-
-
-def _agree(value: bool | None) -> str:
-    return "-" if value is None else ("agree" if value else "DISAGREE")
 
 
 def summary_lines(doc: dict[str, Any]) -> list[str]:
@@ -53,12 +55,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"  peak current x {doc['peak_current_a']['x']:.4g} A, y "
         f"{doc['peak_current_a']['y']:.4g} A (Imax {doc['imax_a']:g} A)",
     ]
-    if doc["thesis"]:
-        lines.append("  thesis (sec. 4.6.4):")
-        for e in doc["thesis"]:
-            lines.append(f"    {e['quantity']}: ours {e['ours']:.4g}, thesis {e['thesis']} -> "
-                         f"{_agree(e['agree'])} ({e['note']})")
-    return lines
+    return lines + thesis_lines(doc["thesis"], section="sec. 4.6.4")
 
 
 @click.command(name="circle", help=(
@@ -81,11 +78,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
               help="Kff of both axes (3.23); default: preset.")
 @click.option("--direction", type=click.Choice(["ccw", "cw"]), default="ccw",
               show_default=True, help="Sense of travel (G3 = ccw, G2 = cw).")
-@click.option("--ideal", is_flag=True,
-              help="Linear loop: no quantisation, saturation, current limit or friction.")
-@click.option("--inertia", type=click.Choice(["motor", "total"]), default="motor",
-              show_default=True,
-              help="Inertia of the speed loop: the rotor's (the thesis's tau = 3.0 ms) or Jt.")
+@ideal_option
+@inertia_option("motor")
 @click.option("--method", type=click.Choice(["exact", "euler", "taylor2", "taylor3", "tustin"]),
               default="exact", show_default=True, help="Reference-word method (A, B).")
 @click.option("--revolutions", type=float, default=1.0, show_default=True,
@@ -104,66 +98,52 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_
             overwrite: bool) -> None:
     from feeddrive.studies.circle import CircleSettings, circle_study
 
+    check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
     settings = CircleSettings(radius_mm=radius_mm, feed_mm_min=feed_mm_min, kp=kp, kpy=kpy,
                               kd=kd, kff=kff, direction=direction, ideal=ideal,
                               inertia=inertia, method=method, revolutions=revolutions,
                               accdec=accdec, t1_s=t1_s)
-    state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0
-    study = circle_study(machine, settings, progress=sys.stderr.isatty() and not quiet)
+    check_stable(machine, kp=kp, kpy=kpy, kd=kd, kff=kff, inertia=inertia,
+                 ideal=ideal)
+    study = circle_study(machine, settings, progress=progress_wanted(ctx))
     doc = study.to_dict()
-    if out_dir is not None:
-        _write_report(study, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 
 
-def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive import plot_path
     from feeddrive.predicted import write_predicted
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        fig, ax = plt.subplots(figsize=(6, 6))
-        plot_path.plot_circle_paths(study, ax=ax)
-        save_figure(fig, tmp / "path.png")
-        fig, axes = plt.subplots(2, 2, figsize=(9, 9))
-        plot_path.plot_circle_quadrants(study, axes=axes)
-        save_figure(fig, tmp / "quadrants.png")
-        fig = plt.figure(figsize=(6, 6))
-        plot_path.plot_circle_polar(study, ax=fig.add_subplot(projection="polar"))
-        save_figure(fig, tmp / "polar.png")
-        fig, ax = plt.subplots(figsize=(7, 4))
-        plot_path.plot_circle_following_error(study, ax=ax)
-        save_figure(fig, tmp / "following_error.png")
-        fig, ax = plt.subplots(figsize=(7, 4))
-        plot_path.plot_circle_currents(study, ax=ax)
-        save_figure(fig, tmp / "current.png")
-        write_predicted(tmp / "predicted.csv", study.predicted())
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        rows = ["| quantity | ours | thesis | verdict | note |", "|---|---|---|---|---|"]
-        rows += [f"| {e['quantity']} | {e['ours']:.4g} | {e['thesis']} | {_agree(e['agree'])} "
-                 f"| {e['note']} |" for e in doc["thesis"]]
-        md = [
-            "# Circle study", "",
-            "Thesis sec. 4.6. Radial error = actual minus programmed radius (a loss is "
-            "negative); contour error + left of travel; statistics after the start transient "
-            f"(t >= {doc['settle_s']:.3g} s).", "",
-            "```", *summary_lines(doc), "```", "",
-            *(["## Thesis figures", "", *rows, ""] if doc["thesis"] else []),
-            "![paths](path.png)", "", "![quadrants](quadrants.png)", "",
-            "![polar deviation](polar.png)", "", "![following error](following_error.png)", "",
-            "![motor currents](current.png)", "",
-            "`predicted.csv`: t [s], x_ref, y_ref, x, y [mm], segment, contour_error [µm].", "",
-        ]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    fig, ax = plt.subplots(figsize=(6, 6))
+    plot_path.plot_circle_paths(study, ax=ax)
+    rep.figure(fig, "path.png")
+    fig, axes = plt.subplots(2, 2, figsize=(9, 9))
+    plot_path.plot_circle_quadrants(study, axes=axes)
+    rep.figure(fig, "quadrants.png")
+    fig = plt.figure(figsize=(6, 6))
+    plot_path.plot_circle_polar(study, ax=fig.add_subplot(projection="polar"))
+    rep.figure(fig, "polar.png")
+    fig, ax = plt.subplots(figsize=(7, 4))
+    plot_path.plot_circle_following_error(study, ax=ax)
+    rep.figure(fig, "following_error.png")
+    fig, ax = plt.subplots(figsize=(7, 4))
+    plot_path.plot_circle_currents(study, ax=ax)
+    rep.figure(fig, "current.png")
+    write_predicted(rep.folder / "predicted.csv", study.predicted())
+    rows = thesis_rows(doc["thesis"])
+    rep.markdown([
+        "# Circle study", "",
+        "Thesis sec. 4.6. Radial error = actual minus programmed radius (a loss is "
+        "negative); contour error + left of travel; statistics after the start transient "
+        f"(t >= {doc['settle_s']:.3g} s).", "",
+        "```", *summary_lines(doc), "```", "",
+        *(["## Thesis figures", "", *rows, ""] if doc["thesis"] else []),
+        "![paths](path.png)", "", "![quadrants](quadrants.png)", "",
+        "![polar deviation](polar.png)", "", "![following error](following_error.png)", "",
+        "![motor currents](current.png)", "",
+        "`predicted.csv`: t [s], x_ref, y_ref, x, y [mm], segment, contour_error [µm].", "",
+    ])

@@ -5,18 +5,21 @@ Part of the ``study`` group (``feeddrive/commands/study.py`` adds ``command`` he
 
 from __future__ import annotations
 
-import sys
 from typing import Any
 
 import click
 
 from feeddrive.commands._machine_options import (
+    check_stable,
     controller_options,
+    ideal_option,
+    inertia_option,
     load,
     panel_settings,
     preset_options,
 )
-from metro.clikit import echo_json, json_option, out_options
+from feeddrive.commands._output import fmt_value, thesis_lines, thesis_rows
+from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
 
 SCHEMA = "feeddrive.study.corner/1"
 UNITS = {
@@ -29,14 +32,6 @@ UNITS = {
     "td_s": "s", "ff_percent": "%", "natural_frequency_hz": "Hz", "steady_lag_um": "um",
     "first_order_corner_um": "um", "sampled_first_order_corner_um": "um",
 }
-
-
-def _agree(value: bool | None) -> str:
-    return "-" if value is None else ("agree" if value else "DISAGREE")
-
-
-def _fmt(value: Any) -> str:
-    return f"{value:.4g}" if isinstance(value, float) else str(value)
 
 
 def summary_lines(doc: dict[str, Any]) -> list[str]:
@@ -69,18 +64,13 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         ]
     lines.append(f"  closed form (first-order axes, feed {cf['corner_speed_mm_s']:.4g} mm/s at "
                  f"the corner): v/(e Kv) = {cf['first_order_corner_um']:.4g} um, sampled "
-                 f"pure-integrator loop {_fmt(cf['sampled_first_order_corner_um'])} um")
+                 f"pure-integrator loop {fmt_value(cf['sampled_first_order_corner_um'])} um")
     for key, sweep in doc["sweep"].items():
         lines.append(f"  {key} sweep (Kd, Kff): " + "; ".join(
             f"({r['kd']:g}, {r['kff']:g}) dev {r['corner_deviation_um']:.4g} um, "
             f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} um"
             for r in sweep))
-    if doc["thesis"]:
-        lines.append("  thesis (sec. 4.7):")
-        for e in doc["thesis"]:
-            lines.append(f"    {e['quantity']}: ours {_fmt(e['ours'])}, thesis {e['thesis']} -> "
-                         f"{_agree(e['agree'])} ({e['note']})")
-    return lines
+    return lines + thesis_lines(doc["thesis"], section="sec. 4.7")
 
 
 @click.command(name="corner", help=(
@@ -107,11 +97,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--accel", "accel_mm_s2", type=float, default=None,
               help="Path acceleration [mm/s2]; default: the preset's cutting acceleration; "
                    "'inf': feed steps.")
-@click.option("--ideal", is_flag=True,
-              help="Linear loop: no quantisation, saturation, current limit or friction.")
-@click.option("--inertia", type=click.Choice(["motor", "total"]), default="motor",
-              show_default=True,
-              help="Inertia of the speed loop: the rotor's (the thesis's tau = 3.0 ms) or Jt.")
+@ideal_option
+@inertia_option("motor")
 @json_option
 @out_options
 @click.pass_context
@@ -122,6 +109,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.studies.corner import CornerSettings, corner_study
 
+    check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
     gains = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                            ff_percent=ff_percent)
@@ -129,19 +117,12 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm
                               kff=gains["kff"], corner="inner" if inner else "outer",
                               mode=mode, leg_mm=leg_mm, accel_mm_s2=accel_mm_s2, ideal=ideal,
                               inertia=inertia)
-    state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0
-    study = corner_study(machine, settings, progress=sys.stderr.isatty() and not quiet)
+    check_stable(machine, kp=gains["kp"], kpy=kpy, kd=gains["kd"], kff=gains["kff"],
+                 inertia=inertia, ideal=ideal)
+    study = corner_study(machine, settings, progress=progress_wanted(ctx))
     doc = study.to_dict()
-    if out_dir is not None:
-        _write_report(study, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 
 
 def plot_names(modes: tuple[str, ...]) -> list[str]:
@@ -154,10 +135,7 @@ def plot_names(modes: tuple[str, ...]) -> list[str]:
     return names
 
 
-def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive import plot_corner as pc
@@ -167,46 +145,38 @@ def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool
     plots = (pc.plot_corner_velocity, pc.plot_corner_detail, pc.plot_corner_deviation_sets,
              pc.plot_corner_y_deviation, pc.plot_corner_following_error,
              pc.plot_corner_currents)
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        names = iter(plot_names(modes))
-        images = []
-        for m in modes:
-            for fn in plots:
-                fig, ax = plt.subplots(figsize=(7, 7) if fn is pc.plot_corner_detail else (7, 4))
-                fn(study, mode=m, ax=ax)
-                name = next(names)
-                save_figure(fig, tmp / name)
-                images.append(name)
-        for i, m in enumerate(modes):
-            name = "predicted.csv" if i == 0 else f"predicted_{m.replace('-', '_')}.csv"
-            write_predicted(tmp / name, study.predicted(m))
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        rows = ["| quantity | ours | thesis | verdict | note |", "|---|---|---|---|---|"]
-        rows += [f"| {e['quantity']} | {_fmt(e['ours'])} | {e['thesis']} | "
-                 f"{_agree(e['agree'])} | {e['note'].replace('|', '/')} |"
-                 for e in doc["thesis"]]
-        accel = doc["settings"]["accel_mm_s2"]
-        md = [
-            "# 90° corner study", "",
-            "Thesis sec. 4.7. X moves the first leg (+x), Y the second (+y): a left turn. "
-            "Contour error = distance to the programmed legs, + inside the turn. Corner zone: "
-            "tool within half a leg of the corner. Axis deviations in the material "
-            "convention (+ away from the material = undercut, - into it = overcut).",
-            "",
-            f"Reference: {'feed steps' if accel == 'inf' else 'trapezoidal feed profiles'}; "
-            "exact-stop: one profile per block, the second block starts on the first CNC "
-            "period after the first has stopped; continuous: one profile along both legs, "
-            "the velocity turns at the corner within one period.", "",
-            "```", *summary_lines(doc), "```", "",
-            *(["## Beside the thesis", "", *rows, ""] if doc["thesis"] else []),
-            *[f"![{n}]({n})\n" for n in images],
-            "`predicted.csv`"
-            + (f" ({modes[0]}; `predicted_{modes[1].replace('-', '_')}.csv`: {modes[1]})"
-               if len(modes) > 1 else "")
-            + ": t [s], x_ref, y_ref, x, y [mm], segment, contour_error [µm] (+ left of "
-              "travel = inside the turn).", "",
-        ]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    names = iter(plot_names(modes))
+    images = []
+    for m in modes:
+        for fn in plots:
+            fig, ax = plt.subplots(figsize=(7, 7) if fn is pc.plot_corner_detail else (7, 4))
+            fn(study, mode=m, ax=ax)
+            images.append(rep.figure(fig, next(names)))
+    for i, m in enumerate(modes):
+        name = "predicted.csv" if i == 0 else f"predicted_{m.replace('-', '_')}.csv"
+        write_predicted(rep.folder / name, study.predicted(m))
+    rows = thesis_rows(doc["thesis"])
+    accel = doc["settings"]["accel_mm_s2"]
+    rep.markdown([
+        "# 90° corner study", "",
+        "Thesis sec. 4.7. X moves the first leg (+x), Y the second (+y): a left turn. "
+        "Contour error = distance to the programmed legs, + inside the turn. Corner zone: "
+        "tool within half a leg of the corner. Axis deviations in the material "
+        "convention (+ away from the material = undercut, - into it = overcut).",
+        "",
+        f"Reference: {'feed steps' if accel == 'inf' else 'trapezoidal feed profiles'}; "
+        "exact-stop: one profile per block, the second block starts on the first CNC "
+        "period after the first has stopped; continuous: one profile along both legs, "
+        "the velocity turns at the corner within one period.", "",
+        "```", *summary_lines(doc), "```", "",
+        *(["## Beside the thesis", "", *rows, ""] if doc["thesis"] else []),
+        *[f"![{n}]({n})\n" for n in images],
+        "`predicted.csv`"
+        + (f" ({modes[0]}; `predicted_{modes[1].replace('-', '_')}.csv`: {modes[1]})"
+           if len(modes) > 1 else "")
+        + ": t [s], x_ref, y_ref, x, y [mm], segment, contour_error [µm] (+ left of "
+          "travel = inside the turn).", "",
+    ])
 
 
 __all__ = ["command", "summary_lines", "plot_names", "SCHEMA", "UNITS"]

@@ -8,11 +8,15 @@ import click
 
 from feeddrive.commands._machine_options import (
     axis_option,
+    check_stable,
     controller_options,
+    ideal_option,
+    inertia_option,
     load,
+    panel_settings,
     preset_options,
 )
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from metro.clikit import EXIT_CODES_HELP, check_new_output, emit, json_option, out_options
 
 SCHEMA = "feeddrive.study.positioning/1"
 UNITS = {
@@ -20,7 +24,6 @@ UNITS = {
     "speed_step_rad_s": "rad/s (motor)", "kp": "bit/mm", "kd": "Kd*Kc V per (1 mm / 10 ms)",
     "kff": "bit/V", "following_error": "um", "current": "A", "torque": "N m",
 }
-INERTIA_CHOICES = ("total", "motor")  # = feeddrive.machine_drives.INERTIAS (kept light)
 
 
 def _cell(v: Any) -> str:
@@ -102,13 +105,8 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
               help="Move length [mm].")
 @click.option("--speed-step", "speed_step", type=float, default=None, metavar="RAD_S",
               help="Run the speed-step test instead: step of this motor speed [rad/s].")
-@click.option("--ideal", is_flag=True,
-              help="Switch every nonlinearity off (quantisation, saturation, current limit, "
-                   "friction).")
-@click.option("--inertia", type=click.Choice(INERTIA_CHOICES), default="total",
-              show_default=True,
-              help="Inertia of the mechanics: Jt of eq. 3.35, or the motor's J only (as the "
-                   "thesis's tau = 3.0 ms implies).")
+@ideal_option
+@inertia_option("total")
 @click.option("--substeps", type=click.IntRange(1, 64), default=4, show_default=True,
               help="Sub-steps per CNC period for friction and the current clamp.")
 @json_option
@@ -117,45 +115,30 @@ def positioning(preset: str, overrides: tuple[str, ...], axis: str, distance_mm:
                 speed_step: float | None, ideal: bool, inertia: str, substeps: int,
                 as_json: bool, out_dir: Any, overwrite: bool, **controller: Any) -> None:
     """Run the study and print or write the report."""
-    from metro.clikit import check_new_output
-
-    check_new_output(out_dir, overwrite)
-    from feeddrive.commands import _machine_options
     from feeddrive.studies.positioning import run_positioning
 
+    check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
-    if hasattr(_machine_options, "panel_settings"):  # --kv/--td/--ff-percent -> panel units
-        controller = _machine_options.panel_settings(machine, axis, **controller)
+    controller = panel_settings(machine, axis, **controller)  # --kv/--td/--ff-percent -> panel
+    check_stable(machine, axes=(axis,), kp=controller.get("kp"), kd=controller.get("kd"),
+                 kff=controller.get("kff"), inertia=inertia, ideal=ideal)
     study = run_positioning(machine, axis=axis, distance_mm=distance_mm,
                             kp=controller.get("kp"), kd=controller.get("kd"),
                             kff=controller.get("kff"), speed_step_rad_s=speed_step,
                             ideal=ideal, inertia=inertia, substeps=substeps)
     doc = study.to_dict()
-    if out_dir is not None:
-        _write_report(study, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 
 
-def _write_report(study: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.studies.positioning import PLOTS, plot_positioning
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        plots = []
-        for name in PLOTS:
-            fig, ax = plt.subplots(figsize=(7, 3.2))
-            plot_positioning(study, name, ax=ax)
-            save_figure(fig, tmp / f"{name}.png")
-            plots.append(f"{name}.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        atomic_write(tmp / "report.md", report_markdown(doc, plots))
+    plots = []
+    for name in PLOTS:
+        fig, ax = plt.subplots(figsize=(7, 3.2))
+        plot_positioning(study, name, ax=ax)
+        plots.append(rep.figure(fig, f"{name}.png"))
+    rep.markdown(report_markdown(doc, plots))

@@ -10,17 +10,17 @@ import click
 from feeddrive.commands._machine_options import (
     axis_option,
     controller_options,
+    inertia_option,
     load,
     panel_settings,
     preset_options,
 )
-from metro.clikit import echo_json, json_option, out_options
+from metro.clikit import emit, json_option, out_options
 
 SCHEMA = "feeddrive.analyze/1"
 UNITS = {"damping_ratio": "1", "loop_damping_ratio": "1", "gain_margin": "1",
          "poles": "rad/s [re, im]", "kp": "bit/mm", "kd": "Kd*Kc V per (1 mm / 10 ms)",
          "kff": "bit/V"}
-INERTIA_CHOICES = ("motor", "total")  # = feeddrive.model.INERTIA_CHOICES (kept light)
 
 
 def _num(v: float, fmt: str = ".4g") -> str:
@@ -39,7 +39,10 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"tau = {m['tau_s'] * 1e3:.4f} ms ({m['inertia']} inertia), "
         f"delay = {m['delay_s'] * 1e3:g} ms",
         f"  closed-loop poles [rad/s]: {poles}",
-        f"  stable: {'yes' if a['stable'] else 'NO'}",
+        f"  stable: {'yes' if a['stable'] else 'NO'}"
+        + ("" if "sampled_loop" not in doc else
+           f" (sampled-data loop at Ts = {doc['sampled_loop']['ts_s'] * 1e3:g} ms, as "
+           f"simulated: {'yes' if doc['sampled_loop']['stable'] else 'NO'})"),
         f"  damping ratio (dominant pole): {_num(a['damping_ratio'], '.4f')}, "
         f"of the loop (1+Kv Td)/(2 sqrt(Kv tau)): {_num(a['loop_damping_ratio'], '.4f')}",
         f"  natural frequency: {_num(a['natural_frequency_rad_s'])} rad/s",
@@ -67,9 +70,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
               help="Add a pure delay of one CNC period Ts (Pade approximation).")
 @click.option("--pade-order", type=click.IntRange(1, 10), default=3, show_default=True,
               help="Order of the Pade approximation of the delay.")
-@click.option("--inertia", type=click.Choice(INERTIA_CHOICES), default="motor",
-              show_default=True,
-              help="Inertia in tau_m: the motor's (the thesis's tau) or the axis total Jt.")
+@inertia_option("motor")
 @json_option
 @out_options
 def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
@@ -89,33 +90,39 @@ def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None
                                  fmax_mm_min=machine.cnc.fmax_mm_min)
     doc = {"machine": machine.name, "source": machine.source, "axis": drive.axis,
            "panel": panel.to_dict(), "analysis": result.to_dict()}
-    if out_dir is not None:
-        _write_report(result, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    doc["sampled_loop"] = {"ts_s": machine.cnc.ts_s,
+                           "stable": _sampled_stable(machine, axis, ctl, inertia)}
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, result, doc))
 
 
-def _write_report(result: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+def _sampled_stable(machine: Any, axis: str, ctl: dict[str, Any], inertia: str) -> bool:
+    """Is the digital loop stable as the simulator runs it (step probe, linear loop)?
 
-    use_agg()
+    The continuous model without ``--delay`` is stable at any Kp; the sampled loop is not
+    (P only at Ts = 1 ms, tau = 3 ms: Kv < 2117 1/s).
+    """
+    from feeddrive.errors import ComputationError
+    from feeddrive.stability import check_loop_stable
+
+    try:
+        check_loop_stable(machine, axes=(axis,), kp=ctl["kp"], kd=ctl["kd"], kff=ctl["kff"],
+                          inertia=inertia)
+    except ComputationError:
+        return False
+    return True
+
+
+def _write_report(rep: Any, result: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.plot_model import plot_bode, plot_step
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
-        plot_bode(result, ax=axes)
-        save_figure(fig, tmp / "bode.png")
-        fig, ax = plt.subplots(figsize=(7, 4))
-        plot_step(result, ax=ax)
-        save_figure(fig, tmp / "step.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        md = ["# Position-loop analysis", "", "```", *summary_lines(doc), "```", "",
-              "![Bode plot](bode.png)", "", "![Step response](step.png)", ""]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
+    plot_bode(result, ax=axes)
+    rep.figure(fig, "bode.png")
+    fig, ax = plt.subplots(figsize=(7, 4))
+    plot_step(result, ax=ax)
+    rep.figure(fig, "step.png")
+    rep.markdown(["# Position-loop analysis", "", "```", *summary_lines(doc), "```", "",
+                  "![Bode plot](bode.png)", "", "![Step response](step.png)", ""])

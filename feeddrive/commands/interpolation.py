@@ -6,7 +6,7 @@ from typing import Any
 
 import click
 
-from metro.clikit import echo_json, json_option, out_options
+from metro.clikit import emit, json_option, out_options
 
 SCHEMA = "feeddrive.interpolation/1"
 UNITS = {
@@ -91,41 +91,27 @@ def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
         "radius_min_mm": ip.min_radius_for_chord(feed_mm_min=feed_mm_min, ts_s=ts_s,
                                                  blu_mm=blu_um / 1000.0),
     }
-    if out_dir is not None:
-        _write_report(doc, methods, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, doc, methods))
 
 
-def _write_report(doc: dict[str, Any], methods: tuple[str, ...], out_dir: Any,
-                  overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, doc: dict[str, Any], methods: tuple[str, ...]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.interpolate import circular_interpolation
     from feeddrive.plot_path import plot_interpolation_drift
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        circles = [circular_interpolation(radius_mm=doc["radius_mm"],
-                                          feed_mm_min=doc["feed_mm_min"], ts_s=doc["ts_s"],
-                                          method=m) for m in methods]
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        plot_interpolation_drift(circles, ax=ax)
-        save_figure(fig, tmp / "drift.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        md = [
-            "# Reference-word circular interpolation", "",
-            "Thesis sec. 4.6.1 (eq. 4.43-4.58). Chord error = sagitta of one step "
-            "R (1 - cos(a'/2)) with a' = atan2(B, A) the angle the method turns; drift = "
-            "radius after round(n) steps minus R; feed error = a'/a - 1.", "",
-            "```", *summary_lines(doc), "```", "",
-            "![Radius drift per method](drift.png)", "",
-        ]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    circles = [circular_interpolation(radius_mm=doc["radius_mm"],
+                                      feed_mm_min=doc["feed_mm_min"], ts_s=doc["ts_s"],
+                                      method=m) for m in methods]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    plot_interpolation_drift(circles, ax=ax)
+    rep.figure(fig, "drift.png")
+    rep.markdown([
+        "# Reference-word circular interpolation", "",
+        "Thesis sec. 4.6.1 (eq. 4.43-4.58). Chord error = sagitta of one step "
+        "R (1 - cos(a'/2)) with a' = atan2(B, A) the angle the method turns; drift = "
+        "radius after round(n) steps minus R; feed error = a'/a - 1.", "",
+        "```", *summary_lines(doc), "```", "",
+        "![Radius drift per method](drift.png)", "",
+    ])

@@ -11,7 +11,7 @@ from typing import Any
 import click
 
 from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import echo_json, json_option
+from metro.clikit import emit, json_option
 
 SCHEMA = "feeddrive.program.info/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "extent": "mm"}
@@ -100,8 +100,4 @@ def info(program_file: str, preset: str, overrides: tuple[str, ...], dwell_p_uni
     program = read_program(program_file, machine, dwell_p_units)
     plan = plan_program(program, machine, in_position_s=in_position_s)
     doc = {"machine": machine.name, "program": program.to_dict(), "time": plan.to_dict()}
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in info_lines(doc):
-        click.echo(line)
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=info_lines)

@@ -2,13 +2,24 @@
 
 from __future__ import annotations
 
-import sys
 from typing import Any
 
 import click
 
-from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import echo_json, executor_options, json_option, out_options
+from feeddrive.commands._machine_options import (
+    ideal_option,
+    inertia_option,
+    load,
+    preset_options,
+)
+from metro.clikit import (
+    check_new_output,
+    emit,
+    executor_options,
+    json_option,
+    out_options,
+    progress_wanted,
+)
 
 SCHEMA = "feeddrive.tune/1"
 UNITS = {
@@ -117,10 +128,8 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
 @click.option("--accel-max", "accel_max_m_s2", type=float, default=None,
               help="Acceleration limit of both axes [m/s2] (default: the preset's rapid "
                    "acceleration per axis).")
-@click.option("--ideal", is_flag=True,
-              help="Linear loop: no quantisation, saturation, current limit or friction.")
-@click.option("--inertia", type=click.Choice(["motor", "total"]), default="motor",
-              show_default=True, help="Inertia of the speed loop (motor: tau = 3.0 ms).")
+@ideal_option
+@inertia_option("motor")
 @click.option("--grid", "grid_n", type=click.IntRange(2, 50), default=7, show_default=True,
               help="Points per axis of each grid map.")
 @click.option("--maxiter", type=click.IntRange(0, 1000), default=12, show_default=True,
@@ -147,6 +156,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
     from feeddrive.tune import Floors, SearchBounds, TuneSettings, tune
     from metro.executor import make_executor
 
+    check_new_output(out_dir, overwrite)  # fail before the search runs
     machine = load(preset, overrides)
     settings = TuneSettings(
         tests=tuple(_tests(test, radius_mm, feed_mm_min, leg_mm, corner_feed, corner_mode,
@@ -160,37 +170,21 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
         seed=seed, chunk_size=chunk_size)
     if scheduler:
         backend = "dask"
-    state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0
     with make_executor(backend, max_workers=workers, scheduler=scheduler) as ex:
-        result = tune(machine, settings, executor=ex,
-                      progress=sys.stderr.isatty() and not quiet)
+        result = tune(machine, settings, executor=ex, progress=progress_wanted(ctx))
     doc = result.to_dict()
-    if out_dir is not None:
-        _write_report(result, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, result, doc))
 
 
-def _write_report(result: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, result: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.plot_tune import plot_tune_map
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        for which in ("kp", "kd_kff"):
-            fig, ax = plt.subplots(figsize=(6.5, 5))
-            plot_tune_map(result, which=which, ax=ax)
-            save_figure(fig, tmp / f"map_{which}.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        md = ["# feeddrive tune", "", "```", *summary_lines(doc), "```", "",
-              "![Kp map](map_kp.png)", "", "![Kd/Kff map](map_kd_kff.png)", ""]
-        atomic_write(tmp / "report.md", "\n".join(md))
+    for which in ("kp", "kd_kff"):
+        fig, ax = plt.subplots(figsize=(6.5, 5))
+        plot_tune_map(result, which=which, ax=ax)
+        rep.figure(fig, f"map_{which}.png")
+    rep.markdown(["# feeddrive tune", "", "```", *summary_lines(doc), "```", "",
+                  "![Kp map](map_kp.png)", "", "![Kd/Kff map](map_kd_kff.png)", ""])

@@ -2,13 +2,20 @@
 
 from __future__ import annotations
 
-import sys
 from typing import Any
 
 import click
 
 from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, echo_json, json_option, out_options
+from metro.clikit import (
+    EXIT_CODES_HELP,
+    EXIT_VERDICT,
+    check_new_output,
+    emit,
+    json_option,
+    out_options,
+    progress_wanted,
+)
 
 SCHEMA = "feeddrive.validate.thesis/1"
 UNITS = {"rows.thesis": "rows.unit", "rows.ours": "rows.unit",
@@ -94,34 +101,25 @@ def markdown(doc: dict[str, Any]) -> str:
     return "\n".join(out)
 
 
-def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: bool) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
-
-    use_agg()
+def _write_report(rep: Any, report: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive import plot_path, plot_validate
+    from feeddrive.plot_corner import plot_corner_deviation_sets
 
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        for name, fn in (("verdicts", plot_validate.plot_verdicts),
-                         ("constants", plot_validate.plot_constants),
-                         ("table_5_5", plot_validate.plot_table_5_5)):
-            ax = fn(report)
-            save_figure(ax.figure, tmp / f"{name}.png")
-        for key in ("circle", "circle_kpy15"):
-            fig = plt.figure(figsize=(6, 6))
-            plot_path.plot_circle_polar(report.studies[key],
-                                        ax=fig.add_subplot(projection="polar"))
-            save_figure(fig, tmp / f"{key}_polar.png")
-        from feeddrive.plot_corner import plot_corner_deviation_sets
-
-        for key, name in (("corner_outer", "corner_sets"),
-                          ("corner_outer_ideal", "corner_sets_ideal")):
-            if key in report.studies:
-                ax = plot_corner_deviation_sets(report.studies[key])
-                save_figure(ax.figure, tmp / f"{name}.png")
-        atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
-        atomic_write(tmp / "report.md", markdown(doc))
+    for name, fn in (("verdicts", plot_validate.plot_verdicts),
+                     ("constants", plot_validate.plot_constants),
+                     ("table_5_5", plot_validate.plot_table_5_5)):
+        rep.figure(fn(report).figure, f"{name}.png")
+    for key in ("circle", "circle_kpy15"):
+        fig = plt.figure(figsize=(6, 6))
+        plot_path.plot_circle_polar(report.studies[key], ax=fig.add_subplot(projection="polar"))
+        rep.figure(fig, f"{key}_polar.png")
+    for key, name in (("corner_outer", "corner_sets"),
+                      ("corner_outer_ideal", "corner_sets_ideal")):
+        if key in report.studies:
+            rep.figure(plot_corner_deviation_sets(report.studies[key]).figure, f"{name}.png")
+    rep.markdown(markdown(doc))
 
 
 @command.command(name="thesis", help=(
@@ -141,22 +139,12 @@ def _write_report(report: Any, doc: dict[str, Any], out_dir: Any, overwrite: boo
 def thesis(ctx: click.Context, preset: str, overrides: tuple[str, ...], quick: bool,
            as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.validate import validate_thesis
-    from metro.clikit import check_new_output
 
     check_new_output(out_dir, overwrite)  # fail before the studies run
     machine = load(preset, overrides)
-    state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0
-    report = validate_thesis(machine, quick=quick, progress=sys.stderr.isatty() and not quiet)
+    report = validate_thesis(machine, quick=quick, progress=progress_wanted(ctx))
     doc = report.to_dict()
-    if out_dir is not None:
-        _write_report(report, doc, out_dir, overwrite)
-    if as_json:
-        echo_json(doc, schema=SCHEMA, units=UNITS)
-    else:
-        for line in summary_lines(doc):
-            click.echo(line)
-        if out_dir is not None:
-            click.echo(f"report written to {out_dir}")
+    emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
+         out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, report, doc))
     if not report.constants_agree:
         ctx.exit(EXIT_VERDICT)

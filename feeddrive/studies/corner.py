@@ -188,13 +188,14 @@ class CornerSettings:
 def _feed_profile(distance_mm: float, v: float, a: float, ts: float
                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Path position and speed at ``k Ts`` until (and including) the first stopped sample."""
+    from feeddrive.trajectory import check_sample_count, trapezoidal
+
     if math.isinf(a):
-        n = int(math.ceil(distance_mm / (v * ts) - 1e-9)) + 1
+        n = check_sample_count(math.ceil(distance_mm / (v * ts) - 1e-9) + 1, ts_s=ts,
+                               what="reference")
         t = np.arange(n) * ts
         s = np.minimum(v * t, distance_mm)
         return s, np.where(s < distance_mm, v, 0.0)
-    from feeddrive.trajectory import trapezoidal
-
     p = trapezoidal(distance_mm, feed_mm_min=v * 60.0, accel_mm_s2=a, ts_s=ts, dwell_s=0.0)
     return p.position_mm, p.velocity_mm_s
 

@@ -205,6 +205,10 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     else:
         if distance_mm == 0:
             raise InputError("distance_mm: expected a non-zero distance, got 0")
+        if abs(distance_mm) > ax.load.travel_mm:
+            raise InputError(f"distance_mm: {distance_mm:g} mm is longer than the travel of "
+                             f"axis {ax.name} ([axes.{ax.name}.load] travel_mm = "
+                             f"{ax.load.travel_mm:g} mm)")
         profile = trapezoidal(distance_mm, feed_mm_min=ax.load.rapid_feed_mm_min,
                               accel_mm_s2=ax.load.rapid_accel_m_s2 * 1000.0, ts_s=ts,
                               dwell_s=dwell_s)

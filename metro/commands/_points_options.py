@@ -21,7 +21,9 @@ def points_options(func: Callable) -> Callable:
     func = click.option("--units", type=click.Choice(UNITS), default=None,
                         help="Units of the file's numbers (default: what the file says, "
                              "else mm).")(func)
-    return click.argument("points", type=click.Path(exists=True, dir_okay=False))(func)
+    from metro.cliparams import InputFile
+
+    return click.argument("points", type=InputFile())(func)
 
 
 def warn_skipped(cloud, limit: int = 5) -> None:

@@ -22,6 +22,7 @@ from typing import Any
 import click
 
 from metro.clikit import EXIT_CODES_HELP, json_option, out_options
+from metro.cliparams import InputFile
 
 SCHEMA = "metro.diagnose/1"
 UNITS = {"length": "mm", "deviation": "um", "angle": "deg", "feed": "mm/min", "time": "ms",
@@ -177,8 +178,7 @@ def _markdown(doc: dict[str, Any], name: str) -> str:
          "squareness: the diagonal ellipse is read as servo mismatch.\n\n"
          "Example: metro diagnose hole-d44.csv --feed 2000 --circle D44@0,0\n\n"
          + EXIT_CODES_HELP)
-@click.argument("measured_file", metavar="MEASURED",
-                type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.argument("measured_file", metavar="MEASURED", type=InputFile())
 @click.option("--feed", "feed_mm_min", type=float, required=True, metavar="MM_PER_MIN",
               help="Path feed the circle was cut at, mm/min.")
 @click.option("--direction", type=click.Choice(DIRECTION_CHOICES), default="ccw",
@@ -209,9 +209,10 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
     """Diagnose, recommend, verify."""
     import sys
 
-    from metro.clikit import check_new_output, json_document
+    from metro.clikit import json_document
+    from metro.cliparams import check_output_target
 
-    check_new_output(out_dir, overwrite)
+    check_output_target(out_dir, overwrite)
     from metro.errors import InputError
 
     _positive_option("--feed", feed_mm_min, "a positive feed in mm/min")
@@ -226,7 +227,8 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
 
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
-    cloud = read_cloud(measured_file, units=units, plane=plane, quiet=as_json or verbosity < 0)
+    cloud = read_cloud(measured_file, units=units, plane=plane, quiet=verbosity < 0,
+                       min_points=4)
 
     # feeddrive only here (the library metro.servo never imports it)
     from feeddrive.derived import axis_constants

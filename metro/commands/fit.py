@@ -29,7 +29,8 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
             shape: str, method: str, as_json: bool) -> None:
     """Fit a circle or a line."""
     verbosity = getattr(ctx.obj, "verbosity", 0)
-    cloud = read_cloud(points_file, units=units, plane=plane, quiet=as_json or verbosity < 0)
+    cloud = read_cloud(points_file, units=units, plane=plane, quiet=verbosity < 0,
+                       min_points=2 if shape == "line" else 4)
     undefined: dict[str, str] = {}
     if shape == "line":
         from metro.line import fit_line

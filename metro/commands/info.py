@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import click
 
-from metro.clikit import echo_json, json_option
+from metro.clikit import EXIT_CODES_HELP, echo_json, json_option
 from metro.commands._points_options import points_options
 
 
-@click.command(name="info")
+@click.command(name="info", epilog=EXIT_CODES_HELP)
 @points_options
 @json_option
 def command(points: str, units: str | None, plane: str | None, curve_points: int,

@@ -8,6 +8,7 @@ from typing import Any
 import click
 
 from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, json_option, out_options
+from metro.cliparams import InputFile
 from metro.commands._report_common import input_options, read_cloud
 
 ON_CHOICES = ("points", "spline")
@@ -65,7 +66,7 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
 @click.option("--feed", "feed_mm_min", type=float, default=None, metavar="MM_PER_MIN",
               help="Cutting feed in mm/min (gives the servo lag difference dt = 2a/v).")
 @click.option("--reverse", "reverse_file", default=None, metavar="POINTS2",
-              type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              type=InputFile(),
               help="The same circle cut in the opposite direction (needs --direction): "
                    "tells servo mismatch from squareness.")
 @click.option("--pdf", is_flag=True, help="Also write report.pdf (needs --out).")
@@ -78,11 +79,12 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
             feed_mm_min: float | None, reverse_file: Path | None, pdf: bool, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
     """Evaluate and report."""
-    from metro.clikit import check_new_output, json_document
+    from metro.clikit import json_document
+    from metro.cliparams import check_output_target
 
     if pdf and out_dir is None:
         raise click.UsageError("--pdf needs --out DIR")
-    check_new_output(out_dir, overwrite)
+    check_output_target(out_dir, overwrite)
     from metro.errors import InputError
     from metro.filter import parse_filter
     from metro.report import SCHEMA, UNITS, evaluate_circle, markdown_report, report_document
@@ -97,13 +99,14 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     filter_upr = parse_filter(filter_text)
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
-    cloud = read_cloud(points_file, units=units, plane=plane, quiet=as_json or verbosity < 0)
+    cloud = read_cloud(points_file, units=units, plane=plane, quiet=verbosity < 0,
+                       min_points=4)
     reverse = None
     if reverse_file is not None:
         if direction is None:
             raise click.UsageError("--reverse needs --direction (of POINTS)")
         reverse = read_cloud(reverse_file, units=units, plane=plane,
-                             quiet=as_json or verbosity < 0).points
+                             quiet=verbosity < 0).points
     features: list[Any] = []
     if nominal is not None or not corners:
         features.append(evaluate_circle(cloud.points, nominal=nominal, filter_upr=filter_upr,

@@ -6,13 +6,14 @@ from pathlib import Path
 
 import click
 
-from metro.clikit import check_new_output, echo_json, json_option
+from metro.clikit import EXIT_CODES_HELP, echo_json, json_option
+from metro.cliparams import check_output_target
 from metro.commands._points_options import points_options, warn_skipped
 
 SUFFIXES = {".csv": "csv", ".txt": "csv", ".igs": "iges", ".iges": "iges"}
 
 
-@click.command(name="resample")
+@click.command(name="resample", epilog=EXIT_CODES_HELP)
 @points_options
 @click.option("--step", "step_mm", type=float, default=None,
               help="Arc-length step of the resampled contour in mm (e.g. 0.01).")
@@ -48,16 +49,25 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
         raise click.UsageError("give exactly one of --step or --n-points")
     if step_mm is not None and not step_mm > 0:
         raise click.UsageError(f"--step must be > 0, got {step_mm}")
-    check_new_output(out_path, overwrite)
+    if noise_um is not None and not noise_um > 0:
+        raise click.UsageError(f"--noise-um must be > 0, got {noise_um}")
+    check_output_target(out_path, overwrite)  # before the fit, not after it
     import logging
 
+    from metro.errors import InputError
     from metro.io import read_points, write_csv, write_iges
     from metro.spline import fit_contour
 
     cloud = read_points(points, units=units, plane=plane, curve_points=curve_points)
     warn_skipped(cloud)
-    contour = fit_contour(cloud.points, closed=closed, noise_um=noise_um,
-                          outliers="keep" if keep_outliers else "drop")
+    if cloud.n_points < 12:
+        raise InputError(f"{cloud.source}: fewer than 12 points ({cloud.n_points}): too few "
+                         f"for a smoothing spline")
+    try:
+        contour = fit_contour(cloud.points, closed=closed, noise_um=noise_um,
+                              outliers="keep" if keep_outliers else "drop")
+    except InputError as exc:  # name the file
+        raise InputError(f"{cloud.source}: {exc}") from None
     out = contour.outliers
     if out.n_outliers:
         shown = ", ".join(f"#{i} ({r:+.1f} um)" for i, r in

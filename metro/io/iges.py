@@ -183,16 +183,16 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
     dir_entries: dict[int, dict] = {}
     line1, line2 = d_rows[0::2], d_rows[1::2]
     fields = {}
-    for name, rows, j in (("type", line1, 0), ("pptr", line1, 1), ("xform", line1, 6),
-                          ("status", line1, 8), ("type2", line2, 0), ("pcount", line2, 3),
-                          ("form", line2, 4)):
+    for field_name, rows, j in (("type", line1, 0), ("pptr", line1, 1), ("xform", line1, 6),
+                                ("status", line1, 8), ("type2", line2, 0), ("pcount", line2, 3),
+                                ("form", line2, 4)):
         values, ok = _field_ints(rows[:, 8 * j:8 * j + 8])
         if not np.all(ok):
             k = int(np.flatnonzero(~ok)[0])
             text = rows[k, 8 * j:8 * j + 8].tobytes().decode("latin-1").strip()
             raise err("D", 2 * k + 1 + (rows is line2), f"directory entry field {j + 1} "
                                                          f"{text!r} is not an integer")
-        fields[name] = values
+        fields[field_name] = values
     differ = np.flatnonzero(fields["type"] != fields["type2"])
     if len(differ):
         k = int(differ[0])

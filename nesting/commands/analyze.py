@@ -8,7 +8,9 @@ from typing import Any
 import click
 
 from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from metro.cliparams import InputFile, check_output_target
 from nesting.commands._options import load_plan, plan_options
+from nesting.errors import InputError
 
 
 def summary_lines(u: Any) -> list[str]:
@@ -83,7 +85,7 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
 
 
 @click.command(name="analyze", epilog=EXIT_CODES_HELP)
-@click.argument("plan", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("plan", type=InputFile(InputError))
 @plan_options
 @click.option("--no-remnant", is_flag=True, help="Skip the largest-free-rectangle search.")
 @json_option
@@ -100,6 +102,7 @@ def command(plan: Path, plan_opts: Any, no_remnant: bool, as_json: bool, out_dir
     from nesting.report import SCHEMA_ANALYZE, UNITS, report_payload
     from nesting.utilisation import utilisation
 
+    check_output_target(out_dir, overwrite)
     p = load_plan(plan, plan_opts)
     u = utilisation(p, remnant=not no_remnant)
     doc = report_payload(u)

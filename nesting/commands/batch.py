@@ -17,15 +17,25 @@ COLUMNS = ("file", "status", "utilisation_percent", "sheet_width_mm", "sheet_hei
 
 
 def find_plans(pattern: str) -> list[Path]:
-    """Plans in a folder (DXF and image suffixes, sorted) or matching a glob pattern."""
+    """Plans in a folder or matching a glob pattern (DXF and image suffixes, sorted).
+
+    Files with other suffixes (a ``*`` glob over a folder with notes or CSVs) are left
+    out, as in a folder; a pattern without wildcards that names nothing is an input
+    error (exit 3).
+    """
     import glob
+
+    from nesting.errors import InputError
 
     p = Path(pattern)
     suffixes = DXF_SUFFIXES + IMAGE_SUFFIXES
     if p.is_dir():
         files = [f for f in p.iterdir() if f.is_file() and f.suffix.lower() in suffixes]
     else:
-        files = [Path(f) for f in glob.glob(pattern, recursive=True) if Path(f).is_file()]
+        if not glob.has_magic(pattern) and not p.exists():
+            raise InputError(f"{pattern}: no such file or folder")
+        files = [Path(f) for f in glob.glob(pattern, recursive=True)
+                 if Path(f).is_file() and Path(f).suffix.lower() in suffixes]
     return sorted(files)
 
 
@@ -89,10 +99,11 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
 
     from tqdm import tqdm
 
-    from metro.clikit import atomic_write, check_new_output
+    from metro.clikit import atomic_write
+    from metro.cliparams import check_output_target
     from metro.executor import make_executor
 
-    check_new_output(csv_path, overwrite)
+    check_output_target(csv_path, overwrite, option="--csv")
     files = find_plans(pattern)
     if not files:
         raise click.UsageError(f"no DXF or image plans found in {pattern!r}")

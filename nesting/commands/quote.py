@@ -8,17 +8,19 @@ from typing import Any
 import click
 
 from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from metro.cliparams import InputFile, check_output_target
 from nesting.commands._options import load_plan, plan_options
+from nesting.errors import InputError
 
 
 @click.command(name="quote", epilog=EXIT_CODES_HELP)
-@click.argument("plan", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("plan", type=InputFile(InputError))
 @plan_options
 @click.option("--material", default=None,
               help="Material key in the shop config (default: the config's defaults.material).")
 @click.option("--thickness", type=click.FloatRange(min=0, min_open=True), default=None,
               help="Sheet thickness in mm (default: the config's defaults.thickness_mm).")
-@click.option("--config", "config_path", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--config", "config_path", type=InputFile(InputError),
               default=None, help="Shop config TOML (default: the bundled example, "
                                  "data/samples/shop-example.toml, example values).")
 @click.option("--pricing", type=click.Choice(["auto", "per_kg", "per_sheet"]), default="auto",
@@ -37,6 +39,7 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
     from nesting.report import SCHEMA_QUOTE, UNITS, report_payload
     from nesting.utilisation import utilisation
 
+    check_output_target(out_dir, overwrite)
     config = load_shop_config(config_path)
     p = load_plan(plan, plan_opts)
     u = utilisation(p)

@@ -80,5 +80,5 @@ def test_errors(tmp_path):
     assert result.exit_code == 3 and "g.csv: no line of 2 or more numbers" in result.stderr
     result = _run(garbage, "--units", "yard")
     assert result.exit_code == 2 and "'mm', 'inch', 'um'" in result.stderr
-    result = _run(tmp_path / "missing.csv")
-    assert result.exit_code == 2 and "does not exist" in result.stderr
+    result = _run(tmp_path / "missing.csv")  # an input error (exit 3), not a usage error
+    assert result.exit_code == 3 and "missing.csv: no such file" in result.stderr

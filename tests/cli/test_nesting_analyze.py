@@ -103,6 +103,7 @@ def test_units(tmp_path, args, code, message):
 
 def test_errors(tmp_path):
     p = dxf(tmp_path)
+    (tmp_path / "plan.pdf").write_bytes(b"%PDF-1.4\n")  # exists: the suffix is what is wrong
     cases = [
         (["analyze", tmp_path / "missing.dxf"], 3, "missing.dxf: no such file"),
         (["analyze", p, "--sheet", "600"], 2, "expected WxH in mm with W, H > 0"),
