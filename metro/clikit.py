@@ -13,6 +13,7 @@ Exit codes (STYLE.md):
 3     input or units error (unreadable file, bad field, no scale)
 4     computation failed (fit did not converge, unstable simulation)
 70    internal error (a bug: please report it with ``--debug`` output)
+130   interrupted (Ctrl-C); no half-written output is left
 ====  ==========================================================
 
 Subcommands are discovered, not listed: every module ``<package>.commands.<name>``
@@ -46,6 +47,7 @@ EXIT_USAGE = 2
 EXIT_INPUT = 3
 EXIT_COMPUTATION = 4
 EXIT_INTERNAL = 70
+EXIT_INTERRUPTED = 130
 
 EXIT_CODES_HELP = (
     "Exit codes: 0 ok; 1 ran, verdict failed (out of tolerance); 2 usage error; "
@@ -123,7 +125,16 @@ class ToolkitGroup(click.Group):
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except KeyboardInterrupt:
-            raise
+            state = ctx.obj if isinstance(ctx.obj, CliState) else None
+            if state is not None and state.debug:
+                raise
+            click.echo(f"{state.prog if state else ctx.info_name}: interrupted", err=True)
+            ctx.exit(EXIT_INTERRUPTED)
+        except BrokenPipeError:
+            # the reader of stdout went away (``cmd | head``): not an error of ours
+            with contextlib.suppress(OSError):
+                os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            ctx.exit(EXIT_OK)
         except Exception as exc:  # noqa: BLE001 - the CLI's last line of defence
             state = ctx.obj if isinstance(ctx.obj, CliState) else None
             prog = state.prog if state else ctx.info_name

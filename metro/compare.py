@@ -112,14 +112,14 @@ round(e.ellipse_major_axis_deg, 6)
     (10.0, 5.0, 45.0)
     """
     from metro.diagnose import ellipse_axis_deg
-    from metro.harmonics import harmonics
+    from metro.harmonics import measured_harmonics
     from metro.roundness import radial_profile
 
     p = as_points_2d(points, min_points=MIN_FEATURE_POINTS)
     lsci = fit_circle(p, method="lsci")
     mzci = fit_circle(p, method="mzci")
     prof = radial_profile(p, center_mm=lsci.center_mm, radius_mm=lsci.radius_mm)
-    h = harmonics(prof.angle_rad, prof.deviation_mm, max_upr=50)
+    h = measured_harmonics(prof.angle_rad, prof.deviation_mm, max_upr=50)
     return CircleEval(radius_mm=float(lsci.radius_mm), center_mm=lsci.center_mm,
                       radius_error_um=float((lsci.radius_mm - nominal_radius_mm) * 1e3),
                       ront_um=float(lsci.ront_um), ront_mzci_um=float(mzci.ront_um),

@@ -8,6 +8,7 @@ from typing import Any
 import click
 
 from metro.clikit import EXIT_CODES_HELP, json_option, out_options
+from metro.cliparams import InputFile
 
 SCHEMA = "metro.compare/1"
 UNITS = {
@@ -96,9 +97,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
          "report.json, overlay.png and per-feature plots (a polar plot per circle).\n\n"
          "Example: metro compare hole.csv run/predicted.csv --out cmp\n\n" + EXIT_CODES_HELP)
 @click.argument("measured_file", metavar="MEASURED",
-                type=click.Path(exists=True, dir_okay=False, path_type=Path))
-@click.argument("predicted_file", metavar="PREDICTED",
-                type=click.Path(exists=True, dir_okay=False, path_type=Path))
+                type=InputFile())
+@click.argument("predicted_file", metavar="PREDICTED", type=InputFile())
 @click.option("--align", type=click.Choice(ALIGN_CHOICES), default="best-fit",
               show_default=True, help="Rigid best fit, or none (machine coordinates).")
 @click.option("--align-to", type=click.Choice(ALIGN_TO_CHOICES), default="reference",
@@ -129,7 +129,7 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
     from metro.predicted_io import read_predicted_csv
 
     state = ctx.find_root().obj
-    quiet = getattr(state, "verbosity", 0) < 0 or as_json
+    quiet = getattr(state, "verbosity", 0) < 0  # warnings go to stderr, also with --json
     cloud = read_cloud(measured_file, units=units, plane=plane, quiet=quiet)
     pred = read_predicted_csv(predicted_file)
     result = compare(cloud.points, pred, align=align, align_to=align_to,

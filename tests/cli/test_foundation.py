@@ -199,3 +199,22 @@ def test_bundled_data_is_found():
 
     with pytest.raises(FileNotFoundError, match="no bundled data file"):
         data_path("machines/no-such-preset.toml")
+
+
+def test_interrupt_and_broken_pipe():
+    group = clikit.make_group("metro", "Toy.")
+
+    @group.command("ctrl-c")
+    def _ctrl_c():
+        raise KeyboardInterrupt
+
+    @group.command("pipe")
+    def _pipe():
+        raise BrokenPipeError(32, "Broken pipe")
+
+    interrupted = CliRunner().invoke(group, ["ctrl-c"])
+    assert interrupted.exit_code == 130
+    assert interrupted.stderr.strip() == "metro: interrupted"
+    piped = CliRunner().invoke(group, ["pipe"])
+    assert piped.exit_code == 0 and piped.stderr == ""
+

@@ -161,3 +161,10 @@ def test_corner_study_measured_sampled_from_its_prediction(tmp_path):
     # every 2nd sample (0.5 mm apart at 15000 mm/min) and 0.5 µm noise: within 1.5 µm
     assert corner["measured"]["corner_deviation_um"] == pytest.approx(
         corner["predicted"]["corner_deviation_um"], abs=1.5)
+
+
+def test_missing_input_is_an_input_error(tmp_path):
+    missing = tmp_path / "nope.csv"
+    r = _run("compare", missing, data_path("samples/hole-d44.csv"))
+    assert r.exit_code == 3
+    assert r.stderr.count("\n") == 1 and "metro: error:" in r.stderr and "nope.csv" in r.stderr
