@@ -59,35 +59,16 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from feeddrive.checks import choice
+from feeddrive.checks import nonnegative as _nonneg
+from feeddrive.checks import positive as _positive
 from feeddrive.errors import InputError
 
 FILTERS = ("none", "exponential", "linear")
 
 
 def _check_kind(kind: str) -> str:
-    if kind not in FILTERS:
-        raise InputError(f"kind: expected one of {', '.join(FILTERS)}, got {kind!r}")
-    return kind
-
-
-def _positive(name: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: expected a number, got {value!r}") from exc
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
-    return v
-
-
-def _nonneg(name: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: expected a number, got {value!r}") from exc
-    if not (math.isfinite(v) and v >= 0):
-        raise InputError(f"{name}: must be a finite number >= 0, got {value!r}")
-    return v
+    return choice("kind", kind, FILTERS)
 
 
 def _samples(signal: ArrayLike) -> NDArray[np.float64]:

@@ -57,6 +57,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from feeddrive.checks import choice
+from feeddrive.checks import positive as _positive
 from feeddrive.errors import InputError
 from feeddrive.path import Element, Line, Path, as_elements, circle
 
@@ -66,19 +68,7 @@ DEFAULT_BLU_MM = 0.004  # thesis machine: 10 mm pitch / 2500 pulses per revoluti
 
 
 def _check_method(method: str) -> str:
-    if method not in METHODS:
-        raise InputError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
-    return method
-
-
-def _positive(name: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: expected a number, got {value!r}") from exc
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name}: must be a finite number > 0, got {value!r}")
-    return v
+    return choice("method", method, METHODS)
 
 
 def increments(

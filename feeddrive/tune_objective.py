@@ -55,6 +55,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from feeddrive.checks import positive
 from feeddrive.errors import InputError
 
 __all__ = ["PARAMS", "TEST_KINDS", "OBJECTIVES", "TuneTest", "TuneProblem", "build_problem",
@@ -103,9 +104,7 @@ class TuneTest:
         if self.kind == "program" and not self.program_path:
             raise InputError("program: expected the path of a G-code file")
         for name in ("feed_mm_min", "radius_mm", "leg_mm"):
-            v = getattr(self, name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise InputError(f"{name}: must be a finite number > 0, got {v!r}")
+            positive(name, getattr(self, name))
 
     @property
     def label(self) -> str:

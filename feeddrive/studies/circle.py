@@ -62,6 +62,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from feeddrive.checks import positive
 from feeddrive.errors import InputError
 
 DIRECTIONS = ("ccw", "cw")
@@ -126,13 +127,9 @@ class CircleSettings:
             raise InputError(
                 f"inertia: expected one of {', '.join(INERTIAS)}, got {self.inertia!r}")
         for name in ("radius_mm", "feed_mm_min", "revolutions"):
-            v = getattr(self, name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise InputError(f"{name}: must be a finite number > 0, got {v!r}")
+            positive(name, getattr(self, name))
         for name in ("kp", "kpy"):
-            v = getattr(self, name)
-            if v is not None and not (math.isfinite(v) and v > 0):
-                raise InputError(f"{name}: must be a finite number > 0, got {v!r}")
+            positive(name, getattr(self, name), optional=True)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe."""

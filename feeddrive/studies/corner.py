@@ -87,6 +87,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from feeddrive.checks import nonnegative, positive
 from feeddrive.errors import InputError
 
 __all__ = ["MODES", "CORNERS", "THESIS_SETS", "CornerSettings", "CornerRun", "CornerStudy",
@@ -152,22 +153,15 @@ class CornerSettings:
                 raise InputError(f"{name}: expected one of {', '.join(valid)}, got "
                                  f"{getattr(self, name)!r}")
         for name in ("feed_mm_min", "leg_mm"):
-            v = getattr(self, name)
-            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise InputError(f"{name}: must be a finite number > 0, got {v!r}")
+            positive(name, getattr(self, name))
         for name in ("kp", "kpy"):
-            v = getattr(self, name)
-            if v is not None and not (math.isfinite(v) and v > 0):
-                raise InputError(f"{name}: must be a finite number > 0, got {v!r}")
+            positive(name, getattr(self, name), optional=True)
         for name in ("kd", "kff"):
-            v = getattr(self, name)
-            if v is not None and not (math.isfinite(v) and v >= 0):
-                raise InputError(f"{name}: must be a finite number >= 0, got {v!r}")
+            nonnegative(name, getattr(self, name), optional=True)
         a = self.accel_mm_s2
         if a is not None and not (a > 0 and not math.isnan(a)):
             raise InputError(f"accel_mm_s2: must be > 0 (or inf for feed steps), got {a!r}")
-        if self.dwell_s is not None and not (math.isfinite(self.dwell_s) and self.dwell_s >= 0):
-            raise InputError(f"dwell_s: must be a finite number >= 0, got {self.dwell_s!r}")
+        nonnegative("dwell_s", self.dwell_s, optional=True)
 
     @property
     def modes(self) -> tuple[str, ...]:
