@@ -39,15 +39,14 @@ from __future__ import annotations
 import io
 import os
 from dataclasses import dataclass
-from pathlib import Path as FsPath
 from typing import IO
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from feeddrive.errors import InputError
+from metro.predicted_io import COLUMNS
 
-COLUMNS = ("t", "x_ref", "y_ref", "x", "y", "segment", "contour_error")
 UNITS = {
     "t": "s",
     "x_ref": "mm",
@@ -148,45 +147,21 @@ def write_predicted(target: str | os.PathLike | IO[str], path: PredictedPath) ->
 def read_predicted(source: str | os.PathLike | IO[str]) -> PredictedPath:
     """Read a ``predicted.csv`` written by :func:`write_predicted`.
 
+    The format has one reader, :func:`metro.predicted_io.read_predicted_csv` (metro reads
+    predictions without importing feeddrive); this returns its rows as a
+    :class:`PredictedPath`.
+
     Raises
     ------
     InputError
         Missing file, wrong header, or a row that is not 7 numbers (with its line).
     """
-    name = "predicted.csv"
-    if hasattr(source, "read"):
-        text = source.read()
-    else:
-        name = str(source)
-        try:
-            text = FsPath(source).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise InputError(f"{name}: cannot read ({exc.strerror})") from exc
-    lines = text.splitlines()
-    if not lines or tuple(h.strip() for h in lines[0].split(",")) != COLUMNS:
-        got = lines[0] if lines else "an empty file"
-        raise InputError(f"{name} line 1: expected header {','.join(COLUMNS)}, got {got!r}")
-    rows = []
-    for i, line in enumerate(lines[1:], start=2):
-        if not line.strip():
-            continue
-        parts = line.split(",")
-        try:
-            values = [float(v) for v in parts]
-        except ValueError:
-            values = []
-        if len(values) != len(COLUMNS):
-            raise InputError(f"{name} line {i}: expected {len(COLUMNS)} numbers, got {line!r}")
-        rows.append(values)
-    data = np.array(rows, dtype=float).reshape(-1, len(COLUMNS))
-    return PredictedPath(
-        t_s=data[:, 0], x_ref_mm=data[:, 1], y_ref_mm=data[:, 2], x_mm=data[:, 3],
-        y_mm=data[:, 4], segment=_as_int(data[:, 5], name), contour_error_um=data[:, 6],
-    )
+    from metro.errors import InputError as MetroInputError
+    from metro.predicted_io import read_predicted_csv
 
-
-def _as_int(values: ArrayLike, name: str) -> NDArray[np.int64]:
-    v = np.asarray(values, dtype=float)
-    if not np.all(v == np.round(v)):
-        raise InputError(f"{name}: column segment must hold integers")
-    return v.astype(np.int64)
+    try:
+        c = read_predicted_csv(source)
+    except MetroInputError as exc:
+        raise InputError(str(exc)) from exc
+    return PredictedPath(t_s=c.t_s, x_ref_mm=c.x_ref_mm, y_ref_mm=c.y_ref_mm, x_mm=c.x_mm,
+                         y_mm=c.y_mm, segment=c.segment, contour_error_um=c.contour_error_um)

@@ -61,12 +61,12 @@ def test_validation():
 
 
 def test_reader_errors(tmp_path):
-    with pytest.raises(InputError, match="line 1: expected header t,x_ref"):
+    with pytest.raises(InputError, match="line 1: expected the predicted.csv header t,x_ref"):
         read_predicted(io.StringIO("t,x,y\n0,0,0\n"))
     with pytest.raises(InputError, match="line 3: expected 7 numbers"):
         read_predicted(io.StringIO("t,x_ref,y_ref,x,y,segment,contour_error\n"
                                    "0,0,0,0,0,0,0\n0,0,0,0,0\n"))
-    with pytest.raises(InputError, match="column segment must hold integers"):
+    with pytest.raises(InputError, match="line 2: segment must be a non-negative integer"):
         read_predicted(io.StringIO("t,x_ref,y_ref,x,y,segment,contour_error\n0,0,0,0,0,0.5,0\n"))
     with pytest.raises(InputError, match="cannot read"):
         read_predicted(tmp_path / "missing.csv")
