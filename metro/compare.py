@@ -17,7 +17,9 @@ Steps (:func:`compare`):
    each segment's reference points are fitted by a straight line and by a circle
    (:func:`metro.circle.fit_circle`); consecutive arcs with one centre and radius are one
    circle (kept when they cover at least 180 degrees), two consecutive lines meeting at
-   30 to 150 degrees make a corner, lines at least ``min_straight_mm`` long are straights.
+   30 to 150 degrees make a corner (not at a T-junction, where a lead-in joins an edge;
+   see :func:`metro.compare_features.identify_features`), lines at least
+   ``min_straight_mm`` long are straights.
    Or name them: ``circle:D44@X,Y`` (or ``circle:D44``: the identified circle of the
    nearest diameter) and ``corner:X,Y[:inner|outer]`` (:func:`parse_feature`).
 3. **Evaluate** each feature twice with the same metro functions, exactly as a measured

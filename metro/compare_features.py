@@ -131,6 +131,8 @@ class _Element:
     start: NDArray[np.float64]
     end: NDArray[np.float64]
     length_mm: float
+    step_mm: float = 0.0           # median reference step per sample
+    after_rapid_of: int = 0        # number of rapid segments before this one
     center: NDArray[np.float64] | None = None
     radius: float | None = None
 
@@ -182,22 +184,93 @@ def _elements(pred: PredictedContour, tol_mm: float) -> list[_Element]:
         q = p[keep]
         if len(q) < 3:
             continue
-        length = float(np.sum(np.linalg.norm(np.diff(q, axis=0), axis=1)))
+        steps = np.linalg.norm(np.diff(q, axis=0), axis=1)
+        length = float(np.sum(steps))
+        common = {"segment": int(s), "rows": rows, "start": q[0], "end": q[-1],
+                  "length_mm": length, "step_mm": float(np.median(steps)),
+                  "after_rapid_of": sum(r < s for r in rapids)}
         line = fit_line(q, robust=False)
         if np.max(np.abs(line.residuals_mm(q))) <= tol_mm:
-            out.append(_Element(segment=int(s), rows=rows, kind="line", start=q[0], end=q[-1],
-                                length_mm=length))
+            out.append(_Element(kind="line", **common))
             continue
         circ = fit_circle(q, method="lsci")
         if np.max(np.abs(circ.deviations_mm(q))) <= tol_mm:
-            out.append(_Element(segment=int(s), rows=rows, kind="arc", start=q[0], end=q[-1],
-                                length_mm=length, center=circ.center_mm,
-                                radius=float(circ.radius_mm)))
+            out.append(_Element(kind="arc", center=circ.center_mm,
+                                radius=float(circ.radius_mm), **common))
         else:
-            out.append(_Element(segment=int(s), rows=rows, kind="other", start=q[0],
-                                end=q[-1], length_mm=length))
+            out.append(_Element(kind="other", **common))
     return out
 
+
+def _join_mm(a: _Element, b: _Element, tol_mm: float) -> float:
+    """How far apart the ends of two joined elements may be: ``10 tol_mm``, or two
+    reference steps (the path is sampled at the CNC period: at 2000 mm/min and 1 ms the
+    samples are 33 µm apart, and the programmed vertex falls between two of them)."""
+    return max(10 * tol_mm, 2 * max(a.step_mm, b.step_mm))
+
+
+def _vertex(a: _Element, b: _Element) -> NDArray[np.float64] | None:
+    """Intersection of the lines of ``a`` and ``b`` (None when they are parallel)."""
+    u = (a.end - a.start) / np.linalg.norm(a.end - a.start)
+    w = (b.end - b.start) / np.linalg.norm(b.end - b.start)
+    m = np.column_stack([u, -w])
+    if abs(np.linalg.det(m)) < 1e-9:
+        return None
+    return a.start + np.linalg.solve(m, b.start - a.start)[0] * u
+
+
+def _corner_pairs(els: list[_Element], tol_mm: float
+                  ) -> list[tuple[_Element, _Element, NDArray[np.float64]]]:
+    """Pairs of cut lines that meet at a programmed vertex of the part, with the vertex.
+
+    ``a`` then ``b`` meet when ``b`` follows ``a`` with no rapid move between them and
+    both ends lie within :func:`_join_mm` of the intersection of their lines; a closed
+    chain (its last element ends where its first starts) also pairs its last line with its
+    first. Left out: T-junctions, where a third cut line collinear with ``a`` or ``b``
+    ends at the vertex, so that the part's edge runs straight through it (a lead-in
+    from the scrap or the slug onto the contour, a lead-out, or the contour closing
+    on the middle of an edge).
+    """
+    chains: list[list[_Element]] = []
+    for e in els:
+        if chains and e.after_rapid_of == chains[-1][-1].after_rapid_of \
+                and np.linalg.norm(e.start - chains[-1][-1].end) <= _join_mm(
+                    chains[-1][-1], e, tol_mm):
+            chains[-1].append(e)
+        else:
+            chains.append([e])
+    pairs = []
+    for chain in chains:
+        cand = list(zip(chain[:-1], chain[1:], strict=True))
+        if len(chain) > 2 and np.linalg.norm(chain[-1].end - chain[0].start) <= _join_mm(
+                chain[-1], chain[0], tol_mm):
+            cand.append((chain[-1], chain[0]))
+        for a, b in cand:
+            if a.kind != "line" or b.kind != "line":
+                continue
+            v = _vertex(a, b)
+            if v is None:
+                continue
+            join = _join_mm(a, b, tol_mm)
+            if np.linalg.norm(a.end - v) > join or np.linalg.norm(b.start - v) > join:
+                continue
+            if not _t_junction(els, a, b, v, join):
+                pairs.append((a, b, v))
+    return pairs
+
+
+def _t_junction(els: list[_Element], a: _Element, b: _Element, v: NDArray[np.float64],
+                join_mm: float) -> bool:
+    dirs = [(e.end - e.start) / np.linalg.norm(e.end - e.start) for e in (a, b)]
+    for c in els:
+        if c is a or c is b or c.kind != "line":
+            continue
+        if min(np.linalg.norm(c.start - v), np.linalg.norm(c.end - v)) > join_mm:
+            continue
+        d = (c.end - c.start) / np.linalg.norm(c.end - c.start)
+        if any(abs(d[0] * g[1] - d[1] * g[0]) < np.sin(np.radians(1.0)) for g in dirs):
+            return True
+    return False
 
 def _coverage_deg(points: NDArray, center: NDArray) -> float:
     a = np.sort(np.mod(np.arctan2(points[:, 1] - center[1], points[:, 0] - center[0]),
@@ -226,6 +299,14 @@ def identify_features(pred: PredictedContour, *, tol_mm: float = 0.002,
     -------
     list of Feature
         Circles first, then corners, then straights, each in cutting order.
+
+    Notes
+    -----
+    Corners: two cut lines that meet at a programmed vertex (no rapid between them,
+    both ends within two reference samples or ``10 tol_mm`` of the intersection of
+    their lines; a closed contour's last and first lines too), at 30 to 150 degrees;
+    T-junctions (a lead-in or lead-out onto the middle of an edge) are left out, see
+    :func:`_corner_pairs`.
     """
     ref = pred.reference_mm()
     els = _elements(pred, tol_mm)
@@ -250,11 +331,7 @@ def identify_features(pred: PredictedContour, *, tol_mm: float = 0.002,
                 segments=tuple(g.segment for g in group)))
         i += len(group)
     corners: list[Feature] = []
-    for a, b in zip(els[:-1], els[1:], strict=True):
-        if a.kind != "line" or b.kind != "line" or b.segment != a.segment + 1:
-            continue
-        if np.linalg.norm(a.end - b.start) > 10 * tol_mm:
-            continue
+    for a, b, vertex in _corner_pairs(els, tol_mm):
         u = (a.end - a.start) / np.linalg.norm(a.end - a.start)
         w = (b.end - b.start) / np.linalg.norm(b.end - b.start)
         interior = 180.0 - np.degrees(np.arccos(np.clip(u @ w, -1.0, 1.0)))
@@ -264,8 +341,6 @@ def identify_features(pred: PredictedContour, *, tol_mm: float = 0.002,
         exc = min(exclude_mm, leg / 3)
         if leg < 1.0:
             continue
-        m = np.column_stack([u, -w])
-        vertex = a.start + np.linalg.solve(m, b.start - a.start)[0] * u
         pos = ref[np.r_[a.rows, b.rows]]
         near = np.linalg.norm(pos - vertex, axis=1) <= leg
         rows = np.r_[a.rows, b.rows][near]

@@ -31,12 +31,14 @@ def magnified(points: Any, path: Any, magnification: float) -> np.ndarray:
 def auto_magnification(comparison: Any) -> float:
     """A round magnification that draws the largest deviation at ~3 % of the path's size."""
     from metro.align import closest_on_polyline
+    from metro.compare import cut_mask
 
-    ref = comparison.predicted.reference_mm()
+    cut = cut_mask(comparison.predicted)
+    ref = comparison.predicted.reference_mm()[cut]
     size = float(np.max(np.ptp(ref, axis=0)))
     gap = comparison.gap_mm
     devs = [np.abs(closest_on_polyline(p, ref, max_segment_mm=gap).distance_mm)
-            for p in (comparison.measured_mm, comparison.predicted.position_mm())
+            for p in (comparison.measured_mm, comparison.predicted.position_mm()[cut])
             if len(p)]
     top = max(float(np.percentile(d, 99)) for d in devs)
     return _round_magnification(0.03 * size, top)
@@ -50,6 +52,15 @@ def _round_magnification(size_mm: float, deviation_mm: float) -> float:
     raw = size_mm / deviation_mm
     base = 10 ** np.floor(np.log10(raw))
     return float(max(1.0, max(m for m in (1, 2, 5, 10) if m * base <= raw) * base))
+
+
+def _broken(points: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``points`` (the samples ``rows``) with a NaN row wherever ``rows`` skips samples,
+    so that one plotted line does not join the pieces across the samples left out."""
+    if len(rows) < 2:
+        return points
+    cuts = np.flatnonzero(np.diff(rows) > 1) + 1
+    return np.insert(np.asarray(points, dtype=float), cuts, np.nan, axis=0)
 
 
 def _axes(ax: Any, **kw: Any) -> Any:
@@ -75,18 +86,33 @@ def plot_compare_overlay(comparison: Any, *, magnification: float | None = None,
     Returns
     -------
     matplotlib.axes.Axes
-        Lines labelled ``reference``, ``predicted``, ``measured`` (in that order).
+        Lines labelled ``reference``, ``predicted``, ``measured`` (in that order), of the
+        cut samples only (see :func:`metro.compare.cut_mask`); then, if the path has rapid
+        moves, ``rapid moves``: their reference path, thin, dotted and not magnified.
     """
     ax = _axes(ax)
     m = auto_magnification(comparison) if magnification is None else float(magnification)
-    ref = comparison.predicted.reference_mm()
+    from metro.compare import cut_mask
+
+    ref_all = comparison.predicted.reference_mm()
     pos = comparison.predicted.position_mm() if comparison.predicted_mm is None \
         else comparison.predicted_mm
-    ax.plot(ref[:, 0], ref[:, 1], color="0.6", lw=0.8, label="reference")
-    pm = magnified(pos, ref, m)
+    # rapid moves are no cut: leave them out of the magnified drawing (their servo lag at
+    # the rapid rate, magnified, would draw strokes across the plot) and out of the path
+    # the measured points are magnified from
+    cut = cut_mask(comparison.predicted)
+    rows = np.flatnonzero(cut)
+    ref = ref_all[cut]
+    rr = _broken(ref, rows)
+    ax.plot(rr[:, 0], rr[:, 1], color="0.6", lw=0.8, label="reference")
+    pm = _broken(magnified(pos[cut], ref, m), rows)
     ax.plot(pm[:, 0], pm[:, 1], color="tab:blue", lw=1.0, label="predicted")
     mm = magnified(comparison.measured_mm, ref, m)
     ax.plot(mm[:, 0], mm[:, 1], ".", color="tab:red", ms=2.5, label="measured")
+    if not np.all(cut):
+        fast = np.flatnonzero(~cut)
+        rp = _broken(ref_all[fast], fast)
+        ax.plot(rp[:, 0], rp[:, 1], ":", color="0.6", lw=0.5, label="rapid moves")
     for fc in comparison.features:
         f = fc.feature
         at = f.center_mm if f.kind == "circle" else (

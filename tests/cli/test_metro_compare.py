@@ -168,3 +168,37 @@ def test_missing_input_is_an_input_error(tmp_path):
     r = _run("compare", missing, data_path("samples/hole-d44.csv"))
     assert r.exit_code == 3
     assert r.stderr.count("\n") == 1 and "metro: error:" in r.stderr and "nope.csv" in r.stderr
+
+
+def test_testpart1_every_corner_of_the_part_is_compared(tmp_path):
+    """The bundled G-code part simulated (Kp 2730.7, 2000 mm/min, the outer contour in G64:
+    the reference passes each vertex between two samples 33 µm apart), measured = every
+    5th simulated cut sample: the 4 corners of the square hole (G61) and the 6 of the
+    outer contour are found at their programmed vertices; the lead-ins onto the middle of
+    an edge (hole, slot, outer top edge) and the lead-out are T-junctions, no corners."""
+    from metro.compare import cut_mask
+    from metro.io import write_csv
+    from metro.predicted_io import read_predicted_csv
+
+    out = tmp_path / "tp1"
+    r = CliRunner().invoke(feeddrive_main, ["simulate", "program",
+                                            str(data_path("samples/testpart1.nc")),
+                                            "--kp", "2730.7", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    pred = read_predicted_csv(out / "predicted.csv")
+    write_csv(tmp_path / "meas.csv", pred.position_mm()[cut_mask(pred)][::5])
+    r = _run("compare", tmp_path / "meas.csv", out / "predicted.csv", "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    corners = [f for f in doc["features"] if f["kind"] == "corner"]
+    # N240-N270 (square hole) then N350-N400 (outer contour, the notch's inner corner 2nd)
+    expected = [[80, 65], [80, 50], [95, 50], [95, 65],
+                [115, 85], [115, 70], [130, 70], [130, 0], [0, 0], [0, 85]]
+    assert len(corners) == len(expected)
+    for f, v in zip(corners, expected, strict=True):
+        assert f["nominal"]["vertex_mm"] == pytest.approx(v, abs=1e-6)
+        # the cloud samples the ~0.6 mm corner rounding every 167 µm (5 x 33 µm): its
+        # corner deviation within 4 µm of the full prediction's (seen: up to 2.4 µm)
+        assert f["measured"]["corner_deviation_um"] == pytest.approx(
+            f["predicted"]["corner_deviation_um"], abs=4.0)
+    assert [f["kind"] for f in doc["features"]].count("circle") == 1

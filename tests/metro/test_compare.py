@@ -169,6 +169,68 @@ def test_identify_features(pred):
     assert corner.segments == (0, 1)
 
 
+
+def _sampled_program(moves, step_mm=2000 / 60 * 1e-3, rapid_step_mm=0.5):
+    """A predicted path sampled like feeddrive's: ``moves`` is a list of (kind, polyline)
+    (``"cut"`` or ``"rapid"``), one segment per polyline leg; the reference advances
+    ``step_mm`` per sample (2000 mm/min at 1 ms: 33 µm) along the legs, so a programmed
+    vertex falls between two samples, 0 to 33 µm from each, as in G64 (no stop)."""
+    refs, segs, seg = [], [], 0
+    for kind, poly in moves:
+        poly = np.asarray(poly, dtype=float)
+        h = rapid_step_mm if kind == "rapid" else step_mm
+        legs = np.linalg.norm(np.diff(poly, axis=0), axis=1)
+        at = np.r_[0, np.cumsum(legs)]
+        s = np.arange(0.3 * h, at[-1], h)          # not starting on a vertex
+        k = np.minimum(np.searchsorted(at, s, side="right") - 1, len(legs) - 1)
+        f = (s - at[k]) / legs[k]
+        refs.append(poly[k] + f[:, None] * (poly[k + 1] - poly[k]))
+        segs.append(seg + k)
+        seg += len(legs)
+    ref, sg = np.concatenate(refs), np.concatenate(segs)
+    n = len(ref)
+    return PredictedContour(t_s=np.arange(n) * 1e-3, x_ref_mm=ref[:, 0], y_ref_mm=ref[:, 1],
+                            x_mm=ref[:, 0], y_mm=ref[:, 1], segment=sg,
+                            contour_error_um=np.zeros(n))
+
+
+# testpart1.nc's outer contour (N310-N440): a lead-in from the scrap onto the middle of the
+# top edge at (50, 85), the 130 x 85 contour with the 15 x 15 notch cut in G64 (no stop),
+# back to (50, 85) and a 45 degree lead-out
+OUTER = [("rapid", [(0, 0), (50, 90)]),
+         ("cut", [(50, 90), (50, 85), (115, 85), (115, 70), (130, 70), (130, 0), (0, 0),
+                  (0, 85), (50, 85), (53, 88)]),
+         ("rapid", [(53, 88), (140, 100)])]
+OUTER_CORNERS = [(115, 85), (115, 70), (130, 70), (130, 0), (0, 0), (0, 85)]
+
+
+def test_corners_of_a_continuous_contour_with_lead_in_and_out():
+    p = _sampled_program(OUTER)
+    corners = [f for f in identify_features(p) if f.kind == "corner"]
+    # every programmed vertex of the part, exactly (the fitted reference lines meet there);
+    # not the T-junctions at (50, 85), where the top edge runs straight through
+    np.testing.assert_allclose([c.vertex_mm for c in corners], OUTER_CORNERS, atol=1e-6)
+    assert [c.segments for c in corners] == [(2, 3), (3, 4), (4, 5), (5, 6), (6, 7), (7, 8)]
+    for c in corners:
+        assert c.leg_length_mm == 10.0
+        d = np.linalg.norm(p.reference_mm()[c.rows] - c.vertex_mm, axis=1)
+        assert d.max() <= 10.0 and len(c.rows) > 2 * 9.9 / (2000 / 60 * 1e-3)
+
+
+def test_corners_of_a_hole_with_a_lead_in_and_a_contour_closing_on_a_corner():
+    # testpart1's square hole (N190-N290): pierced at the centre, a lead-in onto the top
+    # edge's middle; then a square cut from its corner (0, 0), closing on that corner
+    hole = [("rapid", [(0, 0), (87.5, 57.5)]),
+            ("cut", [(87.5, 57.5), (87.5, 65), (80, 65), (80, 50), (95, 50), (95, 65),
+                     (87.5, 65)]),
+            ("rapid", [(87.5, 65), (0, -20)]),
+            ("cut", [(0, -20), (20, -20), (20, -40), (0, -40), (0, -20)])]
+    corners = [f for f in identify_features(_sampled_program(hole)) if f.kind == "corner"]
+    np.testing.assert_allclose([c.vertex_mm for c in corners],
+                               [(80, 65), (80, 50), (95, 50), (95, 65),
+                                (20, -20), (20, -40), (0, -40), (0, -20)], atol=1e-6)
+    assert corners[-1].segments == (11, 8)           # the closing corner: last leg, first
+
 def test_parse_feature():
     assert parse_feature("circle:D44") == {"kind": "circle", "diameter_mm": 44.0,
                                            "center_mm": None}
@@ -323,3 +385,37 @@ def test_plots_carry_the_data(pred):
     assert fax.get_xlim()[0] < 20 < fax.get_xlim()[1]
     with pytest.raises(InputError, match="not a circle"):
         plot_compare_polar(cmp.features[1])
+
+
+def test_overlay_leaves_rapid_moves_out_of_the_magnified_drawing(pred):
+    from metro.compare import cut_mask
+    from metro.plot_compare import plot_compare_feature, plot_compare_overlay
+
+    wr = _with_rapid(pred)
+    # the servo lags 0.3 mm off the rapid's line (its rate, 15x the cut's): magnified 10x,
+    # the old overlay drew that 3 mm off, a stroke across the plot
+    fast = wr.segment == 2
+    pos = wr.position_mm().copy()
+    pos[fast] += [0.0, 0.3]
+    wr = PredictedContour(t_s=wr.t_s, x_ref_mm=wr.x_ref_mm, y_ref_mm=wr.y_ref_mm,
+                          x_mm=pos[:, 0], y_mm=pos[:, 1], segment=wr.segment,
+                          contour_error_um=wr.contour_error_um)
+    cut = cut_mask(wr)
+    cmp = compare(wr.position_mm()[cut][::5], wr, align="nominal")
+    for ax in (plot_compare_overlay(cmp, magnification=10),
+               plot_compare_feature(cmp, 1, magnification=10)):
+        lines = ax.get_lines()
+        assert [ln.get_label() for ln in lines] == ["reference", "predicted", "measured",
+                                                    "rapid moves"]
+        xy = [np.c_[ln.get_xdata(), ln.get_ydata()] for ln in lines]
+        # the predicted line: the cut samples only, split (a NaN row) where the rapid was
+        finite = xy[1][np.all(np.isfinite(xy[1]), axis=1)]
+        assert len(finite) == int(np.sum(cut)) and len(xy[1]) == len(finite) + 1
+        # no magnified point farther from the cut reference than 10 x the cut's largest
+        # deviation (the L's rounding: 0.3 mm (sqrt 2 - 1) = 0.124 mm at the corner)
+        ref = wr.reference_mm()[cut]
+        d = np.min(np.linalg.norm(finite[::25, None] - ref[None], axis=2), axis=1)
+        assert d.max() <= 10 * 0.3 * (np.sqrt(2) - 1) + 0.01
+        # the rapid: its reference, unmagnified, thin and dotted
+        np.testing.assert_allclose(xy[3], wr.reference_mm()[fast], atol=0)
+        assert lines[3].get_linestyle() == ":" and lines[3].get_linewidth() < 0.8
