@@ -17,7 +17,10 @@ matplotlib.use("Agg")
 
 # Data generation speed says nothing about the code under test; on a loaded machine it
 # tripped the "too slow" health check. Every other health check stays on.
-settings.register_profile("laserkit", suppress_health_check=[HealthCheck.too_slow])
+# CI (CI=true) runs the examples of a fixed seed so that a landing does not hinge on luck;
+# local runs keep exploring new examples.
+settings.register_profile("laserkit", suppress_health_check=[HealthCheck.too_slow],
+                          derandomize=bool(os.environ.get("CI")))
 settings.load_profile("laserkit")
 
 

@@ -39,9 +39,20 @@ def test_coverage_sums_to_polygon_area(points, scale):
     shape = (int(16 * scale) + 1, int(21 * scale) + 1)
     k = 16
     cov = coverage([poly], shape, px_per_mm=scale, x0_mm=0.0, y1_mm=16.0, subrows=k)
-    n_vertices = sum(len(g.exterior.coords) for g in getattr(poly, "geoms", [poly]))
-    # each vertex inside a sub-row errs by at most (sub-row height) x (1 px) -> in mm^2
-    tol = n_vertices * (1.0 / k) / scale**2
+    # The midpoint rule in y is exact where the cross-section width is linear in y, i.e.
+    # in every sub-row without a vertex. In a sub-row holding a vertex it errs by at most
+    # (sub-row height) x (the polygon's width within that sub-row): a sliver vertex can
+    # sweep many pixels of width inside one sub-row.
+    h = 1.0 / (k * scale)  # sub-row height [mm]
+    rows = set()
+    for g in getattr(poly, "geoms", [poly]):
+        for ring in [g.exterior, *g.interiors]:
+            rows.update(int((16.0 - y) // h) for _, y in ring.coords)
+    tol = 1e-9
+    for r in rows:
+        band = poly.intersection(box(-1.0, 16.0 - (r + 1) * h, 30.0, 16.0 - r * h))
+        if not band.is_empty:
+            tol += h * (band.bounds[2] - band.bounds[0])
     assert cov.sum() / scale**2 == pytest.approx(poly.area, abs=tol)
 
 
@@ -113,3 +124,14 @@ def test_thesis_rendering_reference_bar():
     assert grey.shape == r.image.shape
     assert np.abs(grey.astype(int) - r.image).max() <= 1
     assert header.dpi_x == pytest.approx(1450 * 0.0254)
+
+
+def test_coverage_of_a_sliver_vertex():
+    """The case hypothesis found: a vertex sweeping 9 mm of width inside one sub-row."""
+    poly = Polygon([(1.0, 2.0), (1.0, 0.984375), (10.0, 1.0)])
+    scale, k = 2.0, 16
+    cov = coverage([poly], (int(16 * scale) + 1, int(21 * scale) + 1), px_per_mm=scale,
+                   x0_mm=0.0, y1_mm=16.0, subrows=k)
+    h = 1.0 / (k * scale)
+    # three vertices, the widest sub-row band is the sliver's 9 mm
+    assert cov.sum() / scale**2 == pytest.approx(poly.area, abs=3 * h * 9.0)
