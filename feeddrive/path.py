@@ -500,27 +500,24 @@ class Path:
         idx = np.clip(np.searchsorted(breaks, s, side="right") - 1, 0, len(self.elements) - 1)
         return idx, s - breaks[idx]
 
-    def point_at(self, s: ArrayLike) -> NDArray[np.float64]:
-        """Points at path arc length ``s`` [mm], shape ``s.shape + (2,)``."""
+    def _per_element(self, s: ArrayLike, what: str) -> NDArray[np.float64]:
+        """Each element's ``what`` (``point_at`` or ``tangent_at``) at its share of ``s``."""
         s = np.asarray(s, dtype=float)
         idx, local = self.locate(s)
         out = np.empty(s.shape + (2,))
         for i, e in enumerate(self.elements):
             m = idx == i
             if np.any(m):
-                out[m] = e.point_at(local[m])
+                out[m] = getattr(e, what)(local[m])
         return out
+
+    def point_at(self, s: ArrayLike) -> NDArray[np.float64]:
+        """Points at path arc length ``s`` [mm], shape ``s.shape + (2,)``."""
+        return self._per_element(s, "point_at")
 
     def tangent_at(self, s: ArrayLike) -> NDArray[np.float64]:
         """Unit tangents at path arc length ``s``, shape ``s.shape + (2,)``."""
-        s = np.asarray(s, dtype=float)
-        idx, local = self.locate(s)
-        out = np.empty(s.shape + (2,))
-        for i, e in enumerate(self.elements):
-            m = idx == i
-            if np.any(m):
-                out[m] = e.tangent_at(local[m])
-        return out
+        return self._per_element(s, "tangent_at")
 
     def to_dict(self) -> dict:
         """JSON-safe description."""
