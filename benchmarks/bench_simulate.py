@@ -3,6 +3,10 @@
 Baselines, measured in this process on the same reference (6 s at Ts = 1 ms, X axis of
 the mazak-stx48 preset, Kp = 2730.7 bit/mm, back-and-forth 200 mm rapid moves):
 
+Ours runs in its default engine (the loop compiled by numba, feeddrive.compiled_loop);
+its pure-Python and numpy engines are timed too, and the first call of the process
+(loading numba's cached machine code) is printed apart.
+
 1. nonlinear: ``control.input_output_response`` of a continuous NonlinearIOSystem (P +
    velocity feed-forward, DAC saturation, current clamp, Coulomb friction smoothed as
    tanh(w / 0.01 rad/s) so that the ODE solver can integrate it) against our
@@ -108,23 +112,31 @@ def main() -> None:
           f"times are the best of {rep} runs ({rep_slow} for the slow ones)")
 
     # 1. nonlinear
+    t0 = time.perf_counter()
+    simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS)
+    t_first = time.perf_counter() - t0
+    print(f"first call in this process:           {t_first * 1e3:9.1f} ms (numba loads the "
+          "cached machine code; ~3 s once, when it compiles)")
     t_ours, res = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS), repeat=rep)
     print(f"ours, nonlinear (4 sub-steps):        {t_ours * 1e3:9.1f} ms "
-          f"(engine {'scalar' if d.n_sets * len(d.axes) <= 4 else 'vector'}), "
-          f"{steps / t_ours:.3g} axis-steps/s")
+          f"(default engine: compiled), {steps / t_ours:.3g} axis-steps/s")
     t_ours1, _ = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS, substeps=1),
                        repeat=rep)
     print(f"ours, nonlinear (1 sub-step):         {t_ours1 * 1e3:9.1f} ms")
+    t_py, _ = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS, engine="scalar"),
+                    repeat=rep)
+    print(f"ours, nonlinear, engine='scalar':     {t_py * 1e3:9.1f} ms (pure Python)")
     t_vec, _ = timed(lambda: simulate(d, r_mm, velocity_mm_s=v_mm_s, ts_s=TS, engine="vector"),
                      repeat=max(1, rep // 2))
-    print(f"ours, nonlinear, engine='vector':     {t_vec * 1e3:9.1f} ms")
+    print(f"ours, nonlinear, engine='vector':     {t_vec * 1e3:9.1f} ms (numpy over channels)")
     if not args.skip_iosys:
         sys_ = iosys_closed_loop(d)
         u = np.vstack([r_mm / 1000, v_mm_s / 1000])
         t_io, resp = timed(lambda: control.input_output_response(
             sys_, t, u, X0=[r_mm[0] / 1000, 0.0], solve_ivp_method="RK45"), repeat=rep_slow)
         print(f"python-control input_output_response: {t_io * 1e3:9.1f} ms"
-              f"   -> ours is {t_io / t_ours:7.1f}x faster (aim: 100x)")
+              f"   -> ours is {t_io / t_ours:7.1f}x faster (aim: 100x); "
+              f"pure Python {t_io / t_py:.1f}x")
         dev = np.max(np.abs(resp.outputs * 1000 - res.position_mm[0, 0])) * 1000
         print(f"   same loop (P gain, feed-forward term, DAC saturation, current clamp, "
               f"friction), same {DURATION:g} s reference;\n   differences: the iosys model is "
@@ -182,6 +194,9 @@ def main() -> None:
     t_b1, _ = timed(lambda: run_batch(substeps=1), repeat=rep_slow)
     print(f"batch, 1 sub-step: {t_b1:.2f} s wall ({CPU['last']:.2f} s CPU), "
           f"{n_axis_steps / t_b1:.3g} axis-steps/s")
+    t_bv, _ = timed(lambda: run_batch(engine="vector"), repeat=1)
+    print(f"batch, engine='vector': {t_bv:.2f} s wall -> the compiled engine is "
+          f"{t_bv / t_b:.1f}x faster")
 
 
 if __name__ == "__main__":

@@ -142,10 +142,15 @@ def run_scalar(*, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any, gains: di
                rec: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """Run every channel over all periods; fill ``rec`` (K, N) arrays in place.
 
-    Returns peak current, clamp flag, acceleration range, the divergence step per
-    channel (K where none) and the first step a divergence was detected.
+    ``r``, ``v``: reference position [m] and velocity [m/s], (K, B, A) or (K, 1, A) for
+    a reference shared by the B sets. Returns peak current, clamp flag, acceleration
+    range, the divergence step per channel (K where none) and the first step a
+    divergence was detected.
     """
-    k_n, n = r.shape
+    k_n, n = rec["x"].shape
+    shape = (k_n, n // r.shape[2], r.shape[2])
+    r = np.broadcast_to(r, shape).reshape(k_n, n)
+    v = np.broadcast_to(v, shape).reshape(k_n, n)
     out = {"peak_i": np.zeros(n), "limited": np.zeros(n, dtype=bool),
            "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf),
            "diverged_k": np.full(n, k_n, dtype=np.int64), "bad_k": np.full(n, k_n, np.int64)}

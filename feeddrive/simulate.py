@@ -51,12 +51,20 @@ away. Without friction and clamp the result is the exact ZOH response and
 each sample instant (with ``L = 0`` the current jumps with the DAC voltage); peak
 current and acceleration range cover the whole period.
 
-Engines: for up to 4 channels with ``L = 0`` a pure-Python loop
-(:mod:`feeddrive.scalar_loop`) runs the same operations on Python floats, about 40x
-faster than the numpy loop for one channel (6 s at 1 ms: ~12 ms); it only advances the
-state per period and rebuilds current and acceleration with numpy afterwards.
-``engine="vector"`` forces the numpy loop (a batch of 1000 sets x 2 axes x 6 s: ~2 s
-on 2 cores). Both give the same numbers bit for bit (``benchmarks/bench_simulate.py``).
+Engines, three implementations of the same operations, equal bit for bit (tests):
+
+- ``"compiled"`` (the default for ``L = 0``): the loop compiled by numba
+  (:mod:`feeddrive.compiled_loop`), time outer and channels inner; one 6 s run at 1 ms
+  ~2 ms, a batch of 1000 sets x 2 axes ~1.5 s. The first call after installing compiles
+  it (a few seconds, cached on disk);
+- ``"scalar"``: the same loop on Python floats with fast paths
+  (:mod:`feeddrive.scalar_loop`; ~12 ms a run), the reference the compiled one is
+  tested against, and the fallback of ``"auto"`` for up to 4 channels should numba not
+  import;
+- ``"vector"``: numpy over all channels (:mod:`feeddrive.stepper`); the only one for
+  ``L > 0``. Only this one shows a progress bar (``progress=True``); the others are fast.
+
+Timings: ``benchmarks/bench_simulate.py``.
 
 Memory: a batch result holds seven (B, A, K) float arrays (1000 x 2 x 6000: ~0.1 GB
 each); the unit conversions are done in place and the metrics need two temporaries.
@@ -96,7 +104,7 @@ __all__ = ["simulate", "drives_from_machine", "Nonlinearities", "DriveArrays",
 log = logging.getLogger(__name__)
 
 _ON_DIVERGE = ("raise", "mark")
-_ENGINES = ("auto", "vector", "scalar")
+_ENGINES = ("auto", "compiled", "vector", "scalar")
 _SCALAR_MAX_CHANNELS = 4
 _CHECK_EVERY = 16
 
@@ -130,6 +138,17 @@ def _diverged_error(idx: int, na: int, axes: tuple[str, ...], bound_m: float,
         "or kd)")
 
 
+def _numba_available() -> bool:
+    """Whether the compiled engine can run (numba is a dependency; this guards a platform
+    it does not support yet, where ``auto`` falls back to the Python engines)."""
+    try:
+        import numba  # noqa: F401
+    except ImportError:  # pragma: no cover - numba is installed with the package
+        log.warning("numba is not importable: simulations run in the slower Python engines")
+        return False
+    return True
+
+
 def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
              velocity_mm_s: ArrayLike | None = None, nonlinear: Nonlinearities | None = None,
              ideal: bool = False, substeps: int = 4, delay_samples: int = 0,
@@ -138,9 +157,10 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     """Simulate the sampled-data position loops of B parameter sets x A axes.
 
     See the module docstring for the model, the shapes and the units. ``engine``:
-    ``"vector"`` (numpy over all channels), ``"scalar"`` (Python floats channel by
-    channel, :mod:`feeddrive.scalar_loop`; ``L = 0`` only) or ``"auto"`` (scalar for up
-    to 4 channels with ``L = 0``). Both run the same algorithm.
+    ``"compiled"`` (numba, :mod:`feeddrive.compiled_loop`; ``L = 0`` only), ``"scalar"``
+    (Python floats channel by channel, :mod:`feeddrive.scalar_loop`; ``L = 0`` only),
+    ``"vector"`` (numpy over all channels) or ``"auto"`` (compiled for ``L = 0``, else
+    vector). All run the same algorithm.
 
     Raises
     ------
@@ -222,20 +242,24 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     e_prev = None
 
     has_l = bool(np.any(drives.l_h > 0))
-    if engine == "scalar" and has_l:
-        raise InputError("engine: 'scalar' needs l_h = 0 on every axis; use 'vector'")
-    if engine == "scalar" or (engine == "auto" and not has_l and n <= _SCALAR_MAX_CHANNELS):
-        from feeddrive.scalar_loop import run_scalar
+    if engine in ("scalar", "compiled") and has_l:
+        raise InputError(f"engine: {engine!r} needs l_h = 0 on every axis; use 'vector'")
+    if engine == "auto" and not has_l:
+        engine = "compiled" if _numba_available() else (
+            "scalar" if n <= _SCALAR_MAX_CHANNELS else "vector")
+    if engine in ("scalar", "compiled"):
+        if engine == "compiled":
+            from feeddrive.compiled_loop import run_compiled as run_loop
+        else:
+            from feeddrive.scalar_loop import run_scalar as run_loop
 
         gains = {"kp": kp, "kd_ts": kd_ts if use_kd else np.zeros(n),
                  "kff": kff if use_kff else np.zeros(n), "blu": blu, "kc": kc, "umax": umax,
                  "code_max": code_max}
-        r = np.broadcast_to(r3, (k_n, *rbs)).reshape(k_n, n)      # (K, N) metres
-        v = np.broadcast_to(v3, (k_n, *rbs)).reshape(k_n, n)
-        with np.errstate(over="ignore", invalid="ignore"):
-            out = run_scalar(r=r, v=v, stepper=stepper, nl=nl, gains=gains, ts_s=ts_s,
-                             delay=int(delay_samples), bound=bound, check_every=_CHECK_EVERY,
-                             rec={"x": rec_x, "w": rec_w, "i": rec_i, "u": rec_u, "a": rec_a})
+        with np.errstate(over="ignore", invalid="ignore"):    # r3, v3: (K, B or 1, A) m
+            out = run_loop(r=r3, v=v3, stepper=stepper, nl=nl, gains=gains, ts_s=ts_s,
+                           delay=int(delay_samples), bound=bound, check_every=_CHECK_EVERY,
+                           rec={"x": rec_x, "w": rec_w, "i": rec_i, "u": rec_u, "a": rec_a})
         bad_k = out["bad_k"]
         if on_diverge == "raise" and np.any(bad_k < k_n):
             first = int(bad_k.min())

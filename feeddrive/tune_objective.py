@@ -362,10 +362,10 @@ def evaluate(problem: TuneProblem, settings: NDArray[np.float64]) -> dict[str, N
     umax = problem.base.umax_v[0]
     u_sat = umax * (1.0 - 2.0 ** -(problem.base.dac_bits[0] - 1)) - 1e-12
     for j, ref in enumerate(problem.references):
-        # engine="vector": the same floating-point operations whatever the chunking
+        # every engine does the same floating-point operations per channel whatever the
+        # chunking (channels are independent); "auto" is the compiled one for L = 0
         res = simulate(drives, ref.position_mm, velocity_mm_s=ref.velocity_mm_s,
-                       ts_s=problem.ts_s, ideal=problem.ideal, on_diverge="mark",
-                       engine="vector")
+                       ts_s=problem.ts_s, ideal=problem.ideal, on_diverge="mark")
         pos = res.position_mm
         meas = ref.measured
         if ref.test.kind == "circle":

@@ -1,10 +1,12 @@
-"""The scalar engine (fast paths + reconstruction after the loop) against the vector engine.
+"""The three engines of feeddrive.simulate against each other.
 
-The two engines are separate implementations of the same algorithm (feeddrive.scalar_loop
-works channel by channel in Python floats and rebuilds current, acceleration and extremes
-with numpy afterwards; feeddrive.simulate/stepper step all channels as numpy arrays). They
-perform the same IEEE operations, so they agree to rounding (rtol 1e-9 allows for a
-different order of a few additions; in practice they are equal bit for bit).
+They are separate implementations of the same algorithm: feeddrive.scalar_loop works
+channel by channel in Python floats with fast paths and rebuilds current, acceleration and
+extremes with numpy afterwards; feeddrive.simulate/stepper step all channels as numpy
+arrays; feeddrive.compiled_loop (numba, the default) takes every period in full, time
+outer and channels inner. They perform the same IEEE operations, so they agree to
+rounding (rtol 1e-9 allows for a different order of a few additions); the compiled and
+the scalar engine are checked equal bit for bit.
 """
 
 import math
@@ -12,6 +14,7 @@ import math
 import numpy as np
 import pytest
 
+from feeddrive.errors import InputError
 from feeddrive.plant import DriveArrays
 from feeddrive.simulate import Nonlinearities, simulate
 from feeddrive.trajectory import trapezoidal
@@ -39,6 +42,16 @@ def back_and_forth():
 def assert_engines_agree(d, ref, **kw):
     a = simulate(d, ref, ts_s=TS, engine="vector", **kw)
     b = simulate(d, ref, ts_s=TS, engine="scalar", **kw)
+    assert_same(a, b)
+    c = simulate(d, ref, ts_s=TS, engine="compiled", **kw)
+    assert_same(a, c)
+    for name in SIGNALS:
+        np.testing.assert_array_equal(getattr(c, name), getattr(b, name), err_msg=name)
+    assert c.to_dict() == b.to_dict()
+    return a
+
+
+def assert_same(a, b):
     for name in SIGNALS:
         np.testing.assert_allclose(getattr(b, name), getattr(a, name), rtol=1e-9, atol=1e-12,
                                    err_msg=name)
@@ -49,7 +62,6 @@ def assert_engines_agree(d, ref, **kw):
                                   a.metrics.current_limit_reached)
     np.testing.assert_array_equal(b.diverged, a.diverged)
     np.testing.assert_array_equal(b.diverged_at_s, a.diverged_at_s)
-    return a
 
 
 @pytest.mark.parametrize("substeps", [1, 3])
@@ -82,3 +94,32 @@ def test_engines_agree_on_a_marked_divergence():
     a = assert_engines_agree(d, back_and_forth()[0], on_diverge="mark", ideal=True)
     assert a.diverged.tolist() == [[False], [True]]
     assert np.all(a.position_mm[1, 0, a.t_s >= a.diverged_at_s[1, 0]] == 0.0)
+
+
+def test_compiled_engine_on_a_batch_with_a_reference_per_set():
+    # (B, A, K) references and per-set gains: channel c of the compiled loop must read
+    # set c // A, axis c % A; each set equals its own single run (scalar engine)
+    kp = C["kp_v_per_m"]
+    kps = [[kp, kp / 2], [kp / 3, kp / 4], [kp / 5, kp]]
+    imaxs = [[6.0, 20.0], [20.0, 6.0], [132.0, 10.0]]
+    d = DriveArrays.from_constants(axes=("x", "y"), **{**C, "kp_v_per_m": kps,
+                                                       "imax_a": imaxs})
+    base = back_and_forth()
+    ref = np.stack([base, base[::-1] * 0.5, 0.25 * base])
+    res = simulate(d, ref, ts_s=TS, delay_samples=1)
+    assert res.position_mm.shape == (3, 2, base.shape[1])
+    for b in range(3):
+        one = DriveArrays.from_constants(axes=("x", "y"), **{**C, "kp_v_per_m": [kps[b]],
+                                                             "imax_a": [imaxs[b]]})
+        single = simulate(one, ref[b], ts_s=TS, delay_samples=1, engine="scalar")
+        for name in SIGNALS:
+            np.testing.assert_array_equal(getattr(res, name)[b], getattr(single, name)[0],
+                                          err_msg=f"set {b}: {name}")
+
+
+def test_compiled_engine_refuses_inductance():
+    d = DriveArrays.from_constants(**{**C, "l_h": 1e-4})
+    with pytest.raises(InputError, match="^engine: 'compiled' needs l_h = 0"):
+        simulate(d, back_and_forth()[0], ts_s=TS, engine="compiled")
+    # "auto" takes the vector engine for L > 0
+    assert simulate(d, back_and_forth()[0][:50], ts_s=TS).position_mm.shape == (1, 1, 50)
