@@ -13,7 +13,8 @@ Steps (:func:`compare`):
    ``align_to="predicted"`` aligns the measured points to the simulated contour instead
    (and leaves the simulated contour as it is).
 2. **Identify the features** from the reference path's segments (``segment`` column),
-   leaving out rapid moves (:func:`rapid_segments`; the alignment leaves them out too):
+   on the cut samples only (the ``cut`` column: no rapid moves, no run-in; see
+   :func:`cut_mask` for first-version files; the alignment leaves them out too):
    each segment's reference points are fitted by a straight line and by a circle
    (:func:`metro.circle.fit_circle`); consecutive arcs with one centre and radius are one
    circle (kept when they cover at least 180 degrees), two consecutive lines meeting at
@@ -358,7 +359,8 @@ def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "b
                          f"{type(predicted).__name__}")
     cut = cut_mask(predicted)
     if not np.any(cut):
-        raise InputError(f"{predicted.source}: every segment looks like a rapid move")
+        raise InputError(f"{predicted.source}: no sample is cut (every segment is a rapid "
+                         "move or has the beam off)")
     target = (predicted.reference_mm() if align_to == "reference"
               else predicted.position_mm())[cut]
     gap = gap_length_mm(predicted.reference_mm()[cut])

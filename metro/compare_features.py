@@ -141,14 +141,19 @@ RAPID_STEP_RATIO = 4.0
 
 
 def rapid_segments(pred: PredictedContour) -> list[int]:
-    """Segments that look like rapid moves (not cut): their 90th-percentile reference step
-    per sample exceeds ``RAPID_STEP_RATIO`` (4) x the median step of all moving samples.
+    """Segments that are not cut: rapid moves, moves with the beam off.
 
-    ``predicted.csv`` does not say which moves cut; a rapid (G00) runs at the machine's
-    rapid rate, several times any cutting feed, so its steps per CNC period are long.
-    A program cut at very different feeds (more than 4 : 1) can have its fastest cut
-    taken for a rapid: name such features with ``--feature``.
+    From the file's ``cut`` column when it has one: the segments without a cut sample.
+    A first-version file does not say which moves cut; then a segment counts as a rapid
+    when its 90th-percentile reference step per sample exceeds ``RAPID_STEP_RATIO`` (4)
+    x the median step of all moving samples: a rapid (G00) runs at the machine's rapid
+    rate, several times any cutting feed, so its steps per CNC period are long. A program
+    cut at very different feeds (more than 4 : 1) can have its fastest cut taken for a
+    rapid by that rule: name such features with ``--feature``.
     """
+    if pred.cut is not None:
+        return [int(s) for s in pred.segments()
+                if not np.any(pred.cut[pred.segment == s])]
     ref = pred.reference_mm()
     step = np.linalg.norm(np.diff(ref, axis=0), axis=1)
     same = pred.segment[1:] == pred.segment[:-1]
@@ -165,7 +170,10 @@ def rapid_segments(pred: PredictedContour) -> list[int]:
 
 
 def cut_mask(pred: PredictedContour) -> NDArray[np.bool_]:
-    """Samples of the segments that are not rapids (see :func:`rapid_segments`)."""
+    """The cut samples: the file's ``cut`` column, or (first-version files) the samples
+    of the segments that are not rapids (see :func:`rapid_segments`)."""
+    if pred.cut is not None:
+        return pred.cut.copy()
     return ~np.isin(pred.segment, rapid_segments(pred))
 
 
@@ -175,8 +183,9 @@ def _elements(pred: PredictedContour, tol_mm: float) -> list[_Element]:
     ref = pred.reference_mm()
     out = []
     rapids = set(rapid_segments(pred))
+    cut = cut_mask(pred)
     for s in pred.segments():
-        rows = np.flatnonzero(pred.segment == s)
+        rows = np.flatnonzero((pred.segment == s) & cut)   # a run-in is left out
         if int(s) in rapids:
             continue
         p = ref[rows]
@@ -368,6 +377,7 @@ def named_features(pred: PredictedContour, specs: list[dict[str, Any]], *, band_
                     auto: list[Feature], leg_length_mm: float, exclude_mm: float
                     ) -> list[Feature]:
     ref = pred.reference_mm()
+    cut = cut_mask(pred)
     out = []
     for spec in specs:
         if spec["kind"] == "circle":
@@ -383,7 +393,8 @@ def named_features(pred: PredictedContour, specs: list[dict[str, Any]], *, band_
                 center = min(cands, key=lambda f: abs(2 * f.radius_mm - spec["diameter_mm"])
                              ).center_mm
             center = np.asarray(center, dtype=float)
-            rows = np.flatnonzero(np.abs(np.linalg.norm(ref - center, axis=1) - r) <= band_mm)
+            rows = np.flatnonzero((np.abs(np.linalg.norm(ref - center, axis=1) - r) <= band_mm)
+                                  & cut)
             name = f"circle D{spec['diameter_mm']:g} @ {center[0]:g},{center[1]:g}"
             if len(rows) < MIN_FEATURE_POINTS:
                 raise InputError(f"--feature {name}: the predicted path does not follow this "
@@ -394,7 +405,7 @@ def named_features(pred: PredictedContour, specs: list[dict[str, Any]], *, band_
                                segments=tuple(int(s) for s in np.unique(pred.segment[rows]))))
         else:
             v = np.asarray(spec["vertex_mm"], dtype=float)
-            rows = np.flatnonzero(np.linalg.norm(ref - v, axis=1) <= leg_length_mm)
+            rows = np.flatnonzero((np.linalg.norm(ref - v, axis=1) <= leg_length_mm) & cut)
             name = f"corner {v[0]:g},{v[1]:g}"
             if len(rows) < MIN_FEATURE_POINTS or np.min(np.linalg.norm(ref - v, axis=1)) \
                     > band_mm:

@@ -199,12 +199,12 @@ def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float 
     import matplotlib.pyplot as plt
 
     from feeddrive.plot_program import plot_deviation_map, plot_program_path
-    from feeddrive.predicted import PredictedPath, write_predicted
+    from metro.predicted_io import PredictedContour, write_predicted_csv
 
     r = sim.reference
-    write_predicted(rep.folder / "predicted.csv", PredictedPath(
+    write_predicted_csv(rep.folder / "predicted.csv", PredictedContour(
         t_s=r.t_s, x_ref_mm=r.x_mm, y_ref_mm=r.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
-        segment=r.segment, contour_error_um=sim.contour_error_um))
+        segment=r.segment, contour_error_um=sim.contour_error_um, cut=sim.cutting))
     fig, ax = plt.subplots(figsize=(9, 7))
     plot_deviation_map(sim, magnification=magnification, ax=ax)
     rep.figure(fig, "deviation_map.png")

@@ -116,7 +116,7 @@ def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive import plot_path
-    from feeddrive.predicted import write_predicted
+    from metro.predicted_io import write_predicted_csv
 
     fig, ax = plt.subplots(figsize=(6, 6))
     plot_path.plot_circle_paths(study, ax=ax)
@@ -133,7 +133,7 @@ def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     plot_path.plot_circle_currents(study, ax=ax)
     rep.figure(fig, "current.png")
-    write_predicted(rep.folder / "predicted.csv", study.predicted())
+    write_predicted_csv(rep.folder / "predicted.csv", study.predicted())
     rows = thesis_rows(doc["thesis"])
     rep.markdown([
         "# Circle study", "",

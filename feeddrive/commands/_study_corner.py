@@ -139,7 +139,7 @@ def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive import plot_corner as pc
-    from feeddrive.predicted import write_predicted
+    from metro.predicted_io import write_predicted_csv
 
     modes = study.settings.modes
     plots = (pc.plot_corner_velocity, pc.plot_corner_detail, pc.plot_corner_deviation_sets,
@@ -154,7 +154,7 @@ def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
             images.append(rep.figure(fig, next(names)))
     for i, m in enumerate(modes):
         name = "predicted.csv" if i == 0 else f"predicted_{m.replace('-', '_')}.csv"
-        write_predicted(rep.folder / name, study.predicted(m))
+        write_predicted_csv(rep.folder / name, study.predicted(m))
     rows = thesis_rows(doc["thesis"])
     accel = doc["settings"]["accel_mm_s2"]
     rep.markdown([

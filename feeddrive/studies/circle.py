@@ -90,7 +90,9 @@ class CircleSettings:
     method : str
         Reference-word method of the interpolator (:data:`feeddrive.interpolate.METHODS`).
     revolutions : float
-        Length of the run in revolutions (> 0).
+        Length of the evaluated run in revolutions (> 0), after the start transient: the
+        simulation starts from rest on the circle and runs ``settle_s`` (10 / min Kv, plus
+        the acc/dec filter's settling) longer, like a lead-in.
     accdec : {"none", "exponential", "linear"}
         Acc/dec filter after interpolation, per axis (:mod:`feeddrive.acceldec`).
     t1_s : float
@@ -159,15 +161,20 @@ class CircleStudy:
         """The ``--json`` document (without the envelope)."""
         return dict(self.summary)
 
-    def predicted(self):  # noqa: ANN201 - feeddrive.predicted.PredictedPath
-        """The run as a :class:`feeddrive.predicted.PredictedPath` (``predicted.csv``)."""
-        from feeddrive.predicted import PredictedPath
+    def predicted(self):  # noqa: ANN201 - metro.predicted_io.PredictedContour
+        """The run as a :class:`metro.predicted_io.PredictedContour` (``predicted.csv``).
 
-        return PredictedPath(
+        The start from rest (before ``settled``) is marked as not cut: like a lead-in it
+        is not part of the hole's contour, and its transient (the servo catching up with
+        the reference, ~v/Kv) would dominate the roundness of the predicted part.
+        """
+        from metro.predicted_io import PredictedContour
+
+        return PredictedContour(
             t_s=self.t_s, x_ref_mm=self.reference_mm[:, 0], y_ref_mm=self.reference_mm[:, 1],
             x_mm=self.position_mm[:, 0], y_mm=self.position_mm[:, 1],
             segment=np.zeros(self.t_s.size, dtype=np.int64),
-            contour_error_um=self.contour_error_um,
+            contour_error_um=self.contour_error_um, cut=self.settled,
         )
 
 
@@ -248,7 +255,21 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
     v = st.feed_mm_min / 60.0
     omega = v / r
     a = v * ts / r
-    n_steps = max(int(round(st.revolutions * 2.0 * math.pi / a)), 2)
+    kpy = st.kpy if st.kpy is not None else st.kp
+    kp_map = None if st.kp is None and kpy is None else {
+        "x": st.kp if st.kp is not None else machine.axis("x").controller.kp,
+        "y": kpy if kpy is not None else machine.axis("y").controller.kp,
+    }
+    drives = drives_from_machine(machine, axes=("x", "y"), kp=kp_map, kd=st.kd, kff=st.kff,
+                                 duty="cutting", inertia=st.inertia)
+    kv = drives.kv_per_s[0]
+    tau = drives.tau_s[0]
+    # the start transient (from rest): 10 time constants of the slower axis, plus the
+    # filter's settling; the run is that much longer than the revolutions asked for
+    settle_s = 10.0 / float(np.min(kv)) + {"none": 0.0, "exponential": 10.0 * st.t1_s,
+                                            "linear": st.t1_s}[st.accdec]
+    n_run_in = int(math.ceil(settle_s / ts))
+    n_steps = max(int(round(st.revolutions * 2.0 * math.pi / a)), 2) + n_run_in
     ip = circular_interpolation(radius_mm=r, feed_mm_min=st.feed_mm_min, ts_s=ts,
                                 method=st.method, direction=st.direction, n_steps=n_steps)
     ref = ip.points_mm
@@ -266,13 +287,6 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
         vel = filter_after_interpolation(vel, kind=st.accdec, time_constant_s=st.t1_s,
                                          ts_s=ts)
 
-    kpy = st.kpy if st.kpy is not None else st.kp
-    kp_map = None if st.kp is None and kpy is None else {
-        "x": st.kp if st.kp is not None else machine.axis("x").controller.kp,
-        "y": kpy if kpy is not None else machine.axis("y").controller.kp,
-    }
-    drives = drives_from_machine(machine, axes=("x", "y"), kp=kp_map, kd=st.kd, kff=st.kff,
-                                 duty="cutting", inertia=st.inertia)
     res = simulate(drives, ref.T, ts_s=ts, velocity_mm_s=vel.T, ideal=st.ideal,
                    progress=progress)
     pos = res.position_mm[0].T.copy()
@@ -280,15 +294,11 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
     cur = res.current_a[0].T.copy()
     t = res.t_s
 
-    kv = drives.kv_per_s[0]
-    tau = drives.tau_s[0]
-    settle_s = 10.0 / float(np.min(kv)) + {"none": 0.0, "exponential": 10.0 * st.t1_s,
-                                            "linear": st.t1_s}[st.accdec]
-    settled = t >= settle_s
+    settled = t >= n_run_in * ts - 0.5 * ts
     if np.count_nonzero(settled) < 16:
         raise InputError(
-            f"revolutions: the run ({t[-1]:.3g} s) is shorter than the start transient "
-            f"({settle_s:.3g} s); simulate more revolutions")
+            f"revolutions: {st.revolutions:g} gives {np.count_nonzero(settled)} samples after "
+            "the start transient, fewer than 16; simulate more revolutions")
     rad = (np.sqrt(pos[:, 0] ** 2 + pos[:, 1] ** 2) - r) * 1000.0
     path = circle(radius_mm=r, direction=st.direction)
     ce = contour_error(pos, path)

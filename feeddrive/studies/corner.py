@@ -399,15 +399,17 @@ class CornerStudy:
         """The ``--json`` document (without the envelope)."""
         return dict(self.summary)
 
-    def predicted(self, mode: str | None = None):  # noqa: ANN201 - PredictedPath
-        """The requested run of ``mode`` as a :class:`feeddrive.predicted.PredictedPath`."""
-        from feeddrive.predicted import PredictedPath
+    def predicted(self, mode: str | None = None):  # noqa: ANN201 - PredictedContour
+        """The requested run of ``mode`` as a :class:`metro.predicted_io.PredictedContour`
+        (every sample cut: the two moves from rest to rest are the corner test)."""
+        from metro.predicted_io import PredictedContour
 
         r = self.run(mode)
-        return PredictedPath(t_s=r.t_s, x_ref_mm=r.reference_mm[:, 0],
-                             y_ref_mm=r.reference_mm[:, 1], x_mm=r.position_mm[:, 0],
-                             y_mm=r.position_mm[:, 1], segment=r.segment,
-                             contour_error_um=r.contour_error_um)
+        return PredictedContour(t_s=r.t_s, x_ref_mm=r.reference_mm[:, 0],
+                                y_ref_mm=r.reference_mm[:, 1], x_mm=r.position_mm[:, 0],
+                                y_mm=r.position_mm[:, 1], segment=r.segment,
+                                contour_error_um=r.contour_error_um,
+                                cut=np.ones(r.t_s.size, dtype=bool))
 
 
 def _key(mode: str) -> str:

@@ -12,7 +12,8 @@ from feeddrive.cli import cli
 from feeddrive.gcode import read_gcode
 from feeddrive.params import load_machine
 from feeddrive.plan import plan_program
-from feeddrive.predicted import COLUMNS, read_predicted
+from metro.predicted_io import COLUMNS
+from metro.predicted_io import read_predicted_csv as read_predicted
 from metro.resources import data_path
 
 PART1 = str(data_path("samples/testpart1.nc"))

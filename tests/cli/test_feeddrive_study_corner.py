@@ -7,8 +7,8 @@ from click.testing import CliRunner
 
 from feeddrive.cli import cli
 from feeddrive.commands._study_corner import plot_names
-from feeddrive.predicted import read_predicted
 from metro.clikit import CliState
+from metro.predicted_io import read_predicted_csv as read_predicted
 
 TINY_J = ["--set", "axes.x.motor.j_kgm2=1e-9", "--set", "axes.y.motor.j_kgm2=1e-9"]
 

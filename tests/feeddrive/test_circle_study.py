@@ -20,9 +20,9 @@ from click.testing import CliRunner
 from feeddrive.cli import cli
 from feeddrive.errors import InputError
 from feeddrive.params import load_machine
-from feeddrive.predicted import read_predicted
 from feeddrive.simulate import drives_from_machine
 from feeddrive.studies.circle import CircleSettings, circle_study, ellipse_fit
+from metro.predicted_io import read_predicted_csv as read_predicted
 
 KP = 2730.7
 R, F = 30.0, 2000.0
@@ -120,9 +120,9 @@ def test_ellipse_fit_known_answer():
 def test_predicted_path_consistent(ideal_equal):
     p = ideal_equal.predicted()
     buf = io.StringIO()
-    from feeddrive.predicted import write_predicted
+    from metro.predicted_io import write_predicted_csv
 
-    write_predicted(buf, p)
+    write_predicted_csv(buf, p)
     back = read_predicted(io.StringIO(buf.getvalue()))
     assert len(back) == ideal_equal.t_s.size
     rho = np.hypot(back.x_mm, back.y_mm)
@@ -142,8 +142,8 @@ def test_settings_rejections(machine):
         CircleSettings(accdec="bell")
     with pytest.raises(InputError, match="t1_s: must be a finite number > 0 with the linear"):
         CircleSettings(accdec="linear")
-    with pytest.raises(InputError, match="shorter than the start transient"):
-        circle_study(machine, CircleSettings(revolutions=0.02, ideal=True))
+    with pytest.raises(InputError, match="12 samples after the start transient, fewer than 16"):
+        circle_study(machine, CircleSettings(revolutions=0.002, ideal=True))
 
 
 def test_cli_json_contract_and_report(tmp_path):
@@ -175,9 +175,9 @@ def test_cli_json_contract_and_report(tmp_path):
 def test_cli_errors():
     result = CliRunner().invoke(cli, ["study", "circle", "--direction", "up"])
     assert result.exit_code == 2 and "'up' is not one of" in result.stderr
-    result = CliRunner().invoke(cli, ["study", "circle", "--revolutions", "0.02", "--ideal"])
+    result = CliRunner().invoke(cli, ["study", "circle", "--revolutions", "0.002", "--ideal"])
     assert result.exit_code == 3
-    assert "feeddrive: error: revolutions: the run" in result.stderr
+    assert "feeddrive: error: revolutions: 0.002 gives" in result.stderr
     result = CliRunner().invoke(cli, ["study", "circle", "--kp", "-5"])
     assert result.exit_code == 3 and "kp: must be a finite number > 0" in result.stderr
 

@@ -101,13 +101,14 @@ def test_rapid_moves_are_no_features(pred):
 
 # ----------------------------------------------------------------------------- reader
 
-def test_round_trip_with_the_feeddrive_writer(tmp_path, pred):
-    from feeddrive.predicted import PredictedPath, write_predicted
+def test_round_trip_through_the_writer(tmp_path, pred):
+    from metro.predicted_io import write_predicted_csv
 
     path = tmp_path / "predicted.csv"
-    write_predicted(path, PredictedPath(
+    write_predicted_csv(path, PredictedContour(
         t_s=pred.t_s, x_ref_mm=pred.x_ref_mm, y_ref_mm=pred.y_ref_mm, x_mm=pred.x_mm,
-        y_mm=pred.y_mm, segment=pred.segment, contour_error_um=pred.contour_error_um + 0.25))
+        y_mm=pred.y_mm, segment=pred.segment, contour_error_um=pred.contour_error_um + 0.25,
+        cut=pred.segment != 2))
     back = read_predicted_csv(path)
     # the writer prints positions with %.9f mm: equal to 0.5e-9 mm
     np.testing.assert_allclose(back.position_mm(), pred.position_mm(), atol=6e-10)
@@ -115,14 +116,16 @@ def test_round_trip_with_the_feeddrive_writer(tmp_path, pred):
     np.testing.assert_array_equal(back.segment, pred.segment)
     np.testing.assert_allclose(back.contour_error_um, 0.25, atol=1e-6)
     assert back.segments().tolist() == [0, 1, 2] and back.source == str(path)
+    assert back.cut.tolist() == (pred.segment != 2).tolist()
 
 
 @pytest.mark.parametrize("text, message", [
     ("", "line 1: expected the predicted.csv header"),
     ("t,x,y\n0,0,0\n", "line 1: expected the predicted.csv header t,x_ref,y_ref,x,y"),
-    (HEADER + "\n0,0,0,0,0,0,0\n0,0,0,0,0,0\n", "line 3: expected 7 numbers"),
-    (HEADER + "\n0,0,0,0,0,1.5,0\n", "line 2: segment must be a non-negative integer"),
-    (HEADER + "\n0,0,nan,0,0,0,0\n", "line 2: values must be finite"),
+    (HEADER + "\n0,0,0,0,0,0,0,1\n0,0,0,0,0,0,0\n", "line 3: expected 8 numbers"),
+    (HEADER[:-4] + "\n0,0,0,0,0,0,0\n0,0,0,0,0,0,0,1\n", "line 3: expected 7 numbers"),
+    (HEADER + "\n0,0,0,0,0,1.5,0,1\n", "line 2: segment must be a non-negative integer"),
+    (HEADER + "\n0,0,nan,0,0,0,0,1\n", "line 2: values must be finite"),
     (HEADER + "\n\n", "no samples after the header"),
 ])
 def test_reader_errors_name_the_line(text, message):
@@ -135,12 +138,13 @@ _finite = st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False)
 
 @settings(max_examples=30, deadline=None)
 @given(rows=st.lists(st.tuples(_finite, _finite, _finite, _finite, _finite,
-                               st.integers(0, 10_000), _finite), min_size=1, max_size=20),
+                               st.integers(0, 10_000), _finite, st.integers(0, 1)),
+                     min_size=1, max_size=20),
        spaces=st.booleans())
 def test_reader_round_trips_any_numbers(rows, spaces):
     sep = ", " if spaces else ","
     text = HEADER.replace(",", sep) + "\n" + "".join(
-        sep.join(repr(float(v)) if i != 5 else str(v) for i, v in enumerate(r)) + "\n"
+        sep.join(repr(float(v)) if i not in (5, 7) else str(v) for i, v in enumerate(r)) + "\n"
         for r in rows)
     p = read_predicted_csv(io.StringIO(text))
     data = np.array(rows, dtype=float)
@@ -148,6 +152,7 @@ def test_reader_round_trips_any_numbers(rows, spaces):
     np.testing.assert_array_equal(p.position_mm(), data[:, 3:5])
     np.testing.assert_array_equal(p.segment, data[:, 5].astype(int))
     np.testing.assert_array_equal(p.contour_error_um, data[:, 6])
+    np.testing.assert_array_equal(p.cut, data[:, 7] == 1)
 
 
 def test_reader_missing_file(tmp_path):

@@ -127,10 +127,16 @@ def test_3d_points_on_plane_parallel_to_yz(tmp_path):
 def _number_text():
     """A number in the formats CMM and Fortran software write, with its canonical form."""
     digits = st.text("0123456789", min_size=0, max_size=6)
+
+    def valid(t):
+        # a number has a digit, and a fraction needs its point (mapped, not filtered: a
+        # filter rejecting ~45 % of the draws trips hypothesis's health check)
+        sign, ip, dot, fp, exp, esign, e = t
+        return sign, ip or ("" if fp else "0"), dot or bool(fp), fp, exp, esign, e
+
     return st.tuples(st.sampled_from(["", "-", "+"]), digits, st.booleans(), digits,
                      st.sampled_from(["", "e", "E", "d", "D"]),
-                     st.sampled_from(["", "-", "+"]), st.integers(0, 30)).filter(
-        lambda t: (t[1] or t[3]) and (t[2] or not t[3]))
+                     st.sampled_from(["", "-", "+"]), st.integers(0, 30)).map(valid)
 
 
 def _render(parts, decimal_comma):
