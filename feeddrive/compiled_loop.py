@@ -34,6 +34,17 @@ _CST = ("ci_w", "ci_u", "imax", "kt", "bv", "kg_j", "tf")
 _MODES = ("free", "clamp", "sfree", "sclamp")
 
 
+def _jit(**options: Any) -> Any:
+    """``numba.njit`` with the on-disk cache, or without it where numba finds no writable
+    folder for it (it then raises at decoration): compiled anew in each process."""
+    def decorate(fn: Any) -> Any:
+        try:
+            return njit(cache=True, **options)(fn)
+        except RuntimeError:
+            return njit(**options)(fn)
+    return decorate
+
+
 def channel_arrays(p: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """An AnalogStepper's ``p`` as the kernel's arrays: constants (N, 7), modes (N, 4, 6).
 
@@ -46,7 +57,7 @@ def channel_arrays(p: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     return cst, np.ascontiguousarray(coef, dtype=float)
 
 
-@njit(cache=True, inline="always")
+@_jit(inline="always")
 def _sign(x: float) -> float:
     if x > 0.0:
         return 1.0
@@ -55,7 +66,7 @@ def _sign(x: float) -> float:
     return 0.0
 
 
-@njit(cache=True)
+@_jit()
 def _full_step(cst, coef, cl, fr_, ns, x, w, stuck, u):  # noqa: PLR0912, PLR0915
     """One period for one channel: feeddrive.scalar_loop.full_step, compiled."""
     ci_w, ci_u, imax, kt, bv, kg_j, tf = cst[0], cst[1], cst[2], cst[3], cst[4], cst[5], cst[6]
@@ -145,7 +156,7 @@ def _full_step(cst, coef, cl, fr_, ns, x, w, stuck, u):  # noqa: PLR0912, PLR091
     return x1, w1, stuck1, i0, a0, ipk, lo, hi, clamped
 
 
-@njit(cache=True)
+@_jit()
 def _run(r, v, gains, cst, coef, flags, ns, delay, bound, check_every,  # noqa: PLR0912
          rec_x, rec_w, rec_u, rec_i, rec_a, peak_i, limited, a_lo, a_hi, diverged_k, bad_k):
     """All channels over all periods (feeddrive.scalar_loop._run_channel, every period full).

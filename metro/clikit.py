@@ -86,6 +86,25 @@ def _one_line(text: str) -> str:
     return " ".join(str(text).split())
 
 
+class OneLineUsageError(click.UsageError):
+    """A usage error printed on one line (``prog cmd: error: message (see 'prog cmd --help')``)
+    instead of click's usage synopsis, hint line and error line; exit 2."""
+
+    def show(self, file: Any = None) -> None:
+        path = self.ctx.command_path if self.ctx is not None else "error"
+        hint = f" (see '{path} --help')" if self.ctx is not None else ""
+        click.echo(f"{path}: error: {_one_line(self.format_message())}{hint}", err=True,
+                   file=file)
+
+
+def _one_line_usage(exc: click.UsageError) -> OneLineUsageError:
+    if isinstance(exc, OneLineUsageError):
+        return exc
+    new = OneLineUsageError(exc.format_message(), exc.ctx)
+    new.exit_code = exc.exit_code
+    return new
+
+
 class ToolkitGroup(click.Group):
     """A click group that discovers its subcommands and turns exceptions into exit codes.
 
@@ -119,9 +138,18 @@ class ToolkitGroup(click.Group):
         module = importlib.import_module(f"{self._commands_package}.{module_name}")
         return module.command
 
+    def make_context(self, info_name: str | None, args: list[str],
+                     parent: click.Context | None = None, **extra: Any) -> click.Context:
+        try:
+            return super().make_context(info_name, args, parent=parent, **extra)
+        except click.UsageError as exc:
+            raise _one_line_usage(exc) from None
+
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
+        except click.UsageError as exc:
+            raise _one_line_usage(exc) from None
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except KeyboardInterrupt:

@@ -40,13 +40,33 @@ def test_version(prog):
 def test_unknown_option_is_usage_error(prog):
     result = CliRunner().invoke(_group(prog), ["--no-such-option"])
     assert result.exit_code == 2
-    assert "No such option" in result.output
+    assert result.stdout == ""
+    assert result.stderr.startswith(f"{prog}: error: No such option '--no-such-option'")
+    assert result.stderr.endswith(f"(see '{prog} --help')\n")
+    assert result.stderr.count("\n") == 1
 
 
 @pytest.mark.parametrize("prog", PROGS)
 def test_unknown_subcommand_is_usage_error(prog):
     result = CliRunner().invoke(_group(prog), ["no-such-command"])
     assert result.exit_code == 2
+    assert result.stderr == (f"{prog}: error: No such command 'no-such-command'. "
+                             f"(see '{prog} --help')\n")
+
+
+@pytest.mark.parametrize(("prog", "args", "message"), [
+    ("feeddrive", ["study", "circle", "--direction", "up"],
+     "feeddrive study circle: error: Invalid value for '--direction': 'up' is not one of "
+     "'ccw', 'cw'. (see 'feeddrive study circle --help')\n"),
+    ("metro", ["compare"], "metro compare: error: Missing argument 'MEASURED'. "
+     "(see 'metro compare --help')\n"),
+    ("nesting", ["quote", "--no-such"], "nesting quote: error: No such option '--no-such'. "
+     "(see 'nesting quote --help')\n"),
+])
+def test_usage_errors_of_subcommands_are_one_line(prog, args, message):
+    result = CliRunner().invoke(_group(prog), args)
+    assert result.exit_code == 2
+    assert result.stderr == message
 
 
 @pytest.mark.parametrize("prog", PROGS)
