@@ -299,7 +299,14 @@ def feature_table(sim: ProgramSimulation, *, corner_radius_mm: float = 2.0,
           peak-to-valley, about the programmed centre), ``full_circle``;
         * corner: ``vertex_mm``, ``turn_deg`` (+ left turn, - right turn),
           ``deviation_um`` (signed contour error of largest magnitude within
-          ``corner_radius_mm`` of the vertex);
+          ``corner_radius_mm`` of the vertex, ``left`` convention), ``corner_kind``
+          (``"outer"``: a convex corner of the part, ``"inner"``: a concave one,
+          ``"lead-in"`` / ``"lead-out"``: where a lead joins the contour, None on an
+          open chain; :mod:`feeddrive.contours`), ``material_side`` (``"left"`` /
+          ``"right"`` of travel, or None), ``deviation_material_um`` (the deviation in
+          the material convention: + away from the material, the part keeps material
+          (undercut); - into it (overcut); None when the side is not known),
+          ``closing`` (the vertex where a closed contour ends at its own start);
         * straight: ``length_mm``, ``max_deviation_um`` (signed contour error of largest
           magnitude on it), outside the corner zones.
 
@@ -323,34 +330,67 @@ def feature_table(sim: ProgramSimulation, *, corner_radius_mm: float = 2.0,
         sel = order[bounds[i]:bounds[i + 1]]
         return sel[cutting[sel]]
 
-    corners_at: dict[int, tuple[float, float]] = {}
+    from feeddrive.contours import corner_kind, cut_contours, material_sign
+
+    contours = cut_contours([pm.move.segment for pm in moves],
+                            [pm.move.cutting for pm in moves])
+    # the corner between moves a -> b: its kind and material side from the contour
+    where: dict[tuple[int, int], tuple[str | None, str | None]] = {}
+    closing: dict[int, int] = {}        # last move of a loop -> its first (a closing vertex)
+    for cc in contours:
+        side = cc.material_side
+        for a, b in zip(cc.moves[:-1], cc.moves[1:], strict=True):
+            kind = ("lead-in" if a in cc.lead_in else "lead-out" if b in cc.lead_out
+                    else "loop") if cc.closed else None
+            where[(a, b)] = (kind, side if kind == "loop" else None)
+        if len(cc.loop) > 1:
+            closing[cc.loop[-1]] = cc.loop[0]
+            where[(cc.loop[-1], cc.loop[0])] = ("loop", side)
+
+    corners_at: dict[int, tuple[int, float]] = {}    # b -> (a, turn [deg])
     for i in range(1, len(moves)):
         a, b = moves[i - 1].move, moves[i].move
         if a.cutting and b.cutting:
             turn = math.degrees(_turn(a.segment, b.segment))
             if abs(turn) >= min_corner_deg:
-                corners_at[i] = (turn, 0.0)
+                corners_at[i] = (i - 1, turn)
+    closing_at: dict[int, tuple[int, float]] = {}    # a (last of the loop) -> (b, turn)
+    for a, b in closing.items():
+        turn = math.degrees(_turn(moves[a].move.segment, moves[b].move.segment))
+        if abs(turn) >= min_corner_deg:
+            closing_at[a] = (b, turn)
+    closing_first = {b for b, _ in closing_at.values()}
 
     def near(sel, pt):
         return np.hypot(x[sel] - pt[0], y[sel] - pt[1]) <= corner_radius_mm
 
+    def corner(a: int, b: int, turn: float, *, closes: bool) -> dict[str, Any]:
+        m = moves[b].move
+        vertex = m.segment.start_mm
+        sel = np.concatenate([samples(a), samples(b)])
+        sel = sel[near(sel, vertex)]
+        dev = float(ce[sel][np.argmax(np.abs(ce[sel]))]) if sel.size else math.nan
+        kind, side = where.get((a, b), (None, None))
+        if kind == "loop":
+            kind = corner_kind(math.radians(turn), side)
+        sign = material_sign(side)
+        return {"feature": "corner", "index": b, "line": m.line, "vertex_mm": list(vertex),
+                "turn_deg": turn, "deviation_um": dev, "corner_kind": kind,
+                "material_side": side,
+                "deviation_material_um": None if sign is None or math.isnan(dev)
+                else sign * dev, "closing": closes}
+
     for i, pm in enumerate(moves):
         m = pm.move
         if i in corners_at:
-            vertex = m.segment.start_mm
-            sel = np.concatenate([samples(i - 1), samples(i)])
-            sel = sel[near(sel, vertex)]
-            dev = float(ce[sel][np.argmax(np.abs(ce[sel]))]) if sel.size else math.nan
-            out.append({"feature": "corner", "index": i, "line": m.line,
-                        "vertex_mm": list(vertex), "turn_deg": corners_at[i][0],
-                        "deviation_um": dev})
+            out.append(corner(corners_at[i][0], i, corners_at[i][1], closes=False))
         if not m.cutting:
             continue
         sel = samples(i)
         zone = np.zeros(sel.size, dtype=bool)
-        if i in corners_at:
+        if i in corners_at or i in closing_first:
             zone |= near(sel, m.segment.start_mm)
-        if i + 1 in corners_at:
+        if i + 1 in corners_at or i in closing_at:
             zone |= near(sel, m.segment.end_mm)
         body = sel[~zone]
         if isinstance(m.segment, Arc):
@@ -371,4 +411,6 @@ def feature_table(sim: ProgramSimulation, *, corner_radius_mm: float = 2.0,
             out.append({"feature": "straight", "index": i, "line": m.line,
                         "length_mm": m.segment.length_mm, "max_deviation_um": dev,
                         "n_samples": int(body.size)})
+        if i in closing_at:
+            out.append(corner(i, closing_at[i][0], closing_at[i][1], closes=True))
     return out

@@ -108,7 +108,8 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
             size = f"R {f['radius_mm']:.3f} mm" + (" (full)" if f["full_circle"] else "")
             dev, rnd = _f(f["radius_error_um"]), _f(f["roundness_um"])
         elif f["feature"] == "corner":
-            size = f"{f['turn_deg']:+.1f}° at ({f['vertex_mm'][0]:.3f}, " \
+            kind = f" {f['corner_kind']}" if f.get("corner_kind") else ""
+            size = f"{f['turn_deg']:+.1f}°{kind} at ({f['vertex_mm'][0]:.3f}, " \
                    f"{f['vertex_mm'][1]:.3f})"
             dev, rnd = _f(f["deviation_um"]), ""
         else:

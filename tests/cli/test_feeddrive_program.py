@@ -94,10 +94,15 @@ def test_simulate_program_json(small):
     sim = doc["simulation"]
     assert sim["ideal"] is True and sim["kv_per_s"]["x"] == pytest.approx(43.67, abs=0.01)
     kinds = [f["feature"] for f in doc["features"]]
-    # the hole: lead-in corner; the square: lead-in corner + 3 of its own corners
-    assert kinds.count("arc") == 1 and kinds.count("corner") == 5
+    # the hole: lead-in corner; the square: lead-in corner + its 4 corners (the 4th where
+    # the outline closes, at its own start), all outer (convex corners of the part)
+    assert kinds.count("arc") == 1 and kinds.count("corner") == 6
     fs = doc["feature_summary"]
-    assert fs["n_arcs"] == 1 and fs["n_corners"] == 5 and fs["n_straights"] == 6
+    assert fs["n_arcs"] == 1 and fs["n_corners"] == 6 and fs["n_straights"] == 6
+    corners = [f for f in doc["features"] if f["feature"] == "corner"]
+    assert [c["corner_kind"] for c in corners] == ["lead-in", "lead-in", "outer", "outer",
+                                                   "outer", "outer"]
+    assert [c["closing"] for c in corners] == [False] * 5 + [True]
     corner_max = max(abs(f["deviation_um"]) for f in doc["features"]
                      if f["feature"] == "corner")
     assert abs(fs["worst_corner_deviation_um"]) == corner_max

@@ -83,6 +83,37 @@ def test_feature_table_kinds_and_corner_sign():
         max(abs(c["deviation_um"]) for c in corners), rel=1e-12)
 
 
+def test_corner_kinds_material_side_and_the_closing_corner():
+    machine = load_machine("mazak-stx48")
+    # a 10 mm square hole entered by a lead-in from its centre, then the 40 mm outline cut
+    # clockwise from its corner (no lead-in: its fourth corner is where it closes); each
+    # pierced with a 0.5 s dwell, in which the axes settle after the rapid move
+    text = ("G21 G90 G0 X20 Y20\nM3 S1\nG4 P0.5\nG1 X20 Y25 F3000\nX15\nY15\nX25\nY25\nX20\n"
+            "M5\nG0 X0 Y0\nM3\nG4 P0.5\nG1 Y40\nX40\nY0\nX0\nM5\n")
+    sim = run(text, machine, ideal=True)
+    corners = [f for f in feature_table(sim) if f["feature"] == "corner"]
+    kinds = [(c["vertex_mm"], c["corner_kind"], c["material_side"], c["closing"])
+             for c in corners]
+    assert kinds == [
+        ([20.0, 25.0], "lead-in", None, False),
+        ([15.0, 25.0], "inner", "right", False), ([15.0, 15.0], "inner", "right", False),
+        ([25.0, 15.0], "inner", "right", False), ([25.0, 25.0], "inner", "right", False),
+        ([0.0, 40.0], "outer", "right", False), ([40.0, 40.0], "outer", "right", False),
+        ([40.0, 0.0], "outer", "right", False), ([0.0, 0.0], "outer", "right", True)]
+    for c in corners[1:]:
+        # material on the right: a deviation to the left of travel (+ in the left
+        # convention) is away from it (+ in the material convention)
+        assert c["deviation_material_um"] == c["deviation_um"]
+        # the lagging axes cut every corner short (inside the turn): into the part at
+        # its convex corners (overcut, -), leaving material in its concave ones (+)
+        assert (c["deviation_material_um"] < 0) == (c["corner_kind"] == "outer")
+    # the three corners the outline passes at full feed agree within 2 % (280 µm); at
+    # the closing one the cut starts from rest and ends at rest: no rounding (< 1 µm)
+    outer = [abs(c["deviation_um"]) for c in corners[5:]]
+    assert max(outer[:3]) / min(outer[:3]) < 1.02 and outer[3] < 1.0
+    assert corners[0]["deviation_material_um"] is None
+
+
 def test_bad_options():
     machine = load_machine("mazak-stx48")
     plan = plan_program(parse_gcode("G21 G1 X1 F100"), machine)
