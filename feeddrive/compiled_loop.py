@@ -1,11 +1,11 @@
 """The simulation loop compiled with numba: the default engine for ``L = 0`` (feeddrive.simulate).
 
-The same algorithm as :mod:`feeddrive.scalar_loop` (which is its pure-Python twin and
-the test reference), channel by channel, with every period taken in full
-(:func:`_full_step` is :func:`feeddrive.scalar_loop.full_step` line for line): measure,
-control law, DAC, one exact step of the analog part, sub-steps on a mode change. The
-IEEE operations are the same and in the same order, so the engines agree bit for bit
-(tests); ``np.rint`` is Python's ``round`` (half to even) on floats.
+The same algorithm as :mod:`feeddrive.scalar_loop` (its pure-Python twin and the test
+reference), with every period taken in full: measure, control law, DAC, then the analog
+part by :func:`feeddrive.scalar_loop.full_step` itself, compiled (one exact step, sub-steps
+on a mode change). The IEEE operations are the same and in the same order, so the
+engines agree bit for bit (tests); ``np.rint`` is Python's ``round`` (half to even) on
+floats.
 
 Compilation. numba compiles :func:`_run` on first use (about 2 s) and caches the machine
 code next to this file, or in the user's cache folder when the installed package is not
@@ -27,11 +27,9 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-__all__ = ["run_compiled", "channel_arrays"]
+from feeddrive.scalar_loop import COEF_COLUMNS, CONSTANTS, MODES, full_step
 
-# columns of the constants array ``cst`` (N, 7) and rows of ``coef`` (N, 4, 6)
-_CST = ("ci_w", "ci_u", "imax", "kt", "bv", "kg_j", "tf")
-_MODES = ("free", "clamp", "sfree", "sclamp")
+__all__ = ["run_compiled", "channel_arrays"]
 
 
 def _jit(**options: Any) -> Any:
@@ -46,114 +44,17 @@ def _jit(**options: Any) -> Any:
 
 
 def channel_arrays(p: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
-    """An AnalogStepper's ``p`` as the kernel's arrays: constants (N, 7), modes (N, 4, 6).
-
-    Each mode row is ``p01, p03, p04, p11, p13, p14`` of its propagator, as picked by
-    :func:`feeddrive.scalar_loop.channel_constants`.
-    """
-    cst = np.ascontiguousarray(np.stack([np.asarray(p[k], dtype=float) for k in _CST], axis=1))
-    coef = np.stack([np.stack([p[m][j] for j in (0, 2, 3, 4, 6, 7)], axis=1) for m in _MODES],
+    """An AnalogStepper's ``p`` as the kernel's arrays: constants (N, 7), modes (N, 4, 6);
+    row ``c`` holds what :func:`feeddrive.scalar_loop.channel_constants` gives for ``c``."""
+    cst = np.ascontiguousarray(np.stack([np.asarray(p[k], dtype=float) for k in CONSTANTS],
+                                        axis=1))
+    coef = np.stack([np.stack([p[m][j] for j in COEF_COLUMNS], axis=1) for m in MODES],
                     axis=1)
     return cst, np.ascontiguousarray(coef, dtype=float)
 
 
-@_jit(inline="always")
-def _sign(x: float) -> float:
-    if x > 0.0:
-        return 1.0
-    if x < 0.0:
-        return -1.0
-    return 0.0
-
-
-@_jit()
-def _full_step(cst, coef, cl, fr_, ns, x, w, stuck, u):  # noqa: PLR0912, PLR0915
-    """One period for one channel: feeddrive.scalar_loop.full_step, compiled."""
-    ci_w, ci_u, imax, kt, bv, kg_j, tf = cst[0], cst[1], cst[2], cst[3], cst[4], cst[5], cst[6]
-    i_free = ci_w * w + ci_u * u
-    clamp0 = cl and abs(i_free) > imax
-    if clamp0:
-        i0 = math.copysign(imax, i_free)
-        u0 = i0
-        m = coef[1]
-    else:
-        i0 = i_free
-        u0 = u
-        m = coef[0]
-    p01, g0, h0, p11, g1, h1 = m[0], m[1], m[2], m[3], m[4], m[5]
-    hold = False
-    if fr_:
-        td = kt * i0 - bv * w
-        ml = tf * _sign(w) + min(max(td, -tf), tf) * (1.0 if stuck else 0.0)
-        hold = stuck and abs(td) <= tf
-        a0 = kg_j * (td - ml)
-        x1 = x + p01 * w + g0 * u0 + h0 * ml
-        w1 = p11 * w + g1 * u0 + h1 * ml
-        if hold:
-            x1 = x
-            w1 = 0.0
-        event = (not hold) and w * w1 < 0
-    else:
-        ml = 0.0
-        a0 = kg_j * (kt * i0 - bv * w)
-        x1 = x + p01 * w + g0 * u0
-        w1 = p11 * w + g1 * u0
-        event = False
-    stuck1 = hold if fr_ else stuck
-    i_end = ci_w * w1 + ci_u * u
-    clamped = False
-    if cl:
-        clamp1 = abs(i_end) > imax
-        event = event or (clamp1 != clamp0)
-        clamped = clamp0 or clamp1
-        if clamp1:
-            i_end = math.copysign(imax, i_end)
-    a1 = 0.0 if hold else kg_j * (kt * i_end - bv * w1 - ml)
-    ipk = max(abs(i0), abs(i_end))
-    lo = min(a0, a1)
-    hi = max(a0, a1)
-    if ns > 1 and event:
-        sf = coef[2]
-        sc = coef[3]
-        xs, ws, st = x, w, stuck
-        i_u = ci_u * u
-        for s in range(ns + 1):
-            i_now = ci_w * ws + i_u
-            u0 = u
-            q = sf
-            if cl and abs(i_now) > imax:
-                i_now = math.copysign(imax, i_now)
-                u0 = i_now
-                clamped = True
-                q = sc
-            mls = 0.0
-            hs = False
-            if fr_:
-                td = kt * i_now - bv * ws
-                hs = st and abs(td) <= tf
-                mls = td if hs else tf * _sign(td if st else ws)
-                acc = kg_j * (td - mls)
-            else:
-                acc = kg_j * (kt * i_now - bv * ws)
-            ipk = max(ipk, abs(i_now))
-            lo = min(lo, acc)
-            hi = max(hi, acc)
-            if s == ns:
-                break
-            xn = xs + q[0] * ws + q[1] * u0
-            wn = q[3] * ws + q[4] * u0
-            if fr_:
-                xn += q[2] * mls
-                wn += q[5] * mls
-                stop = hs or ws * wn < 0
-                if hs:
-                    xn = xs
-                if stop:
-                    wn = 0.0
-                st = stop
-            xs, ws = xn, wn
-        x1, w1, stuck1 = xs, ws, st
-    return x1, w1, stuck1, i0, a0, ipk, lo, hi, clamped
+#: the scalar engine's full step (one function for both engines), compiled
+_full_step = _jit()(full_step)
 
 
 @_jit()

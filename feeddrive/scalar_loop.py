@@ -35,49 +35,59 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["run_scalar", "full_step", "channel_constants"]
+__all__ = ["CONSTANTS", "MODES", "channel_constants", "full_step", "run_scalar"]
 
 
-def _sign(x: float) -> float:
-    return (x > 0.0) - (x < 0.0)
+#: the order of a channel's constants in ``cst`` (see :func:`channel_constants`)
+CONSTANTS = ("ci_w", "ci_u", "imax", "kt", "bv", "kg_j", "tf")
+#: the order of its propagator rows in ``coef``, each ``p01, p03, p04, p11, p13, p14``
+MODES = ("free", "clamp", "sfree", "sclamp")
+#: which of a propagator's 12 coefficients (AnalogStepper's ``_COLS``) the full step uses
+COEF_COLUMNS = (0, 2, 3, 4, 6, 7)
 
 
-def channel_constants(p: dict[str, Any], c: int) -> dict[str, Any]:
-    """The constants of channel ``c`` of an AnalogStepper's ``p``, as Python floats."""
-    cst: dict[str, Any] = {k: float(p[k][c]) for k in ("ci_w", "ci_u", "imax", "kt", "bv",
-                                                       "kg_j", "tf")}
-    for name in ("free", "clamp", "sfree", "sclamp"):
-        f01, _, f0, fh0, f11, _, f1, fh1 = (float(a[c]) for a in p[name][:8])
-        cst[name] = (f01, f0, fh0, f11, f1, fh1)
-    return cst
+def channel_constants(p: dict[str, Any], c: int) -> tuple[tuple[float, ...], tuple]:
+    """The constants of channel ``c`` of an AnalogStepper's ``p`` as Python floats:
+    ``cst`` (:data:`CONSTANTS`) and ``coef`` (:data:`MODES`, six coefficients each)."""
+    cst = tuple(float(p[k][c]) for k in CONSTANTS)
+    coef = tuple(tuple(float(p[m][j][c]) for j in COEF_COLUMNS) for m in MODES)
+    return cst, coef
 
 
-def full_step(c: dict[str, float], cl: bool, fr_: bool, ns: int, x: float, w: float,
-               stuck: bool, u: float) -> tuple:
+def full_step(cst, coef, cl, fr_, ns, x, w, stuck, u):  # noqa: ANN001, ANN201, PLR0912, PLR0915
     """One period in full (AnalogStepper.step + _substeps, L = 0) for one channel.
+
+    ``cst``, ``coef``: :func:`channel_constants` (tuples) or the rows of
+    :func:`feeddrive.compiled_loop.channel_arrays` (arrays): this one function is the
+    scalar engine's full step in Python and, compiled by numba, the compiled engine's
+    (so it keeps to what numba compiles: no dicts, no calls to Python functions).
 
     Returns ``x1, w1, stuck1, i0, a0, i_peak, a_lo, a_hi, clamped``.
     """
-    imax, kt, bv, kg_j, tf = c["imax"], c["kt"], c["bv"], c["kg_j"], c["tf"]
-    ci_w, ci_u = c["ci_w"], c["ci_u"]
+    ci_w, ci_u, imax, kt, bv, kg_j, tf = cst[0], cst[1], cst[2], cst[3], cst[4], cst[5], cst[6]
     i_free = ci_w * w + ci_u * u
     clamp0 = cl and abs(i_free) > imax
     if clamp0:
-        i0 = u0 = math.copysign(imax, i_free)
-        p01, g0, h0, p11, g1, h1 = c["clamp"]
+        i0 = math.copysign(imax, i_free)
+        u0 = i0
+        m = coef[1]
     else:
-        i0, u0 = i_free, u
-        p01, g0, h0, p11, g1, h1 = c["free"]
+        i0 = i_free
+        u0 = u
+        m = coef[0]
+    p01, g0, h0, p11, g1, h1 = m[0], m[1], m[2], m[3], m[4], m[5]
     hold = False
     if fr_:
         td = kt * i0 - bv * w
-        ml = tf * _sign(w) + min(max(td, -tf), tf) * stuck
+        sign_w = 1.0 if w > 0.0 else (-1.0 if w < 0.0 else 0.0)
+        ml = tf * sign_w + min(max(td, -tf), tf) * (1.0 if stuck else 0.0)
         hold = stuck and abs(td) <= tf
         a0 = kg_j * (td - ml)
         x1 = x + p01 * w + g0 * u0 + h0 * ml
         w1 = p11 * w + g1 * u0 + h1 * ml
         if hold:
-            x1, w1 = x, 0.0
+            x1 = x
+            w1 = 0.0
         event = (not hold) and w * w1 < 0
     else:
         ml = 0.0
@@ -96,36 +106,45 @@ def full_step(c: dict[str, float], cl: bool, fr_: bool, ns: int, x: float, w: fl
             i_end = math.copysign(imax, i_end)
     a1 = 0.0 if hold else kg_j * (kt * i_end - bv * w1 - ml)
     ipk = max(abs(i0), abs(i_end))
-    lo, hi = min(a0, a1), max(a0, a1)
+    lo = min(a0, a1)
+    hi = max(a0, a1)
     if ns > 1 and event:
-        s01, s0, sh0, s11, s1, sh1 = c["sfree"]
-        z01, z0, zh0, z11, z1, zh1 = c["sclamp"]
+        sf = coef[2]
+        sc = coef[3]
         xs, ws, st = x, w, stuck
         i_u = ci_u * u
         for s in range(ns + 1):
             i_now = ci_w * ws + i_u
             u0 = u
-            q01, q0, qh0, q11, q1, qh1 = s01, s0, sh0, s11, s1, sh1
+            q = sf
             if cl and abs(i_now) > imax:
-                i_now = u0 = math.copysign(imax, i_now)
+                i_now = math.copysign(imax, i_now)
+                u0 = i_now
                 clamped = True
-                q01, q0, qh0, q11, q1, qh1 = z01, z0, zh0, z11, z1, zh1
+                q = sc
+            mls = 0.0
+            hs = False
             if fr_:
                 td = kt * i_now - bv * ws
                 hs = st and abs(td) <= tf
-                mls = td if hs else tf * _sign(td if st else ws)
+                if hs:
+                    mls = td
+                else:
+                    ref = td if st else ws
+                    mls = tf * (1.0 if ref > 0.0 else (-1.0 if ref < 0.0 else 0.0))
                 acc = kg_j * (td - mls)
             else:
                 acc = kg_j * (kt * i_now - bv * ws)
             ipk = max(ipk, abs(i_now))
-            lo, hi = min(lo, acc), max(hi, acc)
+            lo = min(lo, acc)
+            hi = max(hi, acc)
             if s == ns:
                 break
-            xn = xs + q01 * ws + q0 * u0
-            wn = q11 * ws + q1 * u0
+            xn = xs + q[0] * ws + q[1] * u0
+            wn = q[3] * ws + q[4] * u0
             if fr_:
-                xn += qh0 * mls
-                wn += qh1 * mls
+                xn += q[2] * mls
+                wn += q[5] * mls
                 stop = hs or ws * wn < 0
                 if hs:
                     xn = xs
@@ -174,11 +193,11 @@ def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
     blu, kc, umax, code_max = g["blu"], g["kc"], g["umax"], g["code_max"]
     code_hi = code_max - 1.0
     use_kd, use_kff = kd_ts != 0.0, kff != 0.0
-    cst = channel_constants(p, c)
-    ci_w, ci_u, tf, kt, bv = cst["ci_w"], cst["ci_u"], cst["tf"], cst["kt"], cst["bv"]
+    cst, coef = channel_constants(p, c)
+    ci_w, ci_u, imax, kt, bv, _, tf = cst
     # the fast path needs |i| <= imax at both ends; without the clamp any current is fine
-    imax_fast = cst["imax"] if cl else math.inf
-    p01, g0, h0, p11, g1, h1 = cst["free"]
+    imax_fast = imax if cl else math.inf
+    p01, g0, h0, p11, g1, h1 = coef[0]
     # Ml = tf sign(w) on a moving shaft: h0 * Ml and h1 * Ml for w > 0 and w < 0
     h0p, h1p = h0 * tf, h1 * tf
     h0m, h1m = h0 * -tf, h1 * -tf
@@ -259,7 +278,7 @@ def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
                     if -imax_fast <= i_end <= imax_fast:
                         x, w = x1, w1
                         continue
-            x, w, stuck, *rest = full_step(cst, cl, fr_, ns, x, w, stuck, u)
+            x, w, stuck, *rest = full_step(cst, coef, cl, fr_, ns, x, w, stuck, u)
             fka(k)
             fra(rest)
         if not (abs(rc[k1 - 1] - x) <= bnd) or not math.isfinite(w):
@@ -271,7 +290,7 @@ def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
 
 
 def _finish(c: int, k_stop: int, xs_: list, ws_: list, us_: list, w_end: float,
-            holds: list, full_k: list, full_rec: list, cst: dict, fr_: bool, cl: bool,
+            holds: list, full_k: list, full_rec: list, cst: tuple, fr_: bool, cl: bool,
             rec: dict[str, np.ndarray], out: dict[str, np.ndarray]) -> None:
     """Reconstruct i0, a0 and the extremes of the fast periods; fill the records."""
     x = np.array(xs_)
@@ -280,7 +299,7 @@ def _finish(c: int, k_stop: int, xs_: list, ws_: list, us_: list, w_end: float,
     w1 = np.empty_like(w)
     w1[:-1] = w[1:]
     w1[-1:] = w_end
-    ci_w, ci_u, kt, bv, kg_j, tf = (cst[k] for k in ("ci_w", "ci_u", "kt", "bv", "kg_j", "tf"))
+    ci_w, ci_u, _, kt, bv, kg_j, tf = cst
     # the moving fast path (AnalogStepper.step without clamp and stiction)
     i0 = ci_w * w + ci_u * u
     ml = tf * np.sign(w)

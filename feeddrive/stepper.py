@@ -68,7 +68,7 @@ class AnalogStepper:
         full = propagators(drives, ts_s)
         sub = propagators(drives, ts_s / self.ns) if self.ns > 1 else full
         self.any_l = bool(full.has_l.any())
-        self._channels: dict[int, dict[str, Any]] = {}   # per-channel floats (few events)
+        self._channels: dict[int, tuple] = {}   # per-channel floats (few events)
         n = full.has_l.size
         self.p = {
             "free": _coefs(full.free), "clamp": _coefs(full.clamped),
@@ -196,11 +196,11 @@ class AnalogStepper:
         for j, (c, xj, wj, sj, uj) in enumerate(zip(idx.tolist(), x[idx].tolist(),
                                                     w[idx].tolist(), stuck[idx].tolist(),
                                                     u[idx].tolist(), strict=True)):
-            cst = cache.get(c)
-            if cst is None:
-                cst = cache[c] = channel_constants(self.p, c)
+            consts = cache.get(c)
+            if consts is None:
+                consts = cache[c] = channel_constants(self.p, c)
             xs[j], ws[j], ss[j], _, _, ips[j], alos[j], ahis[j], cls[j] = full_step(
-                cst, cl, fr, self.ns, xj, wj, sj, uj)
+                *consts, cl, fr, self.ns, xj, wj, sj, uj)
         x1[idx], w1[idx] = xs, ws
         if fr:
             stuck1 = stuck1.copy()
