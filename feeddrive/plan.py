@@ -277,7 +277,8 @@ def corner_speed_mm_s(turn_rad: float, *, tolerance_mm: float, accel_mm_s2: floa
 
 
 def plan_program(program: Program, limits: Limits | Any, *,
-                 in_position_s: float = 0.0) -> Plan:
+                 in_position_s: float = 0.0,
+                 waits_s: dict[int, float] | None = None) -> Plan:
     """Plan the feed profile of a program.
 
     Parameters
@@ -291,6 +292,11 @@ def plan_program(program: Program, limits: Limits | Any, *,
         move [s] (a Fanuc-type in-position wait, so that the axes have settled before the
         cut starts); 0: none (the program as written). The inserted waits appear in
         ``Plan.dwells`` with ``line`` of the rapid move and count as ``settle_s``.
+    waits_s : dict, optional
+        Standstills inserted right after the moves of these indices (in
+        ``program.moves``) [s], before any dwell that follows: the in-position waits
+        found by :func:`feeddrive.program_sim.in_position_waits` for an in-position band.
+        Also in ``Plan.dwells`` (``line`` of the move) and ``settle_s``.
 
     Returns
     -------
@@ -312,6 +318,10 @@ def plan_program(program: Program, limits: Limits | Any, *,
     """
     if not (math.isfinite(in_position_s) and in_position_s >= 0):
         raise InputError(f"in_position_s: expected a time >= 0, got {in_position_s!r}")
+    waits_s = dict(waits_s or {})
+    for key, w in waits_s.items():
+        if not (math.isfinite(w) and w >= 0):
+            raise InputError(f"waits_s: expected times >= 0, got {w!r} after move {key}")
     if not isinstance(limits, Limits):
         if hasattr(limits, "axis"):
             limits = Limits.from_machine(limits)
@@ -397,6 +407,12 @@ def plan_program(program: Program, limits: Limits | Any, *,
                                    v_exit_mm_s=float(v1), t_start_s=t, t_accel_s=ta,
                                    t_cruise_s=tc, t_decel_s=td))
         t += ta + tc + td
+        if waits_s.get(k, 0.0) > 0:
+            w = waits_s[k]
+            dwell_at.append((t, Dwell(seconds=w, position_mm=item.segment.end_mm,
+                                      beam_on=False, line=item.line)))
+            t += w
+            settle += w
         k += 1
     return Plan(program=program, limits=limits, moves=tuple(planned), dwells=tuple(dwell_at),
                 total_time_s=t, settle_s=settle)

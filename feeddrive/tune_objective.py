@@ -34,7 +34,7 @@ corner (any objective)
     ``corner_deviation_um`` of :mod:`feeddrive.studies.corner`: the largest distance of
     the tool to the path S-C-E while it is within L/2 of the corner C (distances to the
     two legs, vectorised). The reference is that study's
-    :func:`~feeddrive.studies.corner.corner_reference`.
+    :func:`~feeddrive.studies.corner_reference.corner_reference`.
 
 The objective of a set is the largest measure over the tests (the worst test).
 
@@ -273,7 +273,7 @@ def _reference(machine: Any, test: TuneTest, *, ts_s: float, settle_s: float) ->
                           measured=measured, test=test)
     if test.kind == "program":
         return _program_reference(machine, test, ts_s=ts_s)
-    from feeddrive.studies.corner import corner_reference
+    from feeddrive.studies.corner_reference import corner_reference
 
     ax = machine.axis("x").load.cutting_accel_m_s2 * 1000.0
     ay = machine.axis("y").load.cutting_accel_m_s2 * 1000.0

@@ -144,6 +144,9 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
                    "anywhere (the features out of tolerance are listed).")
 @dwell_option
 @in_position_option
+@click.option("--in-position-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
+              help="In-position check after each rapid move before a feed move: wait until "
+                   "both axes are within this band [µm] (found by simulation, two passes).")
 @json_option
 @out_options
 @click.pass_context
@@ -152,16 +155,14 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
             split: str, substeps: int, magnification: float | None,
             tolerance_um: float | None,
-            dwell_p_units: str, in_position_s: float, as_json: bool, out_dir: Any,
-            overwrite: bool) -> None:
+            dwell_p_units: str, in_position_s: float, in_position_um: float | None,
+            as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.plan import plan_program, sample_plan
     from feeddrive.program_sim import feature_table, simulate_program
 
     check_new_output(out_dir, overwrite)  # fail before the simulation runs
     machine = load(preset, overrides)
     program = read_program(program_file, machine, dwell_p_units)
-    plan = plan_program(program, machine, in_position_s=in_position_s)
-    reference = sample_plan(plan, ts_s=machine.cnc.ts_s)
     sx = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                         ff_percent=ff_percent)
     if kpy is not None:
@@ -178,15 +179,30 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
                           for k in ("kp", "kd", "kff")}
     check_stable(machine, kp=gains["kp"]["x"], kpy=gains["kp"]["y"], kd=gains["kd"]["x"],
                  kff=gains["kff"]["x"], ideal=ideal)
-    sim = simulate_program(plan, reference, machine, kp=gains["kp"], kd=gains["kd"],
-                           kff=gains["kff"], ideal=ideal,
-                           split=split, substeps=substeps,
-                           progress=progress_wanted(ctx) and not as_json)
+
+    def run_plan(plan: Any) -> Any:
+        return simulate_program(plan, sample_plan(plan, ts_s=machine.cnc.ts_s), machine,
+                                kp=gains["kp"], kd=gains["kd"], kff=gains["kff"], ideal=ideal,
+                                split=split, substeps=substeps,
+                                progress=progress_wanted(ctx) and not as_json)
+
+    in_position = None
+    if in_position_um is not None:
+        from feeddrive.in_position import plan_with_in_position
+
+        plan, in_position = plan_with_in_position(program, machine, band_um=in_position_um,
+                                                  simulate=run_plan,
+                                                  in_position_s=in_position_s)
+    else:
+        plan = plan_program(program, machine, in_position_s=in_position_s)
+    sim = run_plan(plan)
     features = feature_table(sim)
     doc = {"machine": machine.name, "controller": controllers,
            "program": program.to_dict(), "time": plan.to_dict(),
            "simulation": sim.summary(), "feature_summary": feature_summary(features),
            "features": features}
+    if in_position is not None:
+        doc["in_position"] = in_position
     if tolerance_um is not None:
         doc["verdict"] = verdict(features, doc["simulation"], tolerance_um)
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,

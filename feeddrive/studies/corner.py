@@ -89,12 +89,17 @@ from numpy.typing import NDArray
 
 from feeddrive.checks import nonnegative, positive
 from feeddrive.errors import InputError
+from feeddrive.studies.corner_reference import (
+    MODES,
+    corner_reference,
+    first_order_corner_mm,
+    sampled_first_order_corner_mm,
+)
 
 __all__ = ["MODES", "CORNERS", "THESIS_SETS", "CornerSettings", "CornerRun", "CornerStudy",
            "corner_study", "corner_reference", "oscillation", "first_order_corner_mm",
            "sampled_first_order_corner_mm"]
 
-MODES = ("exact-stop", "continuous", "both")
 CORNERS = ("outer", "inner")
 INERTIAS = ("motor", "total")
 #: the thesis's corner settings (sec. 4.7 / 5.5): label -> (kd, kff)
@@ -176,113 +181,6 @@ class CornerSettings:
         if out["accel_mm_s2"] is not None and math.isinf(out["accel_mm_s2"]):
             out["accel_mm_s2"] = "inf"
         return out
-
-
-# ------------------------------------------------------------------ reference
-def _feed_profile(distance_mm: float, v: float, a: float, ts: float
-                  ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Path position and speed at ``k Ts`` until (and including) the first stopped sample."""
-    from feeddrive.trajectory import check_sample_count, trapezoidal
-
-    if math.isinf(a):
-        n = check_sample_count(math.ceil(distance_mm / (v * ts) - 1e-9) + 1, ts_s=ts,
-                               what="reference")
-        t = np.arange(n) * ts
-        s = np.minimum(v * t, distance_mm)
-        return s, np.where(s < distance_mm, v, 0.0)
-    p = trapezoidal(distance_mm, feed_mm_min=v * 60.0, accel_mm_s2=a, ts_s=ts, dwell_s=0.0)
-    return p.position_mm, p.velocity_mm_s
-
-
-def corner_reference(mode: str, *, leg_mm: float, feed_mm_min: float, accel_x_mm_s2: float,
-                     accel_y_mm_s2: float, ts_s: float) -> dict[str, Any]:
-    """Sampled reference of the two blocks (module docstring).
-
-    Returns
-    -------
-    dict
-        ``position_mm`` and ``velocity_mm_s`` (2, K); ``segment`` (K,) the block being
-        interpolated (0, 1); ``corner_index`` the sample at which the second block takes
-        over; ``corner_speed_mm_s`` the path speed there (continuous mode; 0 for
-        exact stop).
-    """
-    if mode not in MODES[:2]:
-        raise InputError(f"mode: expected one of {', '.join(MODES[:2])}, got {mode!r}")
-    v = feed_mm_min / 60.0
-    big = leg_mm
-    if mode == "exact-stop":
-        s1, v1 = _feed_profile(big, v, accel_x_mm_s2, ts_s)
-        s2, v2 = _feed_profile(big, v, accel_y_mm_s2, ts_s)
-        k1 = s1.size - 1  # the first sample at or after the X reference stops
-        x = np.concatenate([s1, np.full(s2.size - 1, big)])
-        y = np.concatenate([np.zeros(k1), s2])
-        vx = np.concatenate([v1, np.zeros(s2.size - 1)])
-        vy = np.concatenate([np.zeros(k1), v2])
-        seg = (np.arange(x.size) >= k1).astype(np.int64)
-        return {"position_mm": np.stack([x, y]), "velocity_mm_s": np.stack([vx, vy]),
-                "segment": seg, "corner_index": int(k1), "corner_speed_mm_s": 0.0}
-    s, sd = _feed_profile(2.0 * big, v, min(accel_x_mm_s2, accel_y_mm_s2), ts_s)
-    second = s >= big
-    x = np.minimum(s, big)
-    y = np.maximum(s - big, 0.0)
-    vx = np.where(second, 0.0, sd)
-    vy = np.where(second, sd, 0.0)
-    kc = int(np.argmax(second))
-    # the path speed when the tool reference reaches the corner (between samples)
-    if kc > 0 and s[kc] > s[kc - 1]:
-        f = (big - s[kc - 1]) / (s[kc] - s[kc - 1])
-        vc = float(sd[kc - 1] + f * (sd[kc] - sd[kc - 1]))
-    else:
-        vc = float(sd[kc])
-    return {"position_mm": np.stack([x, y]), "velocity_mm_s": np.stack([vx, vy]),
-            "segment": second.astype(np.int64), "corner_index": kc, "corner_speed_mm_s": vc}
-
-
-# ------------------------------------------------------------------ closed forms
-def first_order_corner_mm(speed_mm_s: float, kvx_per_s: float, kvy_per_s: float) -> float:
-    """Max contour error [mm] of first-order axes at a 90° corner taken at constant speed.
-
-    ``v / (e Kv)`` for equal gains; otherwise the crossing of ``cx e^{-Kvx t}`` and
-    ``v t - cy (1 - e^{-Kvy t})`` (bisection to machine precision).
-
-    >>> round(first_order_corner_mm(250.0, 327.5, 327.5) * 1000.0, 1)   # v/(e Kv), µm
-    280.8
-    """
-    v, kx, ky = float(speed_mm_s), float(kvx_per_s), float(kvy_per_s)
-    if v <= 0:
-        return 0.0
-    cx, cy = v / kx, v / ky
-
-    def gap(t: float) -> float:
-        return cx * math.exp(-kx * t) - (v * t - cy * (1.0 - math.exp(-ky * t)))
-
-    lo, hi = 0.0, 1.0 / min(kx, ky)
-    while gap(hi) > 0:
-        hi *= 2.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if gap(mid) > 0:
-            lo = mid
-        else:
-            hi = mid
-    return cx * math.exp(-kx * 0.5 * (lo + hi))
-
-
-def sampled_first_order_corner_mm(speed_mm_s: float, kvx_per_s: float, kvy_per_s: float,
-                                  ts_s: float) -> float:
-    """The same for the sampled loop with a pure-integrator plant, corner on a sample.
-
-    ``x_{k+1} = x_k + Kv Ts (r_k - x_k)``: max over k of ``min(cx px^k, v Ts k - cy +
-    cy py^k)``, ``p = 1 - Kv Ts``. Valid for ``0 < Kv Ts < 1``; NaN otherwise.
-    """
-    v, ts = float(speed_mm_s), float(ts_s)
-    gx, gy = kvx_per_s * ts, kvy_per_s * ts
-    if not (0 < gx < 1 and 0 < gy < 1) or v <= 0:
-        return float("nan")
-    n = int(20.0 / min(gx, gy)) + 10
-    k = np.arange(n)
-    cx, cy = v / kvx_per_s, v / kvy_per_s
-    return float(np.max(np.minimum(cx * (1 - gx) ** k, v * ts * k - cy + cy * (1 - gy) ** k)))
 
 
 # ------------------------------------------------------------------ measures
@@ -451,6 +349,7 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
     from feeddrive.path import Line
     from feeddrive.plant import DriveArrays
     from feeddrive.simulate import drives_from_machine, simulate
+    from feeddrive.studies.corner_thesis import thesis_comparison
 
     st = settings or CornerSettings()
     ts = float(machine.cnc.ts_s)
@@ -594,65 +493,3 @@ def _corner_contour_error(pos: NDArray[np.float64], path: list, leg: float
 
 def _finite_or_str(x: float) -> float | str:
     return "inf" if math.isinf(x) else float(x)
-
-
-# ------------------------------------------------------------------ thesis
-def _entry(quantity: str, ours: Any, thesis: str, agree: bool | None, note: str) -> dict:
-    return {"quantity": quantity, "ours": ours, "thesis": thesis, "agree": agree, "note": note}
-
-
-def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str, Any]]:
-    """The text's statements (sec. 4.7) beside our numbers, for Kp = 20480, F = 15000.
-
-    The thesis's case is the exact-stop reference ("Y starts after X finishes"); the
-    comparisons use that mode (empty when it was not simulated or the settings differ).
-    """
-    if "exact_stop" not in doc["runs"]:
-        return []
-    kpx, kpy = doc["controller"]["kp"]["x"], doc["controller"]["kp"]["y"]
-    if not (abs(kpx - THESIS_KP) < 0.5 and abs(kpy - THESIS_KP) < 0.5
-            and st.feed_mm_min == THESIS_FEED):
-        return []
-    sw = {r["label"]: r for r in doc["sweep"]["exact_stop"]}
-    base, kd10, ff1, ff08 = (sw["kd0_kff0"], sw["kd10_kff0"], sw["kd10_kff0.1"],
-                             sw["kd10_kff0.08"])
-    y0, y1, y08 = (r["axis_deviation_um"]["y"]["max_abs"] for r in (kd10, ff1, ff08))
-    has_y = y0 > 1e-6
-    ff08_pct = 0.08 * doc["controller"]["ff_percent_per_kff"]["x"]
-    outer = st.corner == "outer"
-    want_x, want_y = ("undercut", "overcut") if outer else ("overcut", "undercut")
-    out = [
-        _entry("corner deviation, Kd = Kff = 0 [um]", base["corner_deviation_um"], "under 1",
-               base["corner_deviation_um"] < 1.0,
-               "exact stop, max abs contour error at the corner (the thesis's initial setting)"),
-        _entry("oscillation at the corner (reversals), Kd = 0", base["oscillation_count"],
-               "an oscillation overlaps the deviation", base["oscillation_count"] >= 2,
-               f"count of sign reversals beyond +-{base['oscillation_threshold_um']:.3g} um; "
-               "agree if >= 2"),
-        _entry(f"X deviation sense ({st.corner} corner)", base["axis_deviation_um"]["x"]["sense"],
-               want_x, base["axis_deviation_um"]["x"]["sense"] == want_x,
-               f"extreme {base['axis_deviation_um']['x']['extreme']:.3g} um (+ away from the "
-               "material = undercut)"),
-        _entry(f"Y deviation sense ({st.corner} corner)", base["axis_deviation_um"]["y"]["sense"],
-               want_y, base["axis_deviation_um"]["y"]["sense"] == want_y,
-               f"extreme {base['axis_deviation_um']['y']['extreme']:.3g} um; the path is the "
-               "same for inner and outer corners, only the material side flips"),
-        _entry("oscillation (reversals), Kd = 10", kd10["oscillation_count"],
-               "oscillation removed",
-               kd10["oscillation_count"] < 2 if base["oscillation_count"] >= 2 else None,
-               ("" if base["oscillation_count"] >= 2 else "no oscillation with Kd = 0 to "
-                "remove; ") + "Kd = 10 is a derivative time Td = 10 ms * Kd / Kp = "
-               f"{0.01 * 10.0 / kpx * 1e6:.3g} us (feeddrive.units)"),
-        _entry("corner deviation, Kd = 10 vs 0 [um]", kd10["corner_deviation_um"],
-               f"unchanged (Kd = 0: {base['corner_deviation_um']:.3g})",
-               abs(kd10["corner_deviation_um"] - base["corner_deviation_um"])
-               <= 0.1 * base["corner_deviation_um"] + 1e-9, "agree within 10 %"),
-        _entry("Y deviation, Kd 10 + Kff 0.1 [um]", y1, f"reduced (Kff 0: {y0:.3g})",
-               y1 < 0.99 * y0 if has_y else None,
-               "agree if 1 % lower" + ("" if has_y else "; no Y deviation with Kff 0")),
-        _entry("Y deviation, Kd 10 + Kff 0.08 [um]", y08, f"lowest (Kff 0.1: {y1:.3g})",
-               y08 < 0.99 * min(y1, y0) if has_y else None,
-               "agree if 1 % below both Kff 0 and 0.1; Kff is a % of F Umax/Fmax (3.23): "
-               f"Kff = 0.08 is {ff08_pct:.2g} % of the ideal feed-forward"),
-    ]
-    return out

@@ -1,0 +1,98 @@
+"""In-position check after rapid moves: how long the CNC waits before the cut starts.
+
+A Fanuc-type CNC ends a rapid (G0) block with an *in-position check*: the next block
+starts only when the position deviation (following error) of every axis is within the
+in-position width. Without it the cut would start while the axes still lag behind the
+rapid move, and the first millimetres of the cut would be off the path by that lag.
+
+The wait depends on the servo loop, so it comes from simulation, in two passes
+(:func:`plan_with_in_position`):
+
+1. the program is planned with a probe standstill of ``probe_s`` after every rapid move
+   that is followed by a feed move (directly or after dwells) and simulated;
+2. after each such rapid, the wait is the time from the end of its reference until the
+   first CNC sample at which both axes are within the band (the next block starts there);
+   the program is planned again with those waits (:func:`feeddrive.plan.plan_program`,
+   ``waits_s``).
+
+Every piece of motion before a wait is the same in both passes (the axes start each
+rapid at rest), so the second pass reaches the band when the first did. A band the axes
+never reach — with Coulomb friction a P position loop stops anywhere inside its dead
+band, tens of µm on the thesis machine — is refused (a real CNC would wait forever).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from feeddrive.errors import ComputationError, InputError
+
+__all__ = ["rapids_before_feed", "in_position_waits", "plan_with_in_position"]
+
+PROBE_S = 2.0
+
+
+def rapids_before_feed(program: Any) -> list[int]:
+    """Indices (in ``program.moves``) of the rapid moves whose next move is a feed move."""
+    moves = program.moves
+    return [i for i in range(len(moves) - 1) if moves[i].rapid and not moves[i + 1].rapid]
+
+
+def in_position_waits(sim: Any, rapids: list[int], *, band_um: float,
+                      probe_s: float) -> dict[int, float]:
+    """The in-position wait after each of ``rapids`` [s], from a run probed with
+    standstills of ``probe_s`` after them (see the module docstring).
+
+    Raises
+    ------
+    ComputationError
+        An axis does not come within the band during the probe (naming the line and
+        where the axes stopped).
+    """
+    if not (math.isfinite(band_um) and band_um > 0):
+        raise InputError(f"--in-position-um: expected a band > 0 µm, got {band_um!r}")
+    t = sim.reference.t_s
+    fe = np.abs(sim.following_error_um)            # (2, K)
+    worst = np.max(fe, axis=0)
+    waits = {}
+    for k in rapids:
+        pm = sim.plan.moves[k]
+        t_end = pm.t_end_s
+        window = np.flatnonzero((t >= t_end - 1e-12) & (t <= t_end + probe_s + 1e-12))
+        inside = window[worst[window] <= band_um]
+        if inside.size == 0:
+            last = window[-1] if window.size else int(np.searchsorted(t, t_end))
+            raise ComputationError(
+                f"in-position band {band_um:g} µm not reached within {probe_s:g} s after the "
+                f"rapid move at line {pm.move.line}: X stops {fe[0, last]:.1f} µm, Y "
+                f"{fe[1, last]:.1f} µm off (the dead band of the P loop with friction); "
+                "widen --in-position-um")
+        # the next block starts at the sample that found the axes in position
+        waits[k] = max(float(t[inside[0]] - t_end), 0.0)
+    return waits
+
+
+def plan_with_in_position(program: Any, machine: Any, *, band_um: float,
+                          simulate: Any, in_position_s: float = 0.0,
+                          probe_s: float = PROBE_S) -> tuple[Any, dict[str, Any]]:
+    """Plan ``program`` with the in-position waits for ``band_um`` (two passes).
+
+    ``simulate(plan)`` runs the program simulation of a plan (the caller's settings:
+    gains, ideal, split). Returns the plan and a JSON-safe summary: ``band_um``,
+    ``probe_s`` and ``waits`` (``line``, ``move``, ``wait_s`` per rapid move).
+    """
+    from feeddrive.plan import plan_program
+
+    rapids = rapids_before_feed(program)
+    probe = plan_program(program, machine, in_position_s=in_position_s,
+                         waits_s={k: probe_s for k in rapids})
+    waits = in_position_waits(simulate(probe), rapids, band_um=band_um, probe_s=probe_s)
+    plan = plan_program(program, machine, in_position_s=in_position_s, waits_s=waits)
+    moves = program.moves
+    return plan, {"band_um": band_um, "probe_s": probe_s,
+                  "waits": [{"line": moves[k].line, "move": k, "wait_s": w}
+                            for k, w in waits.items()],
+                  "total_wait_s": float(sum(waits.values()))}

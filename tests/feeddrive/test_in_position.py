@@ -1,0 +1,94 @@
+"""feeddrive.in_position: the in-position wait after rapid moves, against the slow pole of
+the position loop, and its refusal of a band inside the friction dead band."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from feeddrive.cli import cli
+from feeddrive.errors import ComputationError
+from feeddrive.gcode import parse_gcode
+from feeddrive.in_position import plan_with_in_position, rapids_before_feed
+from feeddrive.params import load_machine
+from feeddrive.plan import sample_plan
+from feeddrive.program_sim import simulate_program
+from feeddrive.simulate import drives_from_machine
+
+KP = 2730.7
+# a rapid of 100 mm along X, then the cut starts at once (no pierce dwell)
+PROGRAM = "G21 G90 G0 X100\nM3 S1\nG1 X110 F2000\nM5\nG0 X0 Y50\nG4 P0.3\nG1 Y60\nM5\n"
+
+
+@pytest.fixture(scope="module")
+def machine():
+    return load_machine("mazak-stx48")
+
+
+@pytest.fixture(scope="module")
+def overdamped():
+    # the rotor's inertia made negligible: tau = 3.35 ms (screw and table), Kv tau = 0.146,
+    # two real poles (the preset's full inertia gives Kv tau = 0.27, a complex pair)
+    return load_machine("mazak-stx48", overrides=["axes.x.motor.j_kgm2=1e-9",
+                                                  "axes.y.motor.j_kgm2=1e-9"])
+
+
+def runner(machine, **kw):
+    return lambda plan: simulate_program(plan, sample_plan(plan, ts_s=machine.cnc.ts_s),
+                                         machine, kp=KP, **kw)
+
+
+def test_rapids_before_feed():
+    prog = parse_gcode(PROGRAM)
+    # moves: G0 X100, G1 X110, G0 X0 Y50, G1 Y60 (the dwell is not a move)
+    assert rapids_before_feed(prog) == [0, 2]
+
+
+def test_waits_follow_the_slow_pole_of_the_loop(overdamped):
+    machine = overdamped
+    prog = parse_gcode(PROGRAM)
+    run = runner(machine, ideal=True)
+    waits = {}
+    for band in (5.0, 100.0):
+        plan, info = plan_with_in_position(prog, machine, band_um=band, simulate=run)
+        waits[band] = info["waits"][0]["wait_s"]
+        assert [w["line"] for w in info["waits"]] == [1, 5]
+        # the second pass starts the cut when the axes are within the band, not earlier
+        sim = run(plan)
+        t = sim.reference.t_s
+        k = int(np.flatnonzero(t >= plan.moves[1].t_start_s - 1e-12)[0])
+        worst = np.max(np.abs(sim.following_error_um), axis=0)
+        assert worst[k] <= band < worst[k - 1]
+    # after the stop the lag decays with the slow pole of s^2 tau + s + Kv = 0 (the
+    # fast one, ~-245 1/s, has died out): waits for two bands differ by ln(b2/b1)/|p1|
+    d = drives_from_machine(machine, axes=("x",), kp=KP, duty="cutting")
+    kv, tau = float(d.kv_per_s[0, 0]), float(d.tau_s[0, 0])
+    p1 = (-1 + math.sqrt(1 - 4 * kv * tau)) / (2 * tau)
+    expected = math.log(100.0 / 5.0) / -p1
+    # each wait ends on a 1 ms sample: the difference within 1 ms (+ 2 %)
+    assert waits[5.0] - waits[100.0] == pytest.approx(expected, abs=1e-3 + 0.02 * expected)
+
+
+def test_a_band_inside_the_friction_dead_band_is_refused(machine):
+    prog = parse_gcode(PROGRAM)
+    with pytest.raises(ComputationError, match=r"^in-position band 5 µm not reached within "
+                       r"2 s after the rapid move at line 1: X stops \d+\.\d µm"):
+        plan_with_in_position(prog, machine, band_um=5.0, simulate=runner(machine))
+
+
+def test_cli(tmp_path):
+    f = tmp_path / "p.nc"
+    f.write_text(PROGRAM)
+    res = CliRunner().invoke(cli, ["simulate", "program", str(f), "--kp", str(KP),
+                                   "--in-position-um", "60", "--json"])
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    ip = doc["in_position"]
+    assert ip["band_um"] == 60.0 and [w["line"] for w in ip["waits"]] == [1, 5]
+    assert ip["total_wait_s"] == pytest.approx(sum(w["wait_s"] for w in ip["waits"]))
+    assert doc["time"]["settle_s"] == pytest.approx(ip["total_wait_s"])
+    bad = CliRunner().invoke(cli, ["simulate", "program", str(f), "--in-position-um", "5"])
+    assert bad.exit_code == 4 and bad.stderr.startswith("feeddrive: error: in-position band")
+    assert bad.stderr.count("\n") == 1
