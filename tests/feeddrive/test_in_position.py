@@ -11,10 +11,10 @@ from click.testing import CliRunner
 from feeddrive.cli import cli
 from feeddrive.errors import ComputationError
 from feeddrive.gcode import parse_gcode
-from feeddrive.in_position import plan_with_in_position, rapids_before_feed
+from feeddrive.in_position import in_position_checks, plan_with_in_position
 from feeddrive.params import load_machine
 from feeddrive.plan import sample_plan
-from feeddrive.program_sim import simulate_program
+from feeddrive.program_sim import feature_table, simulate_program
 from feeddrive.simulate import drives_from_machine
 
 KP = 2730.7
@@ -40,10 +40,35 @@ def runner(machine, **kw):
                                          machine, kp=KP, **kw)
 
 
-def test_rapids_before_feed():
+def test_checked_moves():
     prog = parse_gcode(PROGRAM)
     # moves: G0 X100, G1 X110, G0 X0 Y50, G1 Y60 (the dwell is not a move)
-    assert rapids_before_feed(prog) == [0, 2]
+    assert in_position_checks(prog) == {0: "rapid", 2: "rapid"}
+    g61 = parse_gcode("G21 G90 G0 X5\nG0 X0\nG1 X10 F1000\nG61 Y10\nX0\nG64 Y0\nX5 G9\nY5")
+    # a rapid before a rapid is not checked; G61 feed moves are; G9 for its block only
+    assert in_position_checks(g61) == {1: "rapid", 3: "exact-stop", 4: "exact-stop",
+                                       6: "exact-stop"}
+
+
+def test_exact_stop_corners_are_turned_in_position(machine):
+    # a square in G61: without the check the second axis starts when the first one's
+    # reference stops, while the axis itself still lags; with it, within the band
+    text = "G21 G90 G61\nG0 X0 Y0\nM3 S1\nG4 P0.5\nG1 X20 F3000\nY20\nX0\nY0\nM5\n"
+    prog = parse_gcode(text)
+    run = runner(machine, ideal=True)
+    from feeddrive.plan import plan_program
+
+    plain = feature_table(run(plan_program(prog, machine)))
+    plan, info = plan_with_in_position(prog, machine, band_um=5.0, simulate=run)
+    checked = feature_table(run(plan))
+    assert [w["after"] for w in info["waits"]] == ["exact-stop"] * 3
+    dev = [abs(f["deviation_um"]) for f in checked if f["feature"] == "corner"]
+    dev0 = [abs(f["deviation_um"]) for f in plain if f["feature"] == "corner"]
+    assert len(dev) == len(dev0) == 4   # three turned, one where the square closes
+    # turned within the band (the first axis is in position when the second starts,
+    # whose own lag runs along the new segment: measured 0.8-1.2 µm); without the check
+    # the path leaves the corner by min(Y's travel, X's remaining lag): 12-14 µm
+    assert max(dev[:3]) <= 5.0 and min(dev0[:3]) > 10.0
 
 
 def test_waits_follow_the_slow_pole_of_the_loop(overdamped):
@@ -87,6 +112,7 @@ def test_cli(tmp_path):
     doc = json.loads(res.stdout)
     ip = doc["in_position"]
     assert ip["band_um"] == 60.0 and [w["line"] for w in ip["waits"]] == [1, 5]
+    assert [w["after"] for w in ip["waits"]] == ["rapid", "rapid"]
     assert ip["total_wait_s"] == pytest.approx(sum(w["wait_s"] for w in ip["waits"]))
     assert doc["time"]["settle_s"] == pytest.approx(ip["total_wait_s"])
     bad = CliRunner().invoke(cli, ["simulate", "program", str(f), "--in-position-um", "5"])
