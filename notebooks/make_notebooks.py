@@ -735,7 +735,7 @@ PROGRAM = [
     contour = PredictedContour(t_s=reference.t_s, x_ref_mm=reference.x_mm,
                                y_ref_mm=reference.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
                                segment=reference.segment, contour_error_um=sim.contour_error_um,
-                               source="testpart1.nc (simulated)")
+                               cut=sim.cutting, source="testpart1.nc (simulated)")
     comparison = compare(on_cmm, contour)
     doc = comparison.to_dict()
     al = doc["alignment"]
