@@ -90,19 +90,42 @@ class OneLineUsageError(click.UsageError):
     """A usage error printed on one line (``prog cmd: error: message (see 'prog cmd --help')``)
     instead of click's usage synopsis, hint line and error line; exit 2."""
 
+    command_path = ""
+
     def show(self, file: Any = None) -> None:
-        path = self.ctx.command_path if self.ctx is not None else "error"
-        hint = f" (see '{path} --help')" if self.ctx is not None else ""
-        click.echo(f"{path}: error: {_one_line(self.format_message())}{hint}", err=True,
-                   file=file)
+        path = self.ctx.command_path if self.ctx is not None else self.command_path
+        click.echo(f"{path}: error: {_one_line(self.format_message())} (see '{path} --help')",
+                   err=True, file=file)
 
 
-def _one_line_usage(exc: click.UsageError) -> OneLineUsageError:
-    if isinstance(exc, OneLineUsageError):
+def _one_line_usage(exc: click.UsageError, command_path: str) -> click.UsageError:
+    """``exc`` as a :class:`OneLineUsageError`; ``command_path`` names the command when
+    click gives the error no context (an option missing its value). A group called
+    without its subcommand keeps click's help text."""
+    no_args = getattr(click.exceptions, "NoArgsIsHelpError", ())
+    if isinstance(exc, OneLineUsageError) or (no_args and isinstance(exc, no_args)):
         return exc
     new = OneLineUsageError(exc.format_message(), exc.ctx)
     new.exit_code = exc.exit_code
+    new.command_path = command_path
     return new
+
+
+_WORDS = "laserkit.words"
+
+
+def _deepest_path(ctx: click.Context) -> str:
+    """The command path of the subcommand being parsed (click keeps no context for an
+    option without its value): the group's path plus the subcommand names on the line
+    (as :meth:`ToolkitGroup.parse_args` left them)."""
+    path = ctx.command_path
+    cmd: Any = ctx.command
+    for word in ctx.meta.get(_WORDS, ()):
+        sub = cmd.get_command(ctx, word) if isinstance(cmd, click.Group) else None
+        if sub is None:
+            break
+        path, cmd = f"{path} {word}", sub
+    return path
 
 
 class ToolkitGroup(click.Group):
@@ -138,18 +161,24 @@ class ToolkitGroup(click.Group):
         module = importlib.import_module(f"{self._commands_package}.{module_name}")
         return module.command
 
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        rest = super().parse_args(ctx, args)
+        # the subcommand words (click keeps the first apart), for _deepest_path
+        ctx.meta[_WORDS] = [*getattr(ctx, "_protected_args", []), *rest]
+        return rest
+
     def make_context(self, info_name: str | None, args: list[str],
                      parent: click.Context | None = None, **extra: Any) -> click.Context:
         try:
             return super().make_context(info_name, args, parent=parent, **extra)
         except click.UsageError as exc:
-            raise _one_line_usage(exc) from None
+            raise _one_line_usage(exc, info_name or self.name or "") from None
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
         except click.UsageError as exc:
-            raise _one_line_usage(exc) from None
+            raise _one_line_usage(exc, _deepest_path(ctx)) from None
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except KeyboardInterrupt:

@@ -62,11 +62,23 @@ def test_unknown_subcommand_is_usage_error(prog):
      "(see 'metro compare --help')\n"),
     ("nesting", ["quote", "--no-such"], "nesting quote: error: No such option '--no-such'. "
      "(see 'nesting quote --help')\n"),
+    # click gives an option without its value no context: the path comes from the line
+    ("metro", ["report", "x.csv", "--corner"], "metro report: error: Option '--corner' "
+     "requires an argument. (see 'metro report --help')\n"),
+    ("feeddrive", ["machine", "show", "--preset"], "feeddrive machine show: error: Option "
+     "'--preset' requires an argument. (see 'feeddrive machine show --help')\n"),
 ])
 def test_usage_errors_of_subcommands_are_one_line(prog, args, message):
     result = CliRunner().invoke(_group(prog), args)
     assert result.exit_code == 2
     assert result.stderr == message
+
+
+def test_a_group_without_its_subcommand_shows_its_help():
+    result = CliRunner().invoke(_group("feeddrive"), ["study"])
+    assert result.exit_code == 2
+    assert result.output.startswith("Usage: feeddrive study [OPTIONS] COMMAND [ARGS]...")
+    assert "positioning" in result.output
 
 
 @pytest.mark.parametrize("prog", PROGS)
