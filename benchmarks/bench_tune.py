@@ -10,8 +10,9 @@ records).
 Baseline, measured in this process: the same sets one at a time through the
 simulator's single-run path (``simulate`` with B = 1, engine "auto" -> the compiled
 loop) plus the same measure: its cost is the per-call overhead (set-up, metrics,
-contour measure), which the sweep shares among the sets of a chunk. Only ``--sample`` single runs are timed and the time is
-**extrapolated** linearly to all sets (the single-run cost does not depend on the set).
+contour measure), which the sweep shares among the sets of a chunk. Only ``--sample``
+single runs are timed and the time is **extrapolated** linearly to all sets (the
+single-run cost does not depend on the set).
 
 Run: ``python benchmarks/bench_tune.py [--sets 10000] [--chunk 256] [--sample 20]
 [--backend serial|process] [--workers 2]``.

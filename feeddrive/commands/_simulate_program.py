@@ -36,6 +36,10 @@ def feature_summary(features: list[dict[str, Any]]) -> dict[str, Any]:
         return max(vals, key=abs) if vals else None
 
     arcs = [f for f in features if f["feature"] == "arc"]
+    # corners of closed contours, in the material convention (+ undercut, - overcut)
+    mat = [f["deviation_material_um"] for f in features if f["feature"] == "corner"
+           and f.get("corner_kind") in ("outer", "inner")
+           and f.get("deviation_material_um") is not None]
     return {
         "n_arcs": len(arcs),
         "n_corners": sum(f["feature"] == "corner" for f in features),
@@ -44,6 +48,13 @@ def feature_summary(features: list[dict[str, Any]]) -> dict[str, Any]:
         "worst_arc_roundness_um": max((f["roundness_um"] for f in arcs
                                        if not math.isnan(f["roundness_um"])), default=None),
         "worst_corner_deviation_um": worst("corner", "deviation_um"),
+        "n_outer_corners": sum(f.get("corner_kind") == "outer" for f in features),
+        "n_inner_corners": sum(f.get("corner_kind") == "inner" for f in features),
+        # the deepest cut into the part at a corner, and the most material left (>= 0 µm)
+        "max_corner_overcut_um": max([-m for m in mat if m < 0], default=0.0) if mat
+        else None,
+        "max_corner_undercut_um": max([m for m in mat if m > 0], default=0.0) if mat
+        else None,
         "worst_straight_deviation_um": worst("straight", "max_deviation_um"),
     }
 
@@ -84,7 +95,16 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f" roundness {_f(fs['worst_arc_roundness_um'])} µm), {fs['n_corners']} corners "
         f"(worst {_f(fs['worst_corner_deviation_um'])} µm), {fs['n_straights']} straights "
         f"(worst {_f(fs['worst_straight_deviation_um'])} µm)",
-    ] + _verdict_lines(doc.get("verdict"))
+    ] + _material_lines(fs) + _verdict_lines(doc.get("verdict"))
+
+
+def _material_lines(fs: dict[str, Any]) -> list[str]:
+    if fs.get("max_corner_overcut_um") is None:
+        return []
+    return [f"  corners of closed contours: {fs['n_outer_corners']} outer, "
+            f"{fs['n_inner_corners']} inner; cut into the part up to "
+            f"{fs['max_corner_overcut_um']:.2f} µm, material left up to "
+            f"{fs['max_corner_undercut_um']:.2f} µm"]
 
 
 def _verdict_lines(v: dict[str, Any] | None) -> list[str]:

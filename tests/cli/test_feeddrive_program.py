@@ -103,6 +103,15 @@ def test_simulate_program_json(small):
     assert [c["corner_kind"] for c in corners] == ["lead-in", "lead-in", "outer", "outer",
                                                    "outer", "outer"]
     assert [c["closing"] for c in corners] == [False] * 5 + [True]
+    # in the material convention: the three corners turned at feed are cut into (the
+    # lag rounds them: overcut); at the closing one, where the lead-in joins, the tool
+    # comes out of the lead-in's right turn below the first edge, in the scrap: that
+    # edge keeps material there (undercut)
+    assert fs["n_outer_corners"] == 4 and fs["n_inner_corners"] == 0
+    turned = [c["deviation_material_um"] for c in corners[2:5]]
+    assert all(m < 0 for m in turned) and corners[5]["deviation_material_um"] > 0
+    assert fs["max_corner_overcut_um"] == pytest.approx(-min(turned))
+    assert fs["max_corner_undercut_um"] == pytest.approx(corners[5]["deviation_material_um"])
     corner_max = max(abs(f["deviation_um"]) for f in doc["features"]
                      if f["feature"] == "corner")
     assert abs(fs["worst_corner_deviation_um"]) == corner_max
