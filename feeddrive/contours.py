@@ -11,9 +11,11 @@ the material lies on decides what a corner and a deviation mean for the part:
   material (**undercut**).
 
 Topology (:func:`cut_contours`). A *chain* is a run of consecutive cutting moves, each
-starting where the previous one ends. Its *loop* is the part of it that closes: from the
-first move whose start point is met again by a later move's end point, to that move
-(within ``tol_mm``); what comes before is the lead-in, what comes after the lead-out. A
+starting where the previous one ends. Its *loop* is the part of it that closes: the
+first move whose end point meets the start point of an earlier move of the chain (or its
+own, for a full circle), back to the earliest such move (within ``tol_mm``; a grid of
+start points keeps this linear in the chain's length); what comes before is the
+lead-in, what comes after the lead-out. A
 loop's orientation is the sign of its enclosed area (shoelace formula over the path,
 arcs densified); it is a **hole** when it lies inside an odd number of the other loops
 (even-odd nesting: an island inside a hole is material again). The material is inside an
@@ -126,6 +128,29 @@ def _close(a: tuple[float, float], b: tuple[float, float], tol_mm: float) -> boo
     return math.hypot(a[0] - b[0], a[1] - b[1]) <= tol_mm
 
 
+def _loop(segments: Sequence[Any], chain: list[int], tol_mm: float) -> tuple[int, ...]:
+    """The loop of a chain (module docstring), found with a grid of start points."""
+    cell = max(tol_mm, 1e-9)
+    starts: dict[tuple[int, int], list[int]] = {}
+
+    def key(p: tuple[float, float]) -> tuple[int, int]:
+        return int(math.floor(p[0] / cell)), int(math.floor(p[1] / cell))
+
+    for m, i in enumerate(chain):
+        seg = segments[i]
+        kx, ky = key(seg.start_mm)
+        starts.setdefault((kx, ky), []).append(m)
+        end = seg.end_mm
+        ex, ey = key(end)
+        found = [k for dx in (-1, 0, 1) for dy in (-1, 0, 1)
+                 for k in starts.get((ex + dx, ey + dy), ())
+                 if (k < m or getattr(seg, "is_full_circle", False))
+                 and _close(segments[chain[k]].start_mm, end, tol_mm)]
+        if found:
+            return tuple(chain[min(found):m + 1])
+    return ()
+
+
 def cut_contours(segments: Sequence[Any], cutting: Sequence[bool], *,
                  tol_mm: float = 1e-3) -> list[CutContour]:
     """The chains of consecutive cutting moves, their loops, holes and material sides.
@@ -153,27 +178,23 @@ def cut_contours(segments: Sequence[Any], cutting: Sequence[bool], *,
             chains[-1].append(i)
         else:
             chains.append([i])
-    loops: list[tuple[int, ...]] = []
-    for ch in chains:
-        loop: tuple[int, ...] = ()
-        for k, i in enumerate(ch):     # the first move whose start a later move's end meets
-            end = next((m for m in range(k, len(ch))
-                        if _close(segments[ch[m]].end_mm, segments[i].start_mm, tol_mm)
-                        and (m > k or getattr(segments[i], "is_full_circle", False))), None)
-            if end is not None:
-                loop = tuple(ch[k:end + 1])
-                break
-        loops.append(loop)
+    loops = [_loop(segments, ch, tol_mm) for ch in chains]
     polys = [_polyline(segments, lp) if lp else None for lp in loops]
+    ok = [p is not None and len(p) >= 3 for p in polys]
+    # a loop can only be inside another whose bounding box holds its own
+    box = np.array([[*p.min(axis=0), *p.max(axis=0)] if good else [np.nan] * 4
+                    for p, good in zip(polys, ok, strict=True)]).reshape(-1, 4)
     out = []
-    for ch, lp, poly in zip(chains, loops, polys, strict=True):
-        if poly is None or len(poly) < 3:
+    for j, (ch, lp, poly) in enumerate(zip(chains, loops, polys, strict=True)):
+        if not ok[j]:
             out.append(CutContour(moves=tuple(ch), loop=(), area_mm2=0.0, hole=None,
                                   material_side=None))
             continue
         area = _area(poly)
-        depth = sum(_inside(poly[0], other) for other in polys
-                    if other is not None and other is not poly and len(other) >= 3)
+        holds = ((box[:, 0] <= box[j, 0]) & (box[:, 1] <= box[j, 1])
+                 & (box[:, 2] >= box[j, 2]) & (box[:, 3] >= box[j, 3]))
+        holds[j] = False
+        depth = sum(_inside(poly[0], polys[o]) for o in np.flatnonzero(holds))
         hole = depth % 2 == 1
         ccw = area > 0
         side = "left" if ccw != hole else "right"
