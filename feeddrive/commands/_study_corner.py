@@ -31,6 +31,7 @@ UNITS = {
     "leg_mm": "mm", "feed_mm_min": "mm/min", "accel_mm_s2": "mm/s2", "kp": "bit/mm",
     "td_s": "s", "ff_percent": "%", "natural_frequency_hz": "Hz", "steady_lag_um": "um",
     "first_order_corner_um": "um", "sampled_first_order_corner_um": "um",
+    "in_position_um": "um", "in_position_wait_s": "s",
 }
 
 
@@ -55,7 +56,9 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
             f"  {run['mode']}: corner deviation {run['corner_deviation_um']:.4g} um (cut "
             f"{run['corner_cut_um']:.4g}, overshoot beyond leg 2 {run['overshoot_um']:.4g}); "
             f"oscillation {run['oscillation_count']} reversals, amplitude "
-            f"{run['oscillation_amplitude_um']:.4g} um",
+            f"{run['oscillation_amplitude_um']:.4g} um"
+            + (f"; in-position wait {run['in_position_wait_s'] * 1e3:.4g} ms"
+               if run.get("in_position_wait_s") is not None else ""),
             f"    axis deviation x {ad['x']['extreme']:.4g} um ({ad['x']['sense']}), y "
             f"{ad['y']['extreme']:.4g} um ({ad['y']['sense']}); following error max x "
             f"{run['following_error_um']['x_max']:.4g}, y {run['following_error_um']['y_max']:.4g}"
@@ -97,6 +100,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--accel", "accel_mm_s2", type=float, default=None,
               help="Path acceleration [mm/s2]; default: the preset's cutting acceleration; "
                    "'inf': feed steps.")
+@click.option("--in-position-um", type=click.FloatRange(min=0.0, min_open=True),
+              default=None,
+              help="Exact stop with an in-position check (G61): the second block starts "
+                   "when both axes are within this band [µm]; default: when the first "
+                   "block's reference has stopped (the thesis).")
 @ideal_option
 @inertia_option("motor")
 @json_option
@@ -105,7 +113,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm_min: float,
             kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
             td_s: float | None, ff_percent: float | None, kpy: float | None, inner: bool,
-            mode: str, leg_mm: float, accel_mm_s2: float | None, ideal: bool, inertia: str,
+            mode: str, leg_mm: float, accel_mm_s2: float | None,
+            in_position_um: float | None, ideal: bool, inertia: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.studies.corner import CornerSettings, corner_study
 
@@ -116,7 +125,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm
     settings = CornerSettings(feed_mm_min=feed_mm_min, kp=gains["kp"], kpy=kpy, kd=gains["kd"],
                               kff=gains["kff"], corner="inner" if inner else "outer",
                               mode=mode, leg_mm=leg_mm, accel_mm_s2=accel_mm_s2, ideal=ideal,
-                              inertia=inertia)
+                              inertia=inertia, in_position_um=in_position_um)
     check_stable(machine, kp=gains["kp"], kpy=kpy, kd=gains["kd"], kff=gains["kff"],
                  inertia=inertia, ideal=ideal)
     study = corner_study(machine, settings, progress=progress_wanted(ctx))

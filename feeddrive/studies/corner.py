@@ -16,7 +16,9 @@ Reference (what the CNC commands, sampled at ``t_k = k Ts``)
     the preset, 0.25 m/s² on the ST-X48), decelerating to zero at the corner. The
     second block starts on the first CNC period at or after the first block's reference
     has stopped ("the movement for the Y axis starts immediately after the X axis
-    finishes"); no in-position wait.
+    finishes"); no in-position wait. With ``in_position_um`` (a Fanuc G61 in-position
+    check) it starts at the first sample with both axes within that band, per
+    controller set (``in_position_wait_s`` in each run).
 ``continuous`` (G64 without look-ahead)
     One trapezoidal feed profile along the whole polyline (length 2L, acceleration the
     smaller of the two axes'); at the corner the feed keeps its value and only the
@@ -109,6 +111,8 @@ THESIS_KP = 20480.0
 THESIS_FEED = 15000.0
 _THRESH_FRACTION = 0.05
 _THRESH_MIN_UM = 1e-3
+#: the standstill at the corner of the first pass that finds the in-position waits [s]
+IN_POSITION_PROBE_S = 2.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -137,6 +141,12 @@ class CornerSettings:
         Inertia of the speed loop (as in the circle study; "motor": tau = 3.0 ms).
     dwell_s : float, optional
         Standstill simulated after the end (default ``max(0.02, 10 / min Kv)``).
+    in_position_um : float, optional
+        Exact stop with an in-position check (Fanuc G61): the second block starts when
+        both axes are within this band [µm], found per controller set by a first
+        simulation with a probe standstill (:data:`IN_POSITION_PROBE_S`) at the corner.
+        None (default): the thesis's reading, the second block starts when the first
+        block's reference has stopped.
     """
 
     feed_mm_min: float = THESIS_FEED
@@ -151,6 +161,7 @@ class CornerSettings:
     ideal: bool = False
     inertia: str = "motor"
     dwell_s: float | None = None
+    in_position_um: float | None = None
 
     def __post_init__(self) -> None:
         for name, valid in (("corner", CORNERS), ("mode", MODES), ("inertia", INERTIAS)):
@@ -167,6 +178,7 @@ class CornerSettings:
         if a is not None and not (a > 0 and not math.isnan(a)):
             raise InputError(f"accel_mm_s2: must be > 0 (or inf for feed steps), got {a!r}")
         nonnegative("dwell_s", self.dwell_s, optional=True)
+        positive("in_position_um", self.in_position_um, optional=True)
 
     @property
     def modes(self) -> tuple[str, ...]:
@@ -177,7 +189,7 @@ class CornerSettings:
         """JSON-safe (an infinite acceleration as the string "inf")."""
         out = {k: getattr(self, k) for k in (
             "feed_mm_min", "kp", "kpy", "kd", "kff", "corner", "mode", "leg_mm",
-            "accel_mm_s2", "ideal", "inertia", "dwell_s")}
+            "accel_mm_s2", "ideal", "inertia", "dwell_s", "in_position_um")}
         if out["accel_mm_s2"] is not None and math.isinf(out["accel_mm_s2"]):
             out["accel_mm_s2"] = "inf"
         return out
@@ -372,11 +384,23 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
         ay_mm = machine.axis("y").load.cutting_accel_m_s2 * 1000.0
     else:
         ax_mm = ay_mm = float(st.accel_mm_s2)
-    refs = {m: corner_reference(m, leg_mm=leg, feed_mm_min=st.feed_mm_min,
-                                accel_x_mm_s2=ax_mm, accel_y_mm_s2=ay_mm, ts_s=ts)
+    nset = len(sets)
+
+    def reference(mode: str, wait: int = 0) -> dict[str, Any]:
+        return corner_reference(mode, leg_mm=leg, feed_mm_min=st.feed_mm_min,
+                                accel_x_mm_s2=ax_mm, accel_y_mm_s2=ay_mm, ts_s=ts,
+                                wait_samples=wait)
+
+    # refs[mode][set]: one reference per controller set (they differ only by the
+    # in-position wait of the exact stop)
+    waits = [0] * nset
+    if st.in_position_um is not None and "exact-stop" in st.modes:
+        waits = _in_position_waits(drives, reference, st, ts)
+    refs = {m: [reference(m, waits[i] if m == "exact-stop" else 0) for i in range(nset)]
             for m in st.modes}
     dwell = st.dwell_s if st.dwell_s is not None else max(0.02, 10.0 / float(np.min(kv)))
-    k_n = max(r["position_mm"].shape[1] for r in refs.values()) + int(math.ceil(dwell / ts))
+    k_n = max(r["position_mm"].shape[1] for rs in refs.values() for r in rs) \
+        + int(math.ceil(dwell / ts))
 
     def padded(arr: NDArray, hold: bool) -> NDArray:
         extra = k_n - arr.shape[-1]
@@ -384,11 +408,10 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
             arr.shape[:-1] + (extra,))
         return np.concatenate([arr, tail], axis=-1)
 
-    nset = len(sets)
-    ref_all = np.concatenate([np.broadcast_to(padded(refs[m]["position_mm"], True),
-                                              (nset, 2, k_n)) for m in st.modes])
-    vel_all = np.concatenate([np.broadcast_to(padded(refs[m]["velocity_mm_s"], False),
-                                              (nset, 2, k_n)) for m in st.modes])
+    ref_all = np.concatenate([np.stack([padded(r["position_mm"], True) for r in refs[m]])
+                              for m in st.modes])
+    vel_all = np.concatenate([np.stack([padded(r["velocity_mm_s"], False) for r in refs[m]])
+                              for m in st.modes])
     big = DriveArrays.stack([drives] * len(st.modes))
     res = simulate(big, ref_all, ts_s=ts, velocity_mm_s=vel_all, ideal=st.ideal,
                    progress=progress)
@@ -398,9 +421,10 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
     runs = []
     docs: dict[str, dict[str, Any]] = {}
     for mi, mode in enumerate(st.modes):
-        seg = padded(refs[mode]["segment"].astype(float), True).astype(np.int64)
-        kc = refs[mode]["corner_index"]
         for si, (label, _, _, kd_v, kff_v) in enumerate(sets):
+            ref = refs[mode][si]
+            seg = padded(ref["segment"].astype(float), True).astype(np.int64)
+            kc = ref["corner_index"]
             b = mi * nset + si
             pos = res.position_mm[b].T.copy()
             ce_um, element = _corner_contour_error(pos, path, leg)
@@ -413,11 +437,13 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
                   "following_error_um": res.following_error_um[b].T.copy(),
                   "current_a": res.current_a[b].T.copy(), "contour_error_um": ce_um,
                   "element": element, "segment": seg, "zone": zone}
-            summ = _measure(kw, leg=leg, corner=st.corner, corner_speed=refs[mode][
+            summ = _measure(kw, leg=leg, corner=st.corner, corner_speed=ref[
                 "corner_speed_mm_s"], metrics={
                     "peak": res.metrics.peak_current_a[b],
                     "limited": res.metrics.current_limit_reached[b],
                     "overshoot": res.metrics.overshoot_um[b]})
+            summ["in_position_wait_s"] = (waits[si] * ts if mode == "exact-stop"
+                                          and st.in_position_um is not None else None)
             runs.append(CornerRun(summary=summ, **kw))
             docs.setdefault(_key(mode), {"requested": None, "sweep": []})
             if label == "requested":
@@ -441,7 +467,7 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
         "ff_percent": {a: kff_req * per_kff[i] for i, a in enumerate("xy")},
         "ff_percent_per_kff": {a: per_kff[i] for i, a in enumerate("xy")},
     }
-    v_cont = refs["continuous"]["corner_speed_mm_s"] if "continuous" in refs else v
+    v_cont = refs["continuous"][0]["corner_speed_mm_s"] if "continuous" in refs else v
     closed = {
         "steady_lag_um": {"x": v / float(kv[0]) * 1000.0, "y": v / float(kv[1]) * 1000.0},
         "corner_speed_mm_s": v_cont,
@@ -468,6 +494,32 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
     summary["thesis"] = thesis_comparison(summary, st)
     return CornerStudy(settings=st, machine=machine.name, leg_mm=leg,
                        imax_a=float(drives.imax_a[0, 0]), runs=tuple(runs), summary=summary)
+
+
+def _in_position_waits(drives: Any, reference: Any, st: CornerSettings,
+                       ts: float) -> list[int]:
+    """Periods each controller set waits at the exact-stop corner until both axes are
+    within ``st.in_position_um`` (first pass, probe standstill at the corner)."""
+    from feeddrive.errors import ComputationError
+    from feeddrive.simulate import simulate
+
+    n_probe = int(math.ceil(IN_POSITION_PROBE_S / ts))
+    probe = reference("exact-stop", n_probe)
+    k1 = probe["corner_index"] - n_probe       # the first block's reference has stopped
+    res = simulate(drives, probe["position_mm"], ts_s=ts, velocity_mm_s=probe["velocity_mm_s"],
+                   ideal=st.ideal)
+    worst = np.max(np.abs(res.following_error_um[:, :, k1:k1 + n_probe + 1]), axis=1)
+    out = []
+    for b in range(worst.shape[0]):
+        inside = np.flatnonzero(worst[b] <= st.in_position_um)
+        if inside.size == 0:
+            fe = res.following_error_um[b, :, k1 + n_probe]
+            raise ComputationError(
+                f"in_position_um: the band {st.in_position_um:g} µm is not reached within "
+                f"{IN_POSITION_PROBE_S:g} s at the corner: X stops {abs(fe[0]):.1f} µm, Y "
+                f"{abs(fe[1]):.1f} µm off (the dead band of the P loop with friction)")
+        out.append(int(inside[0]))
+    return out
 
 
 def _corner_contour_error(pos: NDArray[np.float64], path: list, leg: float

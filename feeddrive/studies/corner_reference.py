@@ -42,8 +42,12 @@ def _feed_profile(distance_mm: float, v: float, a: float, ts: float
 
 
 def corner_reference(mode: str, *, leg_mm: float, feed_mm_min: float, accel_x_mm_s2: float,
-                     accel_y_mm_s2: float, ts_s: float) -> dict[str, Any]:
+                     accel_y_mm_s2: float, ts_s: float, wait_samples: int = 0
+                     ) -> dict[str, Any]:
     """Sampled reference of the two blocks (module docstring).
+
+    ``wait_samples`` (exact stop only): periods the CNC waits at the corner after the
+    first block's reference has stopped (an in-position check) before the second starts.
 
     Returns
     -------
@@ -57,13 +61,17 @@ def corner_reference(mode: str, *, leg_mm: float, feed_mm_min: float, accel_x_mm
         raise InputError(f"mode: expected one of {', '.join(MODES[:2])}, got {mode!r}")
     v = feed_mm_min / 60.0
     big = leg_mm
+    if int(wait_samples) != wait_samples or wait_samples < 0:
+        raise InputError(f"wait_samples: expected an integer >= 0, got {wait_samples!r}")
+    wait = int(wait_samples)
     if mode == "exact-stop":
         s1, v1 = _feed_profile(big, v, accel_x_mm_s2, ts_s)
         s2, v2 = _feed_profile(big, v, accel_y_mm_s2, ts_s)
-        k1 = s1.size - 1  # the first sample at or after the X reference stops
-        x = np.concatenate([s1, np.full(s2.size - 1, big)])
+        # the first sample at or after the X reference stops, plus the wait
+        k1 = s1.size - 1 + wait
+        x = np.concatenate([s1, np.full(wait + s2.size - 1, big)])
         y = np.concatenate([np.zeros(k1), s2])
-        vx = np.concatenate([v1, np.zeros(s2.size - 1)])
+        vx = np.concatenate([v1, np.zeros(wait + s2.size - 1)])
         vy = np.concatenate([np.zeros(k1), v2])
         seg = (np.arange(x.size) >= k1).astype(np.int64)
         return {"position_mm": np.stack([x, y]), "velocity_mm_s": np.stack([vx, vy]),

@@ -21,7 +21,8 @@ RUN_KEYS = {
     "mode", "label", "kd", "kff", "corner_deviation_um", "corner_cut_um", "overshoot_um",
     "oscillation_count", "oscillation_amplitude_um", "oscillation_peaks_um",
     "oscillation_threshold_um", "axis_deviation_um", "following_error_um", "peak_current_a",
-    "current_limit_reached", "end_overshoot_um", "corner_time_s", "corner_speed_mm_s"}
+    "current_limit_reached", "end_overshoot_um", "corner_time_s", "corner_speed_mm_s",
+    "in_position_wait_s"}
 
 
 def test_json_document_both_modes():

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from feeddrive.contour import contour_error
-from feeddrive.errors import InputError
+from feeddrive.errors import ComputationError, InputError
 from feeddrive.params import load_machine
 from feeddrive.path import Line
 from feeddrive.studies.corner import (
@@ -280,3 +280,33 @@ def test_plots(ideal_both):
     assert np.allclose(ax.get_lines()[0].get_ydata(), run.following_error_um[:, 0])
     ax = pc.plot_corner_velocity(ideal_both)
     assert len(ax.get_lines()) == 4
+
+
+def test_exact_stop_with_an_in_position_check(machine):
+    base = dict(kp=2730.7, feed_mm_min=3000.0, ideal=True, mode="both")
+    plain = corner_study(machine, CornerSettings(**base))
+    checked = corner_study(machine, CornerSettings(**base, in_position_um=5.0))
+    run = checked.run("exact-stop")
+    wait = run.summary["in_position_wait_s"]
+    assert wait > 0 and plain.run("exact-stop").summary["in_position_wait_s"] is None
+    # the second block starts at the first sample with both axes within the band
+    kc = int(round(run.summary["corner_time_s"] / machine.cnc.ts_s))
+    worst = np.max(np.abs(run.following_error_um), axis=1)
+    assert worst[kc] <= 5.0 < worst[kc - 1]
+    assert run.summary["corner_time_s"] == pytest.approx(
+        plain.run("exact-stop").summary["corner_time_s"] + wait, abs=1e-12)
+    # the corner is turned with X in position: within the band (without: 23.8 µm)
+    assert run.summary["corner_deviation_um"] <= 5.0
+    assert plain.run("exact-stop").summary["corner_deviation_um"] > 4 * 5.0
+    # every controller set of the sweep gets its own wait; continuous mode has none
+    assert all(s["in_position_wait_s"] > 0 for s in checked.to_dict()["sweep"]["exact_stop"])
+    assert checked.run("continuous").summary["in_position_wait_s"] is None
+    assert checked.run("continuous").summary["corner_deviation_um"] == pytest.approx(
+        plain.run("continuous").summary["corner_deviation_um"], rel=1e-12)
+
+
+def test_in_position_band_inside_the_friction_dead_band(machine):
+    with pytest.raises(ComputationError, match="^in_position_um: the band 5 µm is not "
+                       r"reached within 2 s at the corner: X stops \d+\.\d µm"):
+        corner_study(machine, CornerSettings(kp=2730.7, feed_mm_min=3000.0,
+                                             in_position_um=5.0))
