@@ -52,6 +52,11 @@ def in_position_checks(program: Any) -> dict[int, str]:
     return out
 
 
+def _check_band(band_um: float) -> None:
+    if not (math.isfinite(band_um) and band_um > 0):
+        raise InputError(f"in-position band: expected a number > 0 µm, got {band_um!r}")
+
+
 def in_position_waits(sim: Any, checks: Any, *, band_um: float,
                       probe_s: float) -> dict[int, float]:
     """The in-position wait after each of the moves ``checks`` [s], from a run probed
@@ -63,8 +68,7 @@ def in_position_waits(sim: Any, checks: Any, *, band_um: float,
         An axis does not come within the band during the probe (naming the line and
         where the axes stopped).
     """
-    if not (math.isfinite(band_um) and band_um > 0):
-        raise InputError(f"--in-position-um: expected a band > 0 µm, got {band_um!r}")
+    _check_band(band_um)
     t = sim.reference.t_s
     fe = np.abs(sim.following_error_um)            # (2, K)
     worst = np.max(fe, axis=0)
@@ -99,6 +103,7 @@ def plan_with_in_position(program: Any, machine: Any, *, band_um: float,
     """
     from feeddrive.plan import plan_program
 
+    _check_band(band_um)      # before the first pass runs
     checks = in_position_checks(program)
     probe = plan_program(program, machine, in_position_s=in_position_s,
                          waits_s={k: probe_s for k in checks})
