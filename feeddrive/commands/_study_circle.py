@@ -83,7 +83,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--method", type=click.Choice(["exact", "euler", "taylor2", "taylor3", "tustin"]),
               default="exact", show_default=True, help="Reference-word method (A, B).")
 @click.option("--revolutions", type=float, default=1.0, show_default=True,
-              help="Length of the run in revolutions.")
+              help="Length of the evaluated run in revolutions; the simulation runs the "
+                   "start transient (10/Kv) longer.")
 @click.option("--accdec", type=click.Choice(["none", "exponential", "linear"]), default="none",
               show_default=True, help="Acc/dec filter after interpolation, per axis.")
 @click.option("--t1", "t1_s", type=float, default=0.0,
