@@ -364,8 +364,10 @@ def contour_error(
             signed[idx[better]] = d[better]
             undecided[idx[better]] = und[better]
             which[idx[better]] = i
-    if convention == "material" and material_side == "left":
-        signed = -signed
+    if convention == "material":
+        from feeddrive.contours import material_sign
+
+        signed = material_sign(material_side) * signed
     signed = signed + 0.0  # no negative zeros in reports
     return ContourError(error_mm=signed, element=which, convention=convention,
                         material_side=material_side, n_elements=m)

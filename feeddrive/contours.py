@@ -215,7 +215,8 @@ def corner_kind(turn_rad: float, material_side: str | None) -> str | None:
 def material_sign(material_side: str | None) -> float | None:
     """Factor from a ``left``-convention deviation (+ left of travel) to the material
     convention (+ away from the material: undercut, the part keeps material; - into it:
-    overcut); None when the side is not known."""
+    overcut); None when the side is not known. The one place of this rule
+    (:func:`feeddrive.contour.contour_error` uses it too)."""
     if material_side is None:
         return None
     return -1.0 if material_side == "left" else 1.0

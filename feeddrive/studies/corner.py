@@ -254,7 +254,10 @@ def _measure(run_kw: dict[str, Any], *, leg: float, corner: str, metrics: dict[s
     dev = float(np.max(np.abs(ez))) if ez.size else 0.0
     h = max(_THRESH_FRACTION * dev, _THRESH_MIN_UM)
     osc = oscillation(ez, threshold_um=h)
-    mat = -1.0 if corner == "outer" else 1.0  # material sign: outer = material on the left
+    from feeddrive.contours import material_sign
+
+    # the path turns left: an outer corner has the material on the left (inside the turn)
+    mat = material_sign("left" if corner == "outer" else "right")
     axis_dev = {}
     for axis, element in (("x", 1), ("y", 0)):
         sel = zone & (el == element)
