@@ -13,6 +13,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from feeddrive.errors import InputError
 from feeddrive.plant import DriveArrays
@@ -123,3 +125,35 @@ def test_compiled_engine_refuses_inductance():
         simulate(d, back_and_forth()[0], ts_s=TS, engine="compiled")
     # "auto" takes the vector engine for L > 0
     assert simulate(d, back_and_forth()[0][:50], ts_s=TS).position_mm.shape == (1, 1, 50)
+
+
+@settings(max_examples=40, deadline=None)
+@given(kp_scale=st.floats(0.05, 3.0), kd=st.floats(0.0, 3.0), kff=st.floats(0.0, 50.0),
+       imax=st.floats(2.0, 150.0), preload=st.floats(0.0, 3.0), j_scale=st.floats(0.2, 5.0),
+       delay=st.integers(0, 3), substeps=st.integers(1, 5),
+       flags=st.tuples(*[st.booleans()] * 5), amp=st.floats(0.5, 40.0))
+def test_compiled_and_scalar_engines_equal_bit_for_bit(kp_scale, kd, kff, imax, preload,
+                                                       j_scale, delay, substeps, flags, amp):
+    # random drives, gains, nonlinearities and references: the compiled loop and the
+    # pure-Python one perform the same IEEE operations (divergent runs included)
+    d = DriveArrays.from_constants(axes=("x", "y"), **{
+        **C, "kp_v_per_m": C["kp_v_per_m"] * kp_scale, "kd_v_s_per_m": kd,
+        "kff_v_s_per_m": kff, "imax_a": [[imax, 2 * imax]], "preload_nm": [[preload, 0.5]],
+        "j_kgm2": C["j_kgm2"] * j_scale})
+    t = np.arange(400) * TS
+    ref = np.stack([amp * np.sin(2 * np.pi * 2 * t), amp * (1 - np.cos(2 * np.pi * 3 * t))])
+    nl = Nonlinearities(**dict(zip(("encoder_quantisation", "dac_quantisation",
+                                    "dac_saturation", "current_limit", "friction"), flags,
+                                   strict=True)))
+    kw = dict(ts_s=TS, nonlinear=nl, substeps=substeps, delay_samples=delay,
+              on_diverge="mark")
+    a = simulate(d, ref, engine="scalar", **kw)
+    b = simulate(d, ref, engine="compiled", **kw)
+    for name in SIGNALS:
+        np.testing.assert_array_equal(getattr(b, name), getattr(a, name), err_msg=name)
+    np.testing.assert_array_equal(b.diverged, a.diverged)
+    np.testing.assert_array_equal(b.metrics.current_limit_reached,
+                                  a.metrics.current_limit_reached)
+    for name in METRICS:
+        np.testing.assert_array_equal(getattr(b.metrics, name), getattr(a.metrics, name),
+                                      err_msg=name)
