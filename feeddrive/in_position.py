@@ -32,7 +32,7 @@ import numpy as np
 
 from feeddrive.errors import ComputationError, InputError
 
-__all__ = ["in_position_checks", "in_position_waits", "plan_with_in_position"]
+__all__ = ["first_in_band", "in_position_checks", "in_position_waits", "plan_with_in_position"]
 
 PROBE_S = 2.0
 
@@ -50,6 +50,13 @@ def in_position_checks(program: Any) -> dict[int, str]:
         elif moves[i].exact_stop and not moves[i].rapid:
             out[i] = "exact-stop"
     return out
+
+
+def first_in_band(following_error_um: Any, band_um: float) -> int | None:
+    """Index of the first sample (last axis of ``following_error_um``, (axes, samples)
+    µm) at which every axis is within ``band_um``; None when there is none."""
+    inside = np.flatnonzero(np.max(np.abs(following_error_um), axis=0) <= band_um)
+    return int(inside[0]) if inside.size else None
 
 
 def _check_band(band_um: float) -> None:
@@ -71,14 +78,13 @@ def in_position_waits(sim: Any, checks: Any, *, band_um: float,
     _check_band(band_um)
     t = sim.reference.t_s
     fe = np.abs(sim.following_error_um)            # (2, K)
-    worst = np.max(fe, axis=0)
     waits = {}
     for k in checks:
         pm = sim.plan.moves[k]
         t_end = pm.t_end_s
         window = np.flatnonzero((t >= t_end - 1e-12) & (t <= t_end + probe_s + 1e-12))
-        inside = window[worst[window] <= band_um]
-        if inside.size == 0:
+        first = first_in_band(fe[:, window], band_um)
+        if first is None:
             last = window[-1] if window.size else int(np.searchsorted(t, t_end))
             raise ComputationError(
                 f"in-position band {band_um:g} µm not reached within {probe_s:g} s after the "
@@ -87,7 +93,7 @@ def in_position_waits(sim: Any, checks: Any, *, band_um: float,
                 f"{fe[1, last]:.1f} µm off (the dead band of the P loop with friction); "
                 "widen --in-position-um")
         # the next block starts at the sample that found the axes in position
-        waits[k] = max(float(t[inside[0]] - t_end), 0.0)
+        waits[k] = max(float(t[window[first]] - t_end), 0.0)
     return waits
 
 

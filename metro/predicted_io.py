@@ -59,14 +59,12 @@ from numpy.typing import NDArray
 
 from metro.errors import InputError
 
-__all__ = ["COLUMNS", "UNITS", "PredictedContour", "predicted_csv_text", "read_predicted_csv",
+__all__ = ["COLUMNS", "PredictedContour", "predicted_csv_text", "read_predicted_csv",
            "write_predicted_csv"]
 
 COLUMNS = ("t", "x_ref", "y_ref", "x", "y", "segment", "contour_error", "cut")
 #: the header of the first version of the format (no ``cut`` column), still read
 COLUMNS_V1 = COLUMNS[:-1]
-UNITS = {"t": "s", "x_ref": "mm", "y_ref": "mm", "x": "mm", "y": "mm", "segment": "1",
-         "contour_error": "um", "cut": "1"}
 _FORMATS = ("%.6f", "%.9f", "%.9f", "%.9f", "%.9f", "%d", "%.6f", "%d")
 _FLOATS = ("t_s", "x_ref_mm", "y_ref_mm", "x_mm", "y_mm", "contour_error_um")
 

@@ -294,7 +294,7 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
     cur = res.current_a[0].T.copy()
     t = res.t_s
 
-    settled = t >= n_run_in * ts - 0.5 * ts
+    settled = np.arange(t.size) >= n_run_in
     if np.count_nonzero(settled) < 16:
         raise InputError(
             f"revolutions: {st.revolutions:g} gives {np.count_nonzero(settled)} samples after "

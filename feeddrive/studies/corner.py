@@ -504,6 +504,7 @@ def _in_position_waits(drives: Any, reference: Any, st: CornerSettings,
     """Periods each controller set waits at the exact-stop corner until both axes are
     within ``st.in_position_um`` (first pass, probe standstill at the corner)."""
     from feeddrive.errors import ComputationError
+    from feeddrive.in_position import first_in_band
     from feeddrive.simulate import simulate
 
     n_probe = int(math.ceil(IN_POSITION_PROBE_S / ts))
@@ -511,17 +512,17 @@ def _in_position_waits(drives: Any, reference: Any, st: CornerSettings,
     k1 = probe["corner_index"] - n_probe       # the first block's reference has stopped
     res = simulate(drives, probe["position_mm"], ts_s=ts, velocity_mm_s=probe["velocity_mm_s"],
                    ideal=st.ideal)
-    worst = np.max(np.abs(res.following_error_um[:, :, k1:k1 + n_probe + 1]), axis=1)
     out = []
-    for b in range(worst.shape[0]):
-        inside = np.flatnonzero(worst[b] <= st.in_position_um)
-        if inside.size == 0:
+    for b in range(res.following_error_um.shape[0]):
+        first = first_in_band(res.following_error_um[b, :, k1:k1 + n_probe + 1],
+                              st.in_position_um)
+        if first is None:
             fe = res.following_error_um[b, :, k1 + n_probe]
             raise ComputationError(
                 f"in_position_um: the band {st.in_position_um:g} µm is not reached within "
                 f"{IN_POSITION_PROBE_S:g} s at the corner: X stops {abs(fe[0]):.1f} µm, Y "
                 f"{abs(fe[1]):.1f} µm off (the dead band of the P loop with friction)")
-        out.append(int(inside[0]))
+        out.append(first)
     return out
 
 
