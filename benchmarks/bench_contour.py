@@ -16,8 +16,8 @@ import time
 
 import numpy as np
 
-from feeddrive.contour import contour_error
-from feeddrive.path import Arc, Line, circle
+from feeddrive.cnc.path import Arc, Line, circle
+from feeddrive.contour.error import contour_error
 
 N = 1_000_000
 

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from metro.circle import fit_circle
+from metro.fit.circle import fit_circle
 
 
 def points(n: int, *, arc_deg: float = 360.0, seed: int = 1234) -> np.ndarray:

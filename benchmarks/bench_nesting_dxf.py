@@ -17,7 +17,7 @@ from pathlib import Path
 
 import ezdxf
 
-from nesting.dxf import read_dxf
+from nesting.read.dxf import read_dxf
 from nesting.utilisation import utilisation
 
 

@@ -23,8 +23,8 @@ import numpy as np
 from shapely import affinity
 
 from nesting.plan import Part, Plan, Sheet
-from nesting.raster import read_plan_image
-from nesting.render import exact_utilisation, render_plan
+from nesting.read.raster import read_plan_image
+from nesting.report.render import exact_utilisation, render_plan
 from nesting.samples import thesis_like_plan
 
 PX_PER_MM = 5.0

@@ -21,10 +21,10 @@ import re
 import sys
 import time
 
-from feeddrive.gcode import parse_gcode
-from feeddrive.params import load_machine
-from feeddrive.plan import plan_program, sample_plan
-from feeddrive.program_sim import simulate_program
+from feeddrive.cnc.gcode import parse_gcode
+from feeddrive.cnc.plan import plan_program, sample_plan
+from feeddrive.machine.params import load_machine
+from feeddrive.studies.program import simulate_program
 from metro.resources import data_path
 
 GOAL_S = 10.0

@@ -1,9 +1,9 @@
-"""Benchmark: feeddrive.simulate against python-control on the same closed loop.
+"""Benchmark: feeddrive.drive.simulate against python-control on the same closed loop.
 
 Baselines, measured in this process on the same reference (6 s at Ts = 1 ms, X axis of
 the mazak-stx48 preset, Kp = 2730.7 bit/mm, back-and-forth 200 mm rapid moves):
 
-Ours runs in its default engine (the loop compiled by numba, feeddrive.compiled_loop);
+Ours runs in its default engine (the loop compiled by numba, feeddrive.drive.compiled_loop);
 its pure-Python and numpy engines are timed too, and the first call of the process
 (loading numba's cached machine code) is printed apart.
 
@@ -31,11 +31,11 @@ import time
 import control
 import numpy as np
 
-from feeddrive.machine_drives import drives_from_machine
-from feeddrive.params import load_machine
-from feeddrive.plant import DriveArrays
-from feeddrive.simulate import simulate
-from feeddrive.trajectory import trapezoidal
+from feeddrive.cnc.trajectory import trapezoidal
+from feeddrive.drive.drives import drives_from_machine
+from feeddrive.drive.plant import DriveArrays
+from feeddrive.drive.simulate import simulate
+from feeddrive.machine.params import load_machine
 
 TS = 1e-3
 DURATION = 6.0

@@ -3,7 +3,7 @@
 Sweep: 10^4 parameter sets (random Kv, Td, feed-forward per axis, seeded) x 2 axes on
 the circle R = 22 mm, F = 2000 mm/min of the mazak-stx48 preset (nonlinear loop, one
 revolution plus the start transient, ~4650 samples), scored by
-:func:`feeddrive.tune_objective.evaluate`, in chunks of ``--chunk`` sets (each one
+:func:`feeddrive.tune.objective.evaluate`, in chunks of ``--chunk`` sets (each one
 vectorised call; the chunk bounds the memory: about 5 x 8 x K x 2 x chunk bytes of
 records).
 
@@ -25,10 +25,10 @@ import time
 
 import numpy as np
 
-from feeddrive.params import load_machine
-from feeddrive.simulate import simulate
-from feeddrive.tune import evaluate_sets
-from feeddrive.tune_objective import TuneTest, build_problem
+from feeddrive.drive.simulate import simulate
+from feeddrive.machine.params import load_machine
+from feeddrive.tune.objective import TuneTest, build_problem
+from feeddrive.tune.search import evaluate_sets
 from metro.executor import make_executor
 
 

@@ -27,8 +27,8 @@ from typing import Any
 import numpy as np
 from shapely.geometry import Polygon
 
-from nesting import curves
 from nesting.plan import Part, Plan, Sheet, reading_order
+from nesting.read import curves
 
 _TAN_22_5 = math.tan(math.pi / 8)  # bulge of a quarter circle
 

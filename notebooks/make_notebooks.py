@@ -52,15 +52,15 @@ CIRCLE = [
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from feeddrive.params import load_machine
+    from feeddrive.machine.params import load_machine
     from feeddrive.studies.circle import CircleSettings, circle_study
-    from feeddrive.validate import read_thesis_csv
-    from metro.circle import fit_circle
-    from metro.diagnose import diagnose, ellipse_axis_deg
-    from metro.harmonics import harmonics
+    from feeddrive.validate.report import read_thesis_csv
+    from metro.fit.circle import fit_circle
+    from metro.evaluate.diagnose import diagnose, ellipse_axis_deg
+    from metro.evaluate.harmonics import harmonics
     from metro.io import read_points
     from metro.resources import data_path
-    from metro.roundness import compare_nominal, parse_nominal, radial_profile
+    from metro.evaluate.roundness import compare_nominal, parse_nominal, radial_profile
     from metro.samples import HoleSample
 
     machine = load_machine("mazak-stx48")
@@ -108,7 +108,7 @@ CIRCLE = [
 
     The same chain for every point set: least-squares circle (LSCI), diameter error against D44,
     roundness RONt about the LSCI and the minimum-zone circle (MZCI), the radial profile about the
-    LSCI centre, its harmonics (2 UPR = the ellipse) and `metro.diagnose` with the direction of
+    LSCI centre, its harmonics (2 UPR = the ellipse) and `metro.evaluate.diagnose` with the direction of
     travel and the feed.
 
     The "measured" cloud is the bundled `data/samples/hole-d44.csv`. It is **synthetic**: written
@@ -182,7 +182,7 @@ CIRCLE = [
     ## 3. Does metro read the simulated mismatch correctly, and what is a matched setting?
 
     For a P position loop the lag is 1/Kv, so the expected lag difference is
-    dt = 1/Kvx − 1/Kvy and the 2-UPR amplitude v·dt/2 (first order). `metro.diagnose` turns the
+    dt = 1/Kvx − 1/Kvy and the 2-UPR amplitude v·dt/2 (first order). `metro.evaluate.diagnose` turns the
     measured amplitude back into dt = 2a/v and names the lagging axis from the diagonal and the
     direction. The preset's axes differ only in their resistance moments (the Y axis carries more
     friction), so even Kpy = Kpx leaves a small ellipse; a short sweep of Kpy near Kpx finds the
@@ -349,7 +349,7 @@ CORNER = [
     does the simulator predict for these settings, and what would derivative action and
     feed-forward of a size that matters do?
 
-    Units: the project reads eq. 3.23 literally (see `feeddrive.units`): Kd with Kp = 20480 is a
+    Units: the project reads eq. 3.23 literally (see `feeddrive.machine.units`): Kd with Kp = 20480 is a
     derivative time Td = 10 ms · Kd/Kp, and Kff·Kc (Kc: the DAC's volts per bit) a percentage of
     the feed-rate voltage F·Umax/Fmax, so that the thesis's Kff is a tiny fraction of the ideal
     velocity feed-forward. The first cell prints these conversions; the simulation shows what the
@@ -360,11 +360,11 @@ CORNER = [
 
     import matplotlib.pyplot as plt
 
-    from feeddrive.derived import blu_m
-    from feeddrive.params import load_machine
-    from feeddrive.plot_corner import plot_corner_deviation_sets, plot_corner_detail
+    from feeddrive.machine.derived import blu_m
+    from feeddrive.machine.params import load_machine
+    from feeddrive.plot.corner import plot_corner_deviation_sets, plot_corner_detail
     from feeddrive.studies.corner import THESIS_SETS, CornerSettings, corner_study
-    from feeddrive.units import kd_to_td_s, td_s_to_kd
+    from feeddrive.machine.units import kd_to_td_s, td_s_to_kd
 
     machine = load_machine("mazak-stx48")
     KP = 20480.0
@@ -432,7 +432,7 @@ CORNER = [
     md("""
     ## 2. Derivative time and feed-forward of a size that matters
 
-    The same corner with conventional settings, converted to panel values by `feeddrive.units`
+    The same corner with conventional settings, converted to panel values by `feeddrive.machine.units`
     (Kd = Kp · Td / 10 ms; Kff from the study's `ff_percent_per_kff`): derivative times of 0.5 and
     1 ms, and velocity feed-forward of 50 and 90 % of the ideal 1/(K1·Kg). Shown for the
     exact-stop corner of the thesis and for a continuous-path corner (G64, the feed kept through
@@ -544,10 +544,10 @@ NESTING = [
     import matplotlib.pyplot as plt
 
     from metro.resources import data_path
-    from nesting.dxf import read_dxf
-    from nesting.plot import plot_utilisation
+    from nesting.read.dxf import read_dxf
+    from nesting.report.plot import plot_utilisation
     from nesting.quote import load_shop_config, plot_quote, quote
-    from nesting.raster import plot_overlay, read_plan_image
+    from nesting.read.raster import plot_overlay, read_plan_image
     from nesting.samples import thesis_like_plan
     from nesting.utilisation import utilisation
 
@@ -655,26 +655,26 @@ PROGRAM = [
 
     The program is the bundled `data/samples/testpart1.nc` (10 mm mild steel at 2000 mm/min: a D44
     hole, a slot, a square hole in exact stop, an outer contour with a notch), simulated on the
-    `mazak-stx48` preset with `feeddrive.program_sim`, then set beside a measured part with
-    `metro.compare` (the library behind `metro compare`).
+    `mazak-stx48` preset with `feeddrive.studies.program`, then set beside a measured part with
+    `metro.compare.compare` (the library behind `metro compare`).
     """),
     code("""
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from feeddrive.gcode import read_gcode
-    from feeddrive.params import load_machine
-    from feeddrive.plan import plan_program, sample_plan
-    from feeddrive.plot_program import plot_deviation_map
-    from feeddrive.program_sim import feature_table, simulate_program
-    from metro.circle import fit_circle
-    from metro.compare import compare
-    from metro.predicted_io import PredictedContour
-    from metro.diagnose import diagnose, ellipse_axis_deg
-    from metro.harmonics import harmonics
+    from feeddrive.cnc.gcode import read_gcode
+    from feeddrive.machine.params import load_machine
+    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.plot.program import plot_deviation_map
+    from feeddrive.studies.program import feature_table, simulate_program
+    from metro.fit.circle import fit_circle
+    from metro.compare.compare import compare
+    from metro.io.predicted import PredictedContour
+    from metro.evaluate.diagnose import diagnose, ellipse_axis_deg
+    from metro.evaluate.harmonics import harmonics
     from metro.io import read_points
     from metro.resources import data_path
-    from metro.roundness import compare_nominal, parse_nominal, radial_profile
+    from metro.evaluate.roundness import compare_nominal, parse_nominal, radial_profile
 
     machine = load_machine("mazak-stx48")
     program = read_gcode(data_path("samples/testpart1.nc"))

@@ -51,7 +51,7 @@ def controller_options(func: Callable) -> Callable:
 
 def load(preset: str, overrides: tuple[str, ...]) -> Any:
     """Load the machine (raises feeddrive InputError, exit 3, on any problem)."""
-    from feeddrive.params import load_machine
+    from feeddrive.machine.params import load_machine
 
     return load_machine(preset, overrides=overrides)
 
@@ -61,7 +61,7 @@ def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | Non
                    ff_percent: float | None) -> dict[str, float | None]:
     """Panel kp, kd, kff from the controller options (None: the preset's value).
 
-    Conventional options are converted with :mod:`feeddrive.units`; giving both forms
+    Conventional options are converted with :mod:`feeddrive.machine.units`; giving both forms
     of one parameter is a usage error (exit 2).
     """
     for a, b, x, y in (("--kp", "--kv", kp, kv_per_s), ("--kd", "--td", kd, td_s),
@@ -70,7 +70,7 @@ def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | Non
             raise click.UsageError(f"give {a} or {b}, not both")
     if kv_per_s is None and td_s is None and ff_percent is None:
         return {"kp": kp, "kd": kd, "kff": kff}
-    from feeddrive import derived, units
+    from feeddrive.machine import derived, units
 
     ax = machine.axis(axis)
     k1 = derived.k1_rad_per_v_s(ax.motor, ax.speed_loop, machine.dac)
@@ -99,7 +99,7 @@ def check_stable(machine: Any, *, axes: tuple[str, ...] = ("x", "y"), kp: float 
     """
     if ideal:
         return
-    from feeddrive.stability import check_loop_stable
+    from feeddrive.drive.stability import check_loop_stable
 
     kpy = kp if kpy is None else kpy
     kp_map = {a: (kp if a == "x" else kpy) for a in axes}
@@ -107,7 +107,7 @@ def check_stable(machine: Any, *, axes: tuple[str, ...] = ("x", "y"), kp: float 
     check_loop_stable(machine, axes=axes, kp=kp_map or None, kd=kd, kff=kff, inertia=inertia)
 
 
-INERTIAS = ("motor", "total")  # = feeddrive.machine_drives.INERTIAS (kept light)
+INERTIAS = ("motor", "total")  # = feeddrive.drive.drives.INERTIAS (kept light)
 
 
 def ideal_option(func: Callable) -> Callable:

@@ -22,7 +22,7 @@ SCHEMA = "feeddrive.simulate.program/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "contour_error": "µm",
          "following_error": "µm", "deviation": "µm", "radius_error": "µm",
          "roundness": "µm", "current": "A", "kv": "1/s", "angle": "deg"}
-SPLITS = ("auto", "none")  # = feeddrive.program_sim.SPLITS (kept light)
+SPLITS = ("auto", "none")  # = feeddrive.studies.program.SPLITS (kept light)
 
 
 def _f(v: Any, fmt: str = ".2f") -> str:
@@ -177,8 +177,8 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             tolerance_um: float | None,
             dwell_p_units: str, in_position_s: float, in_position_um: float | None,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.plan import plan_program, sample_plan
-    from feeddrive.program_sim import feature_table, simulate_program
+    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.studies.program import feature_table, simulate_program
 
     check_new_output(out_dir, overwrite)  # fail before the simulation runs
     machine = load(preset, overrides)
@@ -208,7 +208,7 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
 
     in_position = None
     if in_position_um is not None:
-        from feeddrive.in_position import plan_with_in_position
+        from feeddrive.cnc.in_position import plan_with_in_position
 
         plan, in_position = plan_with_in_position(program, machine, band_um=in_position_um,
                                                   simulate=run_plan,
@@ -235,8 +235,8 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
 def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float | None) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive.plot_program import plot_deviation_map, plot_program_path
-    from metro.predicted_io import PredictedContour, write_predicted_csv
+    from feeddrive.plot.program import plot_deviation_map, plot_program_path
+    from metro.io.predicted import PredictedContour, write_predicted_csv
 
     r = sim.reference
     write_predicted_csv(rep.folder / "predicted.csv", PredictedContour(

@@ -116,8 +116,8 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_
 def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive import plot_path
-    from metro.predicted_io import write_predicted_csv
+    from feeddrive.plot import path as plot_path
+    from metro.io.predicted import write_predicted_csv
 
     fig, ax = plt.subplots(figsize=(6, 6))
     plot_path.plot_circle_paths(study, ax=ax)

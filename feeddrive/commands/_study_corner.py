@@ -147,8 +147,8 @@ def plot_names(modes: tuple[str, ...]) -> list[str]:
 def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive import plot_corner as pc
-    from metro.predicted_io import write_predicted_csv
+    from feeddrive.plot import corner as pc
+    from metro.io.predicted import write_predicted_csv
 
     modes = study.settings.modes
     plots = (pc.plot_corner_velocity, pc.plot_corner_detail, pc.plot_corner_deviation_sets,

@@ -77,7 +77,8 @@ def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None
             kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
             ff_percent: float | None, delay: bool, pade_order: int, inertia: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
-    from feeddrive import derived, model, units
+    from feeddrive.drive import model
+    from feeddrive.machine import derived, units
 
     machine = load(preset, overrides)
     ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
@@ -102,8 +103,8 @@ def _sampled_stable(machine: Any, axis: str, ctl: dict[str, Any], inertia: str) 
     The continuous model without ``--delay`` is stable at any Kp; the sampled loop is not
     (P only at Ts = 1 ms, tau = 3 ms: Kv < 2117 1/s).
     """
+    from feeddrive.drive.stability import check_loop_stable
     from feeddrive.errors import ComputationError
-    from feeddrive.stability import check_loop_stable
 
     try:
         check_loop_stable(machine, axes=(axis,), kp=ctl["kp"], kd=ctl["kd"], kff=ctl["kff"],
@@ -116,7 +117,7 @@ def _sampled_stable(machine: Any, axis: str, ctl: dict[str, Any], inertia: str) 
 def _write_report(rep: Any, result: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive.plot_model import plot_bode, plot_step
+    from feeddrive.plot.model import plot_bode, plot_step
 
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
     plot_bode(result, ax=axes)

@@ -64,11 +64,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
             blu_um: float | None, preset: str | None, as_json: bool, out_dir: Any,
             overwrite: bool) -> None:
-    from feeddrive import interpolate as ip
+    from feeddrive.cnc import interpolate as ip
 
     blu_source = "option"
     if blu_um is None and preset is not None:
-        from feeddrive import derived, params
+        from feeddrive.machine import derived, params
 
         machine = params.load_machine(preset)
         blu_um = max(derived.blu_m(a.transmission, a.encoder) for a in machine.axes.values()) * 1e6
@@ -98,8 +98,8 @@ def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
 def _write_report(rep: Any, doc: dict[str, Any], methods: tuple[str, ...]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive.interpolate import circular_interpolation
-    from feeddrive.plot_path import plot_interpolation_drift
+    from feeddrive.cnc.interpolate import circular_interpolation
+    from feeddrive.plot.path import plot_interpolation_drift
 
     circles = [circular_interpolation(radius_mm=doc["radius_mm"],
                                       feed_mm_min=doc["feed_mm_min"], ts_s=doc["ts_s"],

@@ -34,7 +34,7 @@ def command() -> None:
 @command.command(name="list", help="List the bundled machine presets.")
 @json_option
 def list_cmd(as_json: bool) -> None:
-    from feeddrive.params import list_presets, load_machine
+    from feeddrive.machine.params import list_presets, load_machine
 
     rows = []
     for name in list_presets():
@@ -51,7 +51,7 @@ def list_cmd(as_json: bool) -> None:
 def show_payload(machine: Any, axis: str, *, kp: float | None, kd: float | None,
                  kff: float | None, feed_mm_min: float | None) -> dict[str, Any]:
     """The document ``machine show --json`` prints (keys are a contract)."""
-    from feeddrive import derived, moments
+    from feeddrive.machine import derived, moments
 
     ax = machine.axis(axis)
     consts = derived.axis_constants(machine, axis, kp=kp, kd=kd, kff=kff,

@@ -15,7 +15,7 @@ from metro.clikit import emit, json_option
 
 SCHEMA = "feeddrive.program.info/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "extent": "mm"}
-DWELL_P_UNITS = ("s", "ms")  # = feeddrive.gcode.DWELL_P_UNITS (kept light)
+DWELL_P_UNITS = ("s", "ms")  # = feeddrive.cnc.gcode.DWELL_P_UNITS (kept light)
 
 
 def dwell_option(func: Any) -> Any:
@@ -46,7 +46,7 @@ def travel_of(machine: Any) -> tuple[float, float] | None:
 
 def read_program(path: str, machine: Any, dwell_p_units: str) -> Any:
     """Read ``path`` with the preset's travel; print the reader's warnings on stderr."""
-    from feeddrive.gcode import read_gcode
+    from feeddrive.cnc.gcode import read_gcode
 
     program = read_gcode(path, travel_mm=travel_of(machine), dwell_p_units=dwell_p_units)
     ctx = click.get_current_context()
@@ -94,7 +94,7 @@ def command() -> None:
 @json_option
 def info(program_file: str, preset: str, overrides: tuple[str, ...], dwell_p_units: str,
          in_position_s: float, as_json: bool) -> None:
-    from feeddrive.plan import plan_program
+    from feeddrive.cnc.plan import plan_program
 
     machine = load(preset, overrides)
     program = read_program(program_file, machine, dwell_p_units)

@@ -70,7 +70,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 
 def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: float,
            corner_feed: float | None, corner_mode: str, programs: tuple[str, ...]) -> list[Any]:
-    from feeddrive.tune_objective import TuneTest
+    from feeddrive.tune.objective import TuneTest
 
     out = [TuneTest(kind="program", program_path=str(p)) for p in programs]
     for kind in test or (() if programs else ("circle",)):
@@ -153,7 +153,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
             inertia: str, grid_n: int, maxiter: int, popsize: int, seed: int, chunk_size: int,
             backend: str, workers: int | None, scheduler: str | None, as_json: bool,
             out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.tune import Floors, SearchBounds, TuneSettings, tune
+    from feeddrive.tune.search import Floors, SearchBounds, TuneSettings, tune
     from metro.executor import make_executor
 
     check_new_output(out_dir, overwrite)  # fail before the search runs
@@ -180,7 +180,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
 def _write_report(rep: Any, result: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive.plot_tune import plot_tune_map
+    from feeddrive.plot.tune import plot_tune_map
 
     for which in ("kp", "kd_kff"):
         fig, ax = plt.subplots(figsize=(6.5, 5))

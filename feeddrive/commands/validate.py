@@ -104,8 +104,9 @@ def markdown(doc: dict[str, Any]) -> str:
 def _write_report(rep: Any, report: Any, doc: dict[str, Any]) -> None:
     import matplotlib.pyplot as plt
 
-    from feeddrive import plot_path, plot_validate
-    from feeddrive.plot_corner import plot_corner_deviation_sets
+    from feeddrive.plot import path as plot_path
+    from feeddrive.plot import validate as plot_validate
+    from feeddrive.plot.corner import plot_corner_deviation_sets
 
     for name, fn in (("verdicts", plot_validate.plot_verdicts),
                      ("constants", plot_validate.plot_constants),
@@ -138,7 +139,7 @@ def _write_report(rep: Any, report: Any, doc: dict[str, Any]) -> None:
 @click.pass_context
 def thesis(ctx: click.Context, preset: str, overrides: tuple[str, ...], quick: bool,
            as_json: bool, out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.validate import validate_thesis
+    from feeddrive.validate.report import validate_thesis
 
     check_new_output(out_dir, overwrite)  # fail before the studies run
     machine = load(preset, overrides)

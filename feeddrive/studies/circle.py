@@ -1,7 +1,7 @@
 """Circle study (thesis sec. 4.6, figs. 4.23-4.31): biaxial circular contouring.
 
 The CNC interpolates a full circle with the reference-word recursion
-(:mod:`feeddrive.interpolate`); the X and Y drives follow it (:func:`feeddrive.simulate.
+(:mod:`feeddrive.cnc.interpolate`); the X and Y drives follow it (:func:`feeddrive.drive.simulate.
 simulate`); the study reports the radial and contour errors of the actual path, the
 following error and the motor current per axis, and the 2-lobe (ellipse) term of the
 radial deviation that unequal axis gains produce.
@@ -14,7 +14,7 @@ Definitions (JSON keys of ``feeddrive study circle --json``)
     transient (``settle_s = 10 / min(Kv)``, plus 10 T1 or T1 with an exponential or
     linear acc/dec filter), ``steady_mean`` the same as ``mean``.
 ``contour_error_um``
-    :func:`feeddrive.contour.contour_error` (+ left of travel: on a ccw circle a radius
+    :func:`feeddrive.contour.error.contour_error` (+ left of travel: on a ccw circle a radius
     loss is positive, on a cw circle negative); ``max_abs`` over the same samples.
 ``following_error_um``
     Reference minus actual position per axis (the CNC's following error), ``x_max`` and
@@ -45,7 +45,7 @@ ideal (linear) simulation. Equal axes: radius loss ``R (1 - |T|)``. Unequal axes
 ellipse follows from ``T_x`` and ``T_y``; to first order its half-difference of radii
 is ``(v/2) |1/Kvx - 1/Kvy|`` on the 45/135 degree diagonals. An acc/dec filter after
 interpolation multiplies both gains by its response ``H(z)``
-(:func:`feeddrive.acceldec.filter_response`). Also given: the continuous loop with a dead
+(:func:`feeddrive.cnc.acceldec.filter_response`). Also given: the continuous loop with a dead
 time of Ts/2 (the usual approximation of a digital loop; without the filter).
 
 References
@@ -88,13 +88,13 @@ class CircleSettings:
     inertia : {"motor", "total"}
         ``"motor"``: the rotor's J (the thesis's tau = 3.0 ms); ``"total"``: Jt (3.35).
     method : str
-        Reference-word method of the interpolator (:data:`feeddrive.interpolate.METHODS`).
+        Reference-word method of the interpolator (:data:`feeddrive.cnc.interpolate.METHODS`).
     revolutions : float
         Length of the evaluated run in revolutions (> 0), after the start transient: the
         simulation starts from rest on the circle and runs ``settle_s`` (10 / min Kv, plus
         the acc/dec filter's settling) longer, like a lead-in.
     accdec : {"none", "exponential", "linear"}
-        Acc/dec filter after interpolation, per axis (:mod:`feeddrive.acceldec`).
+        Acc/dec filter after interpolation, per axis (:mod:`feeddrive.cnc.acceldec`).
     t1_s : float
         Its time constant T1 [s] (required with a filter).
     """
@@ -114,7 +114,7 @@ class CircleSettings:
     t1_s: float = 0.0
 
     def __post_init__(self) -> None:
-        from feeddrive.acceldec import FILTERS
+        from feeddrive.cnc.acceldec import FILTERS
 
         if self.accdec not in FILTERS:
             raise InputError(
@@ -161,14 +161,14 @@ class CircleStudy:
         """The ``--json`` document (without the envelope)."""
         return dict(self.summary)
 
-    def predicted(self):  # noqa: ANN201 - metro.predicted_io.PredictedContour
-        """The run as a :class:`metro.predicted_io.PredictedContour` (``predicted.csv``).
+    def predicted(self):  # noqa: ANN201 - metro.io.predicted.PredictedContour
+        """The run as a :class:`metro.io.predicted.PredictedContour` (``predicted.csv``).
 
         The start from rest (before ``settled``) is marked as not cut: like a lead-in it
         is not part of the hole's contour, and its transient (the servo catching up with
         the reference, ~v/Kv) would dominate the roundness of the predicted part.
         """
-        from metro.predicted_io import PredictedContour
+        from metro.io.predicted import PredictedContour
 
         return PredictedContour(
             t_s=self.t_s, x_ref_mm=self.reference_mm[:, 0], y_ref_mm=self.reference_mm[:, 1],
@@ -224,11 +224,11 @@ def ellipse_fit(theta_rad: NDArray[np.float64],
 # ------------------------------------------------------------------ the study
 def circle_study(machine: Any, settings: CircleSettings | None = None, *,
                  progress: bool = False) -> CircleStudy:
-    """Simulate the circle study on ``machine`` (a :mod:`feeddrive.params` preset).
+    """Simulate the circle study on ``machine`` (a :mod:`feeddrive.machine.params` preset).
 
     Parameters
     ----------
-    machine : feeddrive.params.Machine
+    machine : feeddrive.machine.params.Machine
     settings : CircleSettings, optional
     progress : bool
         tqdm progress bar on stderr for the simulation.
@@ -244,10 +244,10 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
     ComputationError
         The loop diverged.
     """
-    from feeddrive.contour import contour_error
-    from feeddrive.interpolate import circular_interpolation
-    from feeddrive.path import circle
-    from feeddrive.simulate import drives_from_machine, simulate
+    from feeddrive.cnc.interpolate import circular_interpolation
+    from feeddrive.cnc.path import circle
+    from feeddrive.contour.error import contour_error
+    from feeddrive.drive.simulate import drives_from_machine, simulate
 
     st = settings or CircleSettings()
     ts = float(machine.cnc.ts_s)
@@ -278,7 +278,7 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
     vel = v * sense * np.column_stack([-np.sin(th_ref), np.cos(th_ref)])
     vel[0] = 0.0  # the CNC starts from rest: no feed-forward before the first step
     if st.accdec != "none":
-        from feeddrive.acceldec import filter_after_interpolation
+        from feeddrive.cnc.acceldec import filter_after_interpolation
 
         # the servo gets the filtered reference; the (linear) filter commutes with the
         # derivative, so the feed-forward velocity is filtered the same way
@@ -321,7 +321,7 @@ def circle_study(machine: Any, settings: CircleSettings | None = None, *,
                        tau_s=float(consts["tau_s"][i]),
                        kg_m_per_rad=float(consts["kg_m_per_rad"][i]), ts_s=ts,
                        omega_rad_s=sense * omega) for i in range(2)]
-    from feeddrive.acceldec import filter_response
+    from feeddrive.cnc.acceldec import filter_response
 
     h = filter_response(kind=st.accdec, time_constant_s=st.t1_s or 1.0, ts_s=ts,
                         omega_rad_s=sense * omega)

@@ -11,7 +11,7 @@ corner of the part); ``inner`` — outside the turn (right of travel, a concave 
 Reference (what the CNC commands, sampled at ``t_k = k Ts``)
 ------------------------------------------------------------
 ``exact-stop`` (G61, the thesis's fig. 4.35)
-    Each block is its own trapezoidal feed profile (:func:`feeddrive.trajectory.
+    Each block is its own trapezoidal feed profile (:func:`feeddrive.cnc.trajectory.
     trapezoidal`: feed F, acceleration ``a`` = the moving axis's cutting acceleration of
     the preset, 0.25 m/s² on the ST-X48), decelerating to zero at the corner. The
     second block starts on the first CNC period at or after the first block's reference
@@ -32,7 +32,7 @@ The reference velocity (for Kff) is the profile's exact velocity.
 Measures (JSON keys; µm unless named otherwise)
 ------------------------------------------------
 ``contour error``
-    :func:`feeddrive.contour.contour_error` to the polyline S-C-E, ``left`` convention:
+    :func:`feeddrive.contour.error.contour_error` to the polyline S-C-E, ``left`` convention:
     ``+`` inside the turn (the tool cuts the corner), ``-`` outside (it bulges beyond
     the corner).
 corner zone
@@ -254,7 +254,7 @@ def _measure(run_kw: dict[str, Any], *, leg: float, corner: str, metrics: dict[s
     dev = float(np.max(np.abs(ez))) if ez.size else 0.0
     h = max(_THRESH_FRACTION * dev, _THRESH_MIN_UM)
     osc = oscillation(ez, threshold_um=h)
-    from feeddrive.contours import material_sign
+    from feeddrive.contour.loops import material_sign
 
     # the path turns left: an outer corner has the material on the left (inside the turn)
     mat = material_sign("left" if corner == "outer" else "right")
@@ -313,9 +313,9 @@ class CornerStudy:
         return dict(self.summary)
 
     def predicted(self, mode: str | None = None):  # noqa: ANN201 - PredictedContour
-        """The requested run of ``mode`` as a :class:`metro.predicted_io.PredictedContour`
+        """The requested run of ``mode`` as a :class:`metro.io.predicted.PredictedContour`
         (every sample cut: the two moves from rest to rest are the corner test)."""
-        from metro.predicted_io import PredictedContour
+        from metro.io.predicted import PredictedContour
 
         r = self.run(mode)
         return PredictedContour(t_s=r.t_s, x_ref_mm=r.reference_mm[:, 0],
@@ -332,11 +332,11 @@ def _key(mode: str) -> str:
 # ------------------------------------------------------------------ the study
 def corner_study(machine: Any, settings: CornerSettings | None = None, *,
                  progress: bool = False) -> CornerStudy:
-    """Simulate the corner study on ``machine`` (a :mod:`feeddrive.params` preset).
+    """Simulate the corner study on ``machine`` (a :mod:`feeddrive.machine.params` preset).
 
     Parameters
     ----------
-    machine : feeddrive.params.Machine
+    machine : feeddrive.machine.params.Machine
     settings : CornerSettings, optional
     progress : bool
         tqdm progress bar on stderr for the simulation.
@@ -354,16 +354,16 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
 
     Example
     -------
-    >>> from feeddrive.params import load_machine
+    >>> from feeddrive.machine.params import load_machine
     >>> s = corner_study(load_machine("mazak-stx48"), CornerSettings(kp=20480, ideal=True))
     >>> r = s.to_dict()["runs"]["exact_stop"]
     >>> round(r["corner_deviation_um"], 2), r["oscillation_count"]
     (1.56, 2)
     """
-    from feeddrive import derived, units
-    from feeddrive.path import Line
-    from feeddrive.plant import DriveArrays
-    from feeddrive.simulate import drives_from_machine, simulate
+    from feeddrive.cnc.path import Line
+    from feeddrive.drive.plant import DriveArrays
+    from feeddrive.drive.simulate import drives_from_machine, simulate
+    from feeddrive.machine import derived, units
     from feeddrive.studies.corner_thesis import thesis_comparison
 
     st = settings or CornerSettings()
@@ -503,9 +503,9 @@ def _in_position_waits(drives: Any, reference: Any, st: CornerSettings,
                        ts: float) -> list[int]:
     """Periods each controller set waits at the exact-stop corner until both axes are
     within ``st.in_position_um`` (first pass, probe standstill at the corner)."""
+    from feeddrive.cnc.in_position import first_in_band
+    from feeddrive.drive.simulate import simulate
     from feeddrive.errors import ComputationError
-    from feeddrive.in_position import first_in_band
-    from feeddrive.simulate import simulate
 
     n_probe = int(math.ceil(IN_POSITION_PROBE_S / ts))
     probe = reference("exact-stop", n_probe)
@@ -531,12 +531,12 @@ def _corner_contour_error(pos: NDArray[np.float64], path: list, leg: float
     """Contour error [µm] and element, with the corner's exterior wedge resolved.
 
     A point beyond the corner (``x >= L``, ``y <= 0``) is nearest to the vertex and lies
-    outside the turn; :func:`feeddrive.contour.contour_error` takes its side from the
+    outside the turn; :func:`feeddrive.contour.error.contour_error` takes its side from the
     first leg's extension, which is undecided (+0) exactly on it (an ideal run where Y
     has not moved yet). Such points get ``-|P - C|`` and are attributed to X (the axis
     that travelled past the corner).
     """
-    from feeddrive.contour import contour_error
+    from feeddrive.contour.error import contour_error
 
     ce = contour_error(pos, path)
     err = ce.error_um.copy()

@@ -29,7 +29,7 @@ MODES = ("exact-stop", "continuous", "both")
 def _feed_profile(distance_mm: float, v: float, a: float, ts: float
                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Path position and speed at ``k Ts`` until (and including) the first stopped sample."""
-    from feeddrive.trajectory import check_sample_count, trapezoidal
+    from feeddrive.cnc.trajectory import check_sample_count, trapezoidal
 
     if math.isinf(a):
         n = check_sample_count(math.ceil(distance_mm / (v * ts) - 1e-9) + 1, ts_s=ts,

@@ -27,9 +27,9 @@ from typing import Any
 
 import numpy as np
 
+from feeddrive.cnc.trajectory import Profile, speed_step, trapezoidal
+from feeddrive.drive.simresult import SimulationResult
 from feeddrive.errors import InputError
-from feeddrive.simresult import SimulationResult
-from feeddrive.trajectory import Profile, speed_step, trapezoidal
 
 __all__ = ["Comparison", "PositioningStudy", "run_positioning", "THESIS", "plot_positioning",
            "PLOTS"]
@@ -148,7 +148,7 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
 
     Parameters
     ----------
-    machine : feeddrive.params.Machine
+    machine : feeddrive.machine.params.Machine
         The preset (rapid feed and acceleration from the axis's ``load``).
     axis : str
         Axis name.
@@ -167,7 +167,7 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     substeps : int
         Sub-steps per CNC period for friction and the current clamp.
     inertia : {"total", "motor"}
-        Inertia of the mechanics (see :func:`feeddrive.simulate.drives_from_machine`).
+        Inertia of the mechanics (see :func:`feeddrive.drive.simulate.drives_from_machine`).
 
     Returns
     -------
@@ -180,9 +180,9 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     ComputationError
         The loop diverged.
     """
-    from feeddrive import derived, moments, units
-    from feeddrive.plant import DriveArrays
-    from feeddrive.simulate import drives_from_machine, simulate
+    from feeddrive.drive.plant import DriveArrays
+    from feeddrive.drive.simulate import drives_from_machine, simulate
+    from feeddrive.machine import derived, moments, units
 
     ax = machine.axis(axis)
     distance_mm = float(distance_mm)
@@ -354,7 +354,7 @@ def plot_positioning(study: PositioningStudy, name: str, *, ax: Any = None) -> A
     """
     import matplotlib.pyplot as plt
 
-    from feeddrive.simresult import SIGNALS
+    from feeddrive.drive.simresult import SIGNALS
 
     if name not in PLOTS:
         raise InputError(f"plot: expected one of {', '.join(PLOTS)}, got {name!r}")

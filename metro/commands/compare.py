@@ -125,8 +125,8 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
     """Compare and report."""
     from metro.clikit import echo_json
     from metro.commands._report_common import read_cloud
-    from metro.compare import compare
-    from metro.predicted_io import read_predicted_csv
+    from metro.compare.compare import compare
+    from metro.io.predicted import read_predicted_csv
 
     state = ctx.find_root().obj
     quiet = getattr(state, "verbosity", 0) < 0  # warnings go to stderr, also with --json
@@ -154,7 +154,11 @@ def _write_report(result: Any, doc: dict[str, Any], out_dir: Path, overwrite: bo
     use_agg()
     import matplotlib.pyplot as plt
 
-    from metro.plot_compare import plot_compare_feature, plot_compare_overlay, plot_compare_polar
+    from metro.report.compare_plots import (
+        plot_compare_feature,
+        plot_compare_overlay,
+        plot_compare_polar,
+    )
 
     with report_folder(out_dir, overwrite=overwrite) as tmp:
         plots = []
@@ -188,6 +192,6 @@ def _write_report(result: Any, doc: dict[str, Any], out_dir: Path, overwrite: bo
                "the nominal (programmed) radius; RONt about the LSCI and the MZCI; 2-lobe "
                "amplitude and major axis from the harmonics of the radial profile about the "
                "LSCI; corner deviation: distance along the bisector from the nominal vertex "
-               "to the contour, + into the wedge (metro.corner).", ""]
+               "to the contour, + into the wedge (metro.fit.corner).", ""]
         md += [f"![{label}]({name})" for label, name in plots]
         atomic_write(tmp / "report.md", "\n".join(md) + "\n")

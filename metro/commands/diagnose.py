@@ -1,9 +1,9 @@
 """``metro diagnose MEASURED --feed F``: servo mismatch from a measured circle, verified.
 
-The measured-data analysis is :mod:`metro.servo` (no feeddrive import: feeddrive imports
+The measured-data analysis is :mod:`metro.evaluate.servo` (no feeddrive import: feeddrive imports
 metro, never the reverse in the library). Only this command imports feeddrive, inside
 its functions, for two things: the preset's nominal Kv, tau and Ts at the given panel
-Kp (:func:`feeddrive.derived.axis_constants`), and the verification, a simulation of the
+Kp (:func:`feeddrive.machine.derived.axis_constants`), and the verification, a simulation of the
 same circle with :func:`feeddrive.studies.circle.circle_study`.
 
 Verification: the simulated machine is the preset with the diagnosed mismatch put in:
@@ -76,7 +76,7 @@ def _simulate(machine: Any, *, radius_mm: float, feed_mm_min: float, direction: 
 def verify(machine: Any, sm: Any, *, progress: bool = False) -> dict[str, Any]:
     """Predicted ellipse before (current Kp) and after (recommended Kp) on ``machine``.
 
-    ``sm`` is a :class:`metro.servo.ServoMismatch`; the machine gets the plant factors
+    ``sm`` is a :class:`metro.evaluate.servo.ServoMismatch`; the machine gets the plant factors
     ``Kv_effective / Kv_nominal`` per axis (see the module doc). Returns the
     ``verification`` block (plus private ``_curve`` entries for the plot).
     """
@@ -113,7 +113,7 @@ def verify(machine: Any, sm: Any, *, progress: bool = False) -> dict[str, Any]:
 
 def _scale_mismatch(sm: Any, diagnosis: list[Any], threshold_um: float = 0.5) -> list[Any]:
     """A scale-mismatch finding from the axial 2-lobe left after the servo model's share."""
-    from metro.diagnose import Diagnosis
+    from metro.evaluate.diagnose import Diagnosis
 
     res = sm.axial_residual_um
     if any(d.kind == "scale_mismatch" for d in diagnosis) or \
@@ -221,18 +221,18 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
     if kerf_compensated and circle_spec is None:
         raise InputError("--kerf-compensated needs the nominal diameter: give --circle D44")
     from metro.commands._report_common import read_cloud
-    from metro.report import evaluate_circle
-    from metro.roundness import parse_nominal
-    from metro.servo import servo_mismatch
+    from metro.evaluate.roundness import parse_nominal
+    from metro.evaluate.servo import servo_mismatch
+    from metro.report.report import evaluate_circle
 
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
     cloud = read_cloud(measured_file, units=units, plane=plane, quiet=verbosity < 0,
                        min_points=4)
 
-    # feeddrive only here (the library metro.servo never imports it)
-    from feeddrive.derived import axis_constants
-    from feeddrive.params import load_machine
+    # feeddrive only here (the library metro.evaluate.servo never imports it)
+    from feeddrive.machine.derived import axis_constants
+    from feeddrive.machine.params import load_machine
 
     machine = load_machine(preset)
     kp_x = kpx if kpx is not None else machine.axis("x").controller.kp
@@ -277,8 +277,8 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
         from metro.clikit import atomic_write, report_folder, save_figure, use_agg
 
         use_agg()
-        from metro.plot import plot_polar_deviation
-        from metro.plot_servo import plot_servo
+        from metro.report.plots import plot_polar_deviation
+        from metro.report.servo_plots import plot_servo
 
         with report_folder(out_dir, overwrite=overwrite) as tmp:
             save_figure(plot_servo(sm, predicted=curves).figure, tmp / "servo.png", dpi=110)

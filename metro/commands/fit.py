@@ -33,11 +33,11 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
                        min_points=2 if shape == "line" else 4)
     undefined: dict[str, str] = {}
     if shape == "line":
-        from metro.line import fit_line
+        from metro.fit.line import fit_line
 
         feature = {"kind": "line", **fit_line(cloud.points, robust=False).to_dict()}
     else:
-        from metro.circle import METHODS, fit_circle, reference_circles
+        from metro.fit.circle import METHODS, fit_circle, reference_circles
 
         if method == "all":
             feature = {"kind": "circle", **reference_circles(cloud.points).to_dict()}

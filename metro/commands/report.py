@@ -19,8 +19,8 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
     """(feature label, file name, figure) for every plot of the report."""
     import matplotlib.pyplot as plt
 
-    from metro.plot import plot_harmonics, plot_polar_deviation, plot_quadrant
-    from metro.report import CircleEvaluation
+    from metro.report.plots import plot_harmonics, plot_polar_deviation, plot_quadrant
+    from metro.report.report import CircleEvaluation
 
     figs = []
     for n, f in enumerate(features, start=1):
@@ -86,9 +86,9 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
         raise click.UsageError("--pdf needs --out DIR")
     check_output_target(out_dir, overwrite)
     from metro.errors import InputError
-    from metro.filter import parse_filter
-    from metro.report import SCHEMA, UNITS, evaluate_circle, markdown_report, report_document
-    from metro.roundness import parse_nominal
+    from metro.evaluate.filter import parse_filter
+    from metro.evaluate.roundness import parse_nominal
+    from metro.report.report import SCHEMA, UNITS, evaluate_circle, markdown_report, report_document
 
     if tolerance_um is not None and not tolerance_um > 0:
         raise InputError(f"--tolerance-um: expected a positive number of µm, got {tolerance_um}")
@@ -115,7 +115,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
                                         spline_step_mm=spline_step_mm,
                                         reverse_points=reverse))
     if corners:
-        from metro.report import measure_corners
+        from metro.report.report import measure_corners
 
         features += measure_corners(cloud.points, corners)
     input_block = cloud.to_dict()

@@ -56,7 +56,7 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
 
     from metro.errors import InputError
     from metro.io import read_points, write_csv, write_iges
-    from metro.spline import fit_contour
+    from metro.points.spline import fit_contour
 
     cloud = read_points(points, units=units, plane=plane, curve_points=curve_points)
     warn_skipped(cloud)

@@ -15,7 +15,7 @@ API (stable; other modules and helpers call these)
     ``points`` (N, 2) mm in-plane · ``points_3d`` (N, 3) mm · ``curve_ids`` (N,) ·
     ``source`` · ``format`` ("csv" | "iges") · ``units`` (of the file) · ``units_source``
     ("file" | "option" | "default") · ``skipped`` (tuple of :class:`Problem` with ``code``,
-    ``where``, ``message``) · ``plane`` (:class:`metro.plane.PlaneFit` or None) ·
+    ``where``, ``message``) · ``plane`` (:class:`metro.points.plane.PlaneFit` or None) ·
     ``entities`` (IGES entities read) · ``n_points`` · ``bounding_box()`` · ``to_dict()``
     (keys ``source, format, units, units_source, n_points, bounding_box_mm, plane,
     entities, skipped``: the report's input block).

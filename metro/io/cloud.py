@@ -103,7 +103,7 @@ class PointCloud:
     units_source : {"file", "option", "default"}
     skipped : tuple of Problem
         Lines or entities skipped and why, and notes (units overridden, ...).
-    plane : metro.plane.PlaneFit or None
+    plane : metro.points.plane.PlaneFit or None
         The plane the 3-D points were projected on (None for 2-D input).
     entities : tuple of EntityRecord
         IGES entities that contributed points (empty for CSV).
@@ -191,7 +191,7 @@ def build_cloud(points_3d: ArrayLike, *, curve_ids: ArrayLike | None, source: st
     (a coordinate plane when the points lie exactly on one); a name (``best``, ``xy``,
     ``yz``, ``zx``, ``xz``) forces that plane.
     """
-    from metro.plane import PLANES, fit_plane, named_plane
+    from metro.points.plane import PLANES, fit_plane, named_plane
 
     p3 = np.asarray(points_3d, dtype=float).reshape(-1, 3)
     n = p3.shape[0]

@@ -126,7 +126,7 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
         as ``units-override`` when they differ). Default: the file's header or
         ``# units:`` comment, else mm (``units_source == "default"``).
     plane : {"best", "xy", "yz", "zx", "xz"}, optional
-        Plane for 3-D points (see :func:`metro.plane.project_to_plane`); default: 2-D
+        Plane for 3-D points (see :func:`metro.points.plane.project_to_plane`); default: 2-D
         input as it is, 3-D input on its best-fit plane.
     max_bad_fraction : float
         Refuse the file when more than this fraction of its data lines are bad.

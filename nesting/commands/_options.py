@@ -165,7 +165,7 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
         if image_only:
             raise click.UsageError(f"{', '.join(image_only)}: for image input only, "
                                    f"{path} is a DXF")
-        from nesting.dxf import read_dxf
+        from nesting.read.dxf import read_dxf
 
         return read_dxf(path, units=opts.units, sheet_size=opts.sheet,
                         sheet_layer=opts.sheet_layer, part_layers=opts.part_layers,
@@ -177,7 +177,7 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
                                ("--ignore-layers", opts.ignore_layers)) if v is not None]
     if dxf_only:
         raise click.UsageError(f"{', '.join(dxf_only)}: for DXF input only, {path} is an image")
-    from nesting import raster
+    from nesting.read import raster
 
     kwargs: dict[str, Any] = {"style": opts.style, "sheet_mm": opts.sheet,
                               "px_per_mm": opts.px_per_mm, "reference": opts.reference,

@@ -53,8 +53,8 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
     use_agg()
     import matplotlib.pyplot as plt
 
-    from nesting.plot import plot_utilisation
-    from nesting.report import UNITS, report_markdown
+    from nesting.report.plot import plot_utilisation
+    from nesting.report.report import UNITS, report_markdown
 
     units = dict(UNITS)
     if quote is not None:
@@ -66,7 +66,7 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
         save_figure(fig, tmp / "plan.png")
         images["plan, parts and free rectangle"] = "plan.png"
         if u.plan.kind == "image":
-            from nesting.raster import plot_overlay
+            from nesting.read.raster import plot_overlay
 
             fig, ax = plt.subplots(figsize=(9, 6.5))
             plot_overlay(u.plan, ax=ax)
@@ -99,7 +99,7 @@ def command(plan: Path, plan_opts: Any, no_remnant: bool, as_json: bool, out_dir
 
     Example: nesting analyze plan.dxf --json
     """
-    from nesting.report import SCHEMA_ANALYZE, UNITS, report_payload
+    from nesting.report.report import SCHEMA_ANALYZE, UNITS, report_payload
     from nesting.utilisation import utilisation
 
     check_output_target(out_dir, overwrite)

@@ -36,7 +36,7 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
     """
     from nesting.commands.analyze import summary_lines, warn_problems, write_report
     from nesting.quote import load_shop_config, quote
-    from nesting.report import SCHEMA_QUOTE, UNITS, report_payload
+    from nesting.report.report import SCHEMA_QUOTE, UNITS, report_payload
     from nesting.utilisation import utilisation
 
     check_output_target(out_dir, overwrite)

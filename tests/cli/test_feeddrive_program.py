@@ -9,11 +9,11 @@ import pytest
 from click.testing import CliRunner
 
 from feeddrive.cli import cli
-from feeddrive.gcode import read_gcode
-from feeddrive.params import load_machine
-from feeddrive.plan import plan_program
-from metro.predicted_io import COLUMNS
-from metro.predicted_io import read_predicted_csv as read_predicted
+from feeddrive.cnc.gcode import read_gcode
+from feeddrive.cnc.plan import plan_program
+from feeddrive.machine.params import load_machine
+from metro.io.predicted import COLUMNS
+from metro.io.predicted import read_predicted_csv as read_predicted
 from metro.resources import data_path
 
 PART1 = str(data_path("samples/testpart1.nc"))

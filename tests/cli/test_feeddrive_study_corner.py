@@ -8,7 +8,7 @@ from click.testing import CliRunner
 from feeddrive.cli import cli
 from feeddrive.commands._study_corner import plot_names
 from metro.clikit import CliState
-from metro.predicted_io import read_predicted_csv as read_predicted
+from metro.io.predicted import read_predicted_csv as read_predicted
 
 TINY_J = ["--set", "axes.x.motor.j_kgm2=1e-9", "--set", "axes.y.motor.j_kgm2=1e-9"]
 
@@ -41,7 +41,7 @@ def test_json_document_both_modes():
     assert doc["ts_s"] == 0.001
     assert [r["label"] for r in doc["sweep"]["exact_stop"]] == [
         "kd0_kff0", "kd10_kff0", "kd10_kff0.1", "kd10_kff0.08"]
-    # Kd = 10 on the panel is Td = 10 ms * 10 / 20480 = 4.88 us (feeddrive.units)
+    # Kd = 10 on the panel is Td = 10 ms * 10 / 20480 = 4.88 us (feeddrive.machine.units)
     assert doc["controller"]["td_s"]["x"] == 0.0
     assert len(doc["thesis"]) == 8 and all(e["agree"] in (True, False, None)
                                            for e in doc["thesis"])

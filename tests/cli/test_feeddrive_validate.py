@@ -6,7 +6,7 @@ import re
 from click.testing import CliRunner
 
 from feeddrive.cli import cli
-from feeddrive.validate import ROW_KEYS, read_thesis_csv
+from feeddrive.validate.report import ROW_KEYS, read_thesis_csv
 from metro.clikit import CliState
 
 
@@ -46,7 +46,7 @@ def test_json_and_report_folder(tmp_path):
 def test_a_differing_constant_exits_1_and_the_text_says_so(monkeypatch):
     # the exit status depends on the inputs and constants only: skip the studies (the
     # claims that need them are then left out with a note)
-    import feeddrive.validate_claims as vc
+    import feeddrive.validate.claims as vc
 
     monkeypatch.setattr(vc, "run_studies", lambda machine, **kw: ({}, ["studies skipped"]))
     res = run("--quick", "--set", "axes.x.motor.r_ohm=0.2")

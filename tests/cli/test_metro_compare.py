@@ -134,7 +134,7 @@ def test_corner_study_measured_sampled_from_its_prediction(tmp_path):
     import numpy as np
 
     from metro.io import write_csv
-    from metro.predicted_io import read_predicted_csv
+    from metro.io.predicted import read_predicted_csv
 
     out = tmp_path / "corner"
     r = CliRunner().invoke(feeddrive_main, ["study", "corner", "--out", str(out)])
@@ -176,9 +176,9 @@ def test_testpart1_every_corner_of_the_part_is_compared(tmp_path):
     5th simulated cut sample: the 4 corners of the square hole (G61) and the 6 of the
     outer contour are found at their programmed vertices; the lead-ins onto the middle of
     an edge (hole, slot, outer top edge) and the lead-out are T-junctions, no corners."""
-    from metro.compare import cut_mask
+    from metro.compare.compare import cut_mask
     from metro.io import write_csv
-    from metro.predicted_io import read_predicted_csv
+    from metro.io.predicted import read_predicted_csv
 
     out = tmp_path / "tp1"
     r = CliRunner().invoke(feeddrive_main, ["simulate", "program",

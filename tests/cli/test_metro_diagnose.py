@@ -9,9 +9,9 @@ import pytest
 from click.testing import CliRunner
 
 from metro.cli import cli
+from metro.evaluate.servo import steady_circle
 from metro.resources import data_path
 from metro.samples import HoleSample
-from metro.servo import steady_circle
 
 KVX = 43.66627871630602  # mazak-stx48 at Kp 2730.7 (feeddrive machine show)
 SAMPLE = str(data_path("samples/hole-d44.csv"))
@@ -98,7 +98,7 @@ def test_kerf_compensated_circle(tmp_path):
     """Points from feeddrive's sampled loop with Kv 50 / 40 (Kp 3126.8 / 2501.5): with the
     kerf compensated both Kv come back, and the verification's plant factors are the
     effective over the nominal Kv at the panel Kp given."""
-    from feeddrive.params import load_machine
+    from feeddrive.machine.params import load_machine
     from feeddrive.studies.circle import CircleSettings, circle_study
 
     machine = load_machine("mazak-stx48")

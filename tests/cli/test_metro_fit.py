@@ -30,7 +30,7 @@ def test_fit_circle_json(tmp_path):
     assert doc["schema"] == "metro.fit/1" and doc["input"]["n_points"] == 200
     feat = doc["features"][0]
     assert feat["kind"] == "circle" and set(feat) == {"kind", "lsci", "mzci", "mici", "mcci"}
-    from metro.circle import fit_circle
+    from metro.fit.circle import fit_circle
 
     pts = np.loadtxt(f, delimiter=",", skiprows=1)
     ref = fit_circle(pts, method="mzci")

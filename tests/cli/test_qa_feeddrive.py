@@ -12,10 +12,10 @@ import pytest
 from click.testing import CliRunner
 
 from feeddrive.cli import cli
+from feeddrive.drive.simulate import drives_from_machine
+from feeddrive.drive.stability import check_loop_stable
 from feeddrive.errors import ComputationError
-from feeddrive.params import load_machine
-from feeddrive.simulate import drives_from_machine
-from feeddrive.stability import check_loop_stable
+from feeddrive.machine.params import load_machine
 from metro.clikit import CliState, emit, progress_wanted
 
 SAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "data", "samples")
@@ -179,7 +179,7 @@ def test_unstable_y_gain_is_named():
 # ----------------------------------------------------------------------------- huge inputs
 
 def test_sample_cap_boundary():
-    from feeddrive.trajectory import MAX_SAMPLES, check_sample_count
+    from feeddrive.cnc.trajectory import MAX_SAMPLES, check_sample_count
 
     assert check_sample_count(MAX_SAMPLES, ts_s=0.001, what="x") == MAX_SAMPLES
     with pytest.raises(ValueError, match=r"x: would need 1e\+07 samples .* more than"):
@@ -217,7 +217,7 @@ def test_huge_program_is_an_input_error(tmp_path):
 
 def test_polar_plot_ticks_read_as_the_deviation():
     # bug: radial ticks showed deviation + an arbitrary offset (0 µm read as "82")
-    from feeddrive import plot_path
+    from feeddrive.plot import path as plot_path
     from feeddrive.studies.circle import CircleSettings, circle_study
 
     study = circle_study(load_machine("mazak-stx48"),

@@ -95,7 +95,7 @@ def test_resample_noise_free_points_with_gaps_has_no_outliers(tmp_path):
 def test_local_screen_still_finds_an_adjacent_pair_on_sparse_points():
     # the circle model of the local screen must not hide outliers: an adjacent pair of
     # +50 µm (50 sigma) and a lone -200 µm on 1 µm noise are found, nothing else
-    from metro.spline import fit_contour
+    from metro.points.spline import fit_contour
 
     t, r = _sparse_circle_with_gaps(noise_mm=1e-3)
     r[[60, 61]] += 0.05
@@ -221,7 +221,7 @@ def test_half_circle_scan_reports_the_other_circles():
     # bug: on a half circle (0..180 degrees, 1 µm noise) the MICI linear programme failed
     # (HiGHS status 15) and took `metro fit` and `metro report` down with exit 4; the MICI
     # is on the edge of definition there, the other three circles are well defined.
-    from metro.circle import reference_circles
+    from metro.fit.circle import reference_circles
 
     t = np.linspace(0, np.pi, 300)
     for seed in range(4):  # the LP fails for most noise draws
@@ -267,7 +267,7 @@ def test_report_folder_for_a_short_arc(tmp_path):
 
 
 def test_polar_plot_leaves_gaps_where_a_reference_circle_is_not_crossed():
-    from metro.plot import reference_circle_deviation_mm
+    from metro.report.plots import reference_circle_deviation_mm
 
     # a circle of radius 1 centred 5 mm off the origin: the ray at 90 degrees misses it
     dev = reference_circle_deviation_mm([5.0, 0.0], 1.0, [0.0, np.pi / 2], origin_mm=[0, 0],
@@ -279,8 +279,8 @@ def test_polar_plot_of_a_partial_arc_is_not_closed_across_the_gap():
     # bug: the measured line of a 270 degree arc was closed with a chord across the gap,
     # and the reference circles were drawn all round (on a short arc the MCCI then set
     # the magnification)
-    from metro.plot import plot_polar_deviation
-    from metro.report import evaluate_circle
+    from metro.report.plots import plot_polar_deviation
+    from metro.report.report import evaluate_circle
 
     t = np.linspace(0, 1.5 * np.pi, 200)
     r = 22 + 0.002 * np.cos(3 * t)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from feeddrive.params import load_machine
-from feeddrive.tune import evaluate_sets
-from feeddrive.tune_objective import TuneTest, build_problem
+from feeddrive.machine.params import load_machine
+from feeddrive.tune.objective import TuneTest, build_problem
+from feeddrive.tune.search import evaluate_sets
 from metro.errors import InputError
 from metro.executor import ProcessExecutor, SerialExecutor, chunk_slices, make_executor
 

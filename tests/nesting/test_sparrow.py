@@ -18,7 +18,7 @@ import ezdxf
 import numpy as np
 import pytest
 
-from nesting.dxf import read_dxf
+from nesting.read.dxf import read_dxf
 from nesting.utilisation import utilisation
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "sparrow"

@@ -14,8 +14,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import box
 
-from nesting.dxf import read_dxf
 from nesting.plan import Part, Plan, Sheet
+from nesting.read.dxf import read_dxf
 from nesting.remnant import largest_free_rectangle
 from nesting.samples import thesis_like_plan
 from nesting.utilisation import utilisation
@@ -174,7 +174,7 @@ def test_utilisation_bounded_exact_and_invariant(spec, angle, dx, dy):
 def test_plot_artists():
     import matplotlib.pyplot as plt
 
-    from nesting.plot import plot_utilisation
+    from nesting.report.plot import plot_utilisation
 
     u = utilisation(thesis_like_plan().to_plan(chord_tolerance_mm=0.05))
     fig, ax = plt.subplots()

@@ -1,0 +1,574 @@
+"""Feed planning of a part program: speed limits, corners, trapezoidal profile, sampling.
+
+:func:`plan_program` turns a :class:`feeddrive.cnc.gcode.Program` into a :class:`Plan`: for each
+move the entry, peak and exit path speeds of a trapezoidal (constant-acceleration) feed
+profile and its timing, and the program time. :func:`sample_plan` samples the plan at the
+CNC period ``Ts`` into the reference arrays the batch simulator takes
+(:func:`feeddrive.drive.simulate.simulate`): ``x_ref(t)``, ``y_ref(t)``, ``vx_ref``, ``vy_ref`` and
+the index of the move each sample belongs to.
+
+The rules (this project's reading of a Fanuc-type laser CNC; thesis 4.3-4.6)
+----------------------------------------------------------------------------
+Speed limit of a move, ``v_max`` [mm/s]:
+
+* rapid (G0): each axis at most its rapid feed (``load.rapid_feed_mm_min``); a diagonal
+  line may so exceed the axis value by up to sqrt(2) (linear-interpolation rapid);
+* feed move: the programmed F, and no axis above its maximum cutting feed
+  (``load.cutting_feed_mm_min``); for an arc the smallest axis maximum;
+* arc: additionally ``v^2 / R <= a_n`` with ``a_n`` the smaller axis cutting acceleration,
+  so that the centripetal acceleration stays within what each axis can give.
+
+Path acceleration ``a`` [mm/s^2]: a line ``min_axis(a_axis / |u_axis|)`` (u: direction),
+an arc the smaller axis value; cutting accelerations (``load.cutting_accel_m_s2``) for feed
+moves, rapid ones (``load.rapid_accel_m_s2``) for G0.
+
+Junction speed between two moves (their end and start speeds are equal):
+
+* 0 after a move with exact stop (G61 or G9), before and after a rapid move, where the
+  beam switches, around a dwell, at the start and the end of the program;
+* G64 without P (the default, Fanuc cutting mode): ``min(v_max)`` of the two moves -
+  the feed is kept through the corner, the servo lag rounds it (the thesis's
+  continuous mode, figs. 4.35-4.39);
+* G64 P tol: the speed of a circle of radius ``r`` blending the corner at distance ``tol``
+  from its vertex, ``v^2 = a r``, ``r = tol sin(phi/2) / (1 - sin(phi/2))`` (phi: the
+  inner angle, pi - turning angle; ``a``: the smaller acceleration of the two moves) -
+  the junction-deviation rule of GRBL. The reference path itself keeps the sharp corner.
+  Tangent junctions (turn under 1e-6 rad) are never slowed.
+
+The profile: backward and forward passes make every move's exit speed reachable from
+its entry speed with its acceleration over its length; each move is then a trapezoid
+(accelerate, cruise, decelerate) or a triangle. Closed forms: a move of length ``L`` from
+rest to rest with ``L >= v^2/a`` takes ``L/v + v/a``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from feeddrive.cnc.gcode import Dwell, Move, Program
+from feeddrive.cnc.path import Arc, Line
+from feeddrive.errors import InputError
+
+__all__ = ["Limits", "Plan", "PlannedMove", "ReferencePath", "plan_program", "sample_plan"]
+
+_TANGENT_RAD = 1e-6
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class Limits:
+    """Feed and acceleration limits per axis (X, Y), at the interface units.
+
+    Attributes
+    ----------
+    rapid_mm_min, cutting_mm_min : (x, y) mm/min
+        Rapid traverse and maximum cutting feed of each axis.
+    rapid_accel_mm_s2, cutting_accel_mm_s2 : (x, y) mm/s^2
+        Acceleration in rapid and in cutting moves.
+    source : str
+        Where they came from (preset name).
+    """
+
+    rapid_mm_min: tuple[float, float]
+    cutting_mm_min: tuple[float, float]
+    rapid_accel_mm_s2: tuple[float, float]
+    cutting_accel_mm_s2: tuple[float, float]
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        for f in ("rapid_mm_min", "cutting_mm_min", "rapid_accel_mm_s2", "cutting_accel_mm_s2"):
+            v = tuple(float(x) for x in getattr(self, f))
+            if len(v) != 2 or not all(math.isfinite(x) and x > 0 for x in v):
+                raise InputError(f"Limits.{f}: expected 2 positive numbers (x, y), got "
+                                 f"{getattr(self, f)!r}")
+            object.__setattr__(self, f, v)
+
+    @classmethod
+    def from_machine(cls, machine: Any) -> Limits:
+        """Limits from a :class:`feeddrive.machine.params.Machine` (axes ``x`` and ``y``).
+
+        The preset's accelerations are in m/s^2 and become mm/s^2 here.
+        """
+        loads = [machine.axis(a).load for a in ("x", "y")]
+        return cls(
+            rapid_mm_min=tuple(ld.rapid_feed_mm_min for ld in loads),
+            cutting_mm_min=tuple(ld.cutting_feed_mm_min for ld in loads),
+            rapid_accel_mm_s2=tuple(ld.rapid_accel_m_s2 * 1000.0 for ld in loads),
+            cutting_accel_mm_s2=tuple(ld.cutting_accel_m_s2 * 1000.0 for ld in loads),
+            source=getattr(machine, "name", ""),
+        )
+
+    def to_dict(self) -> dict:
+        """JSON-safe form."""
+        return {f.name: (list(getattr(self, f.name)) if f.name != "source"
+                         else self.source) for f in dataclasses.fields(self)}
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class PlannedMove:
+    """One move with its feed profile.
+
+    Attributes
+    ----------
+    index : int
+        Index in ``program.moves``.
+    move : Move
+        The move as read.
+    v_max_mm_s : float
+        Speed limit of the move (programmed feed, axis limits, arc limit) [mm/s].
+    limited_by : str
+        What set ``v_max_mm_s``: ``"feed"``, ``"rapid"``, ``"axis"`` or ``"arc"``.
+    accel_mm_s2 : float
+        Path acceleration and deceleration [mm/s^2].
+    v_entry_mm_s, v_peak_mm_s, v_exit_mm_s : float
+        Profile speeds [mm/s].
+    t_start_s : float
+        Start time [s].
+    t_accel_s, t_cruise_s, t_decel_s : float
+        Durations of the three phases [s].
+    """
+
+    index: int
+    move: Move
+    v_max_mm_s: float
+    limited_by: str
+    accel_mm_s2: float
+    v_entry_mm_s: float
+    v_peak_mm_s: float
+    v_exit_mm_s: float
+    t_start_s: float
+    t_accel_s: float
+    t_cruise_s: float
+    t_decel_s: float
+
+    @property
+    def duration_s(self) -> float:
+        """Time of the move [s]."""
+        return self.t_accel_s + self.t_cruise_s + self.t_decel_s
+
+    @property
+    def t_end_s(self) -> float:
+        """End time [s]."""
+        return self.t_start_s + self.duration_s
+
+    def to_dict(self) -> dict:
+        """JSON-safe form (speeds in mm/min)."""
+        m = self.move
+        return {"index": self.index, "line": m.line, "kind": "rapid" if m.rapid else
+                m.segment.kind, "length_mm": m.length_mm, "feed_mm_min": m.feed_mm_min,
+                "v_max_mm_min": self.v_max_mm_s * 60, "limited_by": self.limited_by,
+                "v_entry_mm_min": self.v_entry_mm_s * 60,
+                "v_peak_mm_min": self.v_peak_mm_s * 60, "v_exit_mm_min": self.v_exit_mm_s * 60,
+                "t_start_s": self.t_start_s, "duration_s": self.duration_s}
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True, eq=False)
+class Plan:
+    """A planned program: moves with profiles, dwells with start times, the time.
+
+    Attributes
+    ----------
+    program : Program
+    limits : Limits
+    moves : tuple of PlannedMove
+        In program order.
+    dwells : tuple of (t_start_s, Dwell)
+        Dwells with their start times.
+    total_time_s : float
+        Program time estimate [s] (moves, dwells and in-position waits; M0/M1 waits and
+        Z-only moves not counted).
+    settle_s : float
+        Time of the inserted in-position waits [s] (part of ``dwells``).
+    """
+
+    program: Program
+    limits: Limits
+    moves: tuple[PlannedMove, ...]
+    dwells: tuple[tuple[float, Dwell], ...]
+    total_time_s: float
+    settle_s: float = 0.0
+
+    def time_breakdown(self) -> dict[str, float]:
+        """Time in rapid moves, feed moves with the beam on, other feed moves, programmed
+        dwells and inserted in-position waits (``settle_s``) [s]."""
+        out = {"rapid_s": 0.0, "cutting_s": 0.0, "feed_beam_off_s": 0.0,
+               "dwell_s": sum(d.seconds for d in self.program.dwells),
+               "settle_s": self.settle_s}
+        for pm in self.moves:
+            key = "rapid_s" if pm.move.rapid else ("cutting_s" if pm.move.beam_on
+                                                   else "feed_beam_off_s")
+            out[key] += pm.duration_s
+        return out
+
+    def to_dict(self) -> dict:
+        """JSON-safe summary (not every move)."""
+        return {"total_time_s": self.total_time_s, **self.time_breakdown(),
+                "n_moves": len(self.moves), "n_dwells": len(self.dwells),
+                "limits": self.limits.to_dict()}
+
+
+# ----------------------------------------------------------------------------- planning
+
+def _axis_limit(u: tuple[float, float], per_axis: tuple[float, float]) -> float:
+    return min(lim / abs(c) if abs(c) > 1e-12 else math.inf
+               for c, lim in zip(u, per_axis, strict=True))
+
+
+def _tangents(seg: Line | Arc) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    if isinstance(seg, Line):
+        d = seg.direction_vector
+        return d, d
+    return seg.tangent_at(0.0), seg.tangent_at(seg.length_mm)
+
+
+def _limits_of(move: Move, lim: Limits) -> tuple[float, str, float]:
+    seg = move.segment
+    if move.rapid:
+        u = tuple(seg.direction_vector)
+        v = _axis_limit(u, tuple(r / 60 for r in lim.rapid_mm_min))
+        return v, "rapid", _axis_limit(u, lim.rapid_accel_mm_s2)
+    feed = move.feed_mm_min / 60.0
+    if isinstance(seg, Line):
+        u = tuple(seg.direction_vector)
+        v_axis = _axis_limit(u, tuple(c / 60 for c in lim.cutting_mm_min))
+        a = _axis_limit(u, lim.cutting_accel_mm_s2)
+        v_arc = math.inf
+    else:
+        v_axis = min(lim.cutting_mm_min) / 60
+        a = min(lim.cutting_accel_mm_s2)
+        v_arc = math.sqrt(a * seg.radius_mm)
+    v = min(feed, v_axis, v_arc)
+    by = "feed" if v == feed else ("axis" if v == v_axis else "arc")
+    return v, by, a
+
+
+def corner_speed_mm_s(turn_rad: float, *, tolerance_mm: float, accel_mm_s2: float) -> float:
+    """Largest speed through a corner that a blend within ``tolerance_mm`` allows [mm/s].
+
+    Parameters
+    ----------
+    turn_rad : float
+        Change of direction at the corner [rad] (0: straight on, pi: reversal).
+    tolerance_mm : float
+        Allowed distance of the blend from the corner's vertex [mm].
+    accel_mm_s2 : float
+        Centripetal acceleration allowed [mm/s^2].
+
+    Returns
+    -------
+    float
+        ``sqrt(a r)`` with ``r = tol sin(phi/2) / (1 - sin(phi/2))``, ``phi = pi - turn``.
+
+    Examples
+    --------
+    >>> round(corner_speed_mm_s(math.pi / 2, tolerance_mm=0.01, accel_mm_s2=250.0), 4)
+    2.4567
+    """
+    s = math.cos(turn_rad / 2.0)  # sin(phi/2)
+    if s >= 1.0:
+        return math.inf
+    if s <= 0.0:
+        return 0.0
+    return math.sqrt(accel_mm_s2 * tolerance_mm * s / (1.0 - s))
+
+
+def plan_program(program: Program, limits: Limits | Any, *,
+                 in_position_s: float = 0.0,
+                 waits_s: dict[int, float] | None = None) -> Plan:
+    """Plan the feed profile of a program.
+
+    Parameters
+    ----------
+    program : Program
+        From :func:`feeddrive.cnc.gcode.read_gcode`.
+    limits : Limits or Machine
+        Axis limits, or a :class:`feeddrive.machine.params.Machine` to take them from.
+    in_position_s : float
+        Standstill inserted after every rapid move that is followed directly by a feed
+        move [s] (a Fanuc-type in-position wait, so that the axes have settled before the
+        cut starts); 0: none (the program as written). The inserted waits appear in
+        ``Plan.dwells`` with ``line`` of the rapid move and count as ``settle_s``.
+    waits_s : dict, optional
+        Standstills inserted right after the moves of these indices (in
+        ``program.moves``) [s], before any dwell that follows: the in-position waits
+        found by :func:`feeddrive.studies.program.in_position_waits` for an in-position band.
+        Also in ``Plan.dwells`` (``line`` of the move) and ``settle_s``.
+
+    Returns
+    -------
+    Plan
+
+    Raises
+    ------
+    InputError
+        A program without moves, or limits of the wrong type.
+
+    Examples
+    --------
+    >>> from feeddrive.cnc.gcode import parse_gcode
+    >>> lim = Limits(rapid_mm_min=(24000, 24000), cutting_mm_min=(15000, 15000),
+    ...              rapid_accel_mm_s2=(1500, 1500), cutting_accel_mm_s2=(250, 250))
+    >>> p = plan_program(parse_gcode("G21 G1 X100 F6000"), lim)
+    >>> round(p.total_time_s, 6)    # L/v + v/a = 100/100 + 100/250
+    1.4
+    """
+    if not (math.isfinite(in_position_s) and in_position_s >= 0):
+        raise InputError(f"in_position_s: expected a time >= 0, got {in_position_s!r}")
+    waits_s = dict(waits_s or {})
+    for key, w in waits_s.items():
+        if not (math.isfinite(w) and w >= 0):
+            raise InputError(f"waits_s: expected times >= 0, got {w!r} after move {key}")
+    if not isinstance(limits, Limits):
+        if hasattr(limits, "axis"):
+            limits = Limits.from_machine(limits)
+        else:
+            raise InputError(f"limits: expected Limits or a Machine, got "
+                             f"{type(limits).__name__}")
+    moves = program.moves
+    if not moves:
+        raise InputError(f"{program.source}: the program has no XY moves to plan")
+    n = len(moves)
+    vmax = np.empty(n)
+    acc = np.empty(n)
+    length = np.array([m.length_mm for m in moves])
+    by: list[str] = []
+    for i, m in enumerate(moves):
+        v, b, a = _limits_of(m, limits)
+        vmax[i], acc[i] = v, a
+        by.append(b)
+
+    # stops forced by dwells: a dwell after move i stops the junction i -> i+1
+    stop_after = np.zeros(n, dtype=bool)
+    k = -1
+    for item in program.items:
+        if isinstance(item, Move):
+            k += 1
+        elif k >= 0:
+            stop_after[k] = True
+
+    # junction limits: junction[i] is the speed between move i-1 and move i; 0 at both ends
+    junction = np.zeros(n + 1)
+    for i in range(1, n):
+        a_m, b_m = moves[i - 1], moves[i]
+        if (stop_after[i - 1] or a_m.exact_stop or a_m.rapid or b_m.rapid
+                or a_m.beam_on != b_m.beam_on):
+            continue
+        v = min(vmax[i - 1], vmax[i])
+        _, t_out = _tangents(a_m.segment)
+        t_in, _ = _tangents(b_m.segment)
+        turn = math.acos(max(-1.0, min(1.0, float(np.dot(t_out, t_in)))))
+        if turn > _TANGENT_RAD and a_m.tolerance_mm is not None:
+            v = min(v, corner_speed_mm_s(turn, tolerance_mm=a_m.tolerance_mm,
+                                         accel_mm_s2=min(acc[i - 1], acc[i])))
+        junction[i] = v
+
+    # backward pass: entry of each move reachable down to its exit
+    for i in range(n - 1, -1, -1):
+        junction[i] = min(junction[i], math.sqrt(junction[i + 1] ** 2 + 2 * acc[i] * length[i]))
+    # forward pass: exit reachable up from the entry
+    for i in range(n):
+        junction[i + 1] = min(junction[i + 1], math.sqrt(junction[i] ** 2
+                                                         + 2 * acc[i] * length[i]))
+
+    planned: list[PlannedMove] = []
+    dwell_at: list[tuple[float, Dwell]] = []
+    t = 0.0
+    k = 0
+    settle = 0.0
+    prev: Move | Dwell | None = None
+    for item in program.items:
+        if isinstance(item, Dwell):
+            dwell_at.append((t, item))
+            t += item.seconds
+            prev = item
+            continue
+        if in_position_s > 0 and isinstance(prev, Move) and prev.rapid and not item.rapid:
+            wait = Dwell(seconds=in_position_s, position_mm=prev.segment.end_mm,
+                         beam_on=False, line=prev.line)
+            dwell_at.append((t, wait))
+            t += in_position_s
+            settle += in_position_s
+        prev = item
+        v0, v1, a, L, vm = (float(v) for v in (junction[k], junction[k + 1], acc[k],
+                                                length[k], vmax[k]))
+        vp = min(vm, math.sqrt(max((2 * a * L + v0 * v0 + v1 * v1) / 2, 0.0)))
+        vp = max(vp, v0, v1)
+        ta = (vp - v0) / a
+        td = (vp - v1) / a
+        d_ramp = (vp * vp - v0 * v0) / (2 * a) + (vp * vp - v1 * v1) / (2 * a)
+        tc = max(L - d_ramp, 0.0) / vp if vp > 0 else 0.0
+        planned.append(PlannedMove(index=k, move=item, v_max_mm_s=float(vm),
+                                   limited_by=by[k], accel_mm_s2=float(a),
+                                   v_entry_mm_s=float(v0), v_peak_mm_s=float(vp),
+                                   v_exit_mm_s=float(v1), t_start_s=t, t_accel_s=ta,
+                                   t_cruise_s=tc, t_decel_s=td))
+        t += ta + tc + td
+        if waits_s.get(k, 0.0) > 0:
+            w = waits_s[k]
+            dwell_at.append((t, Dwell(seconds=w, position_mm=item.segment.end_mm,
+                                      beam_on=False, line=item.line)))
+            t += w
+            settle += w
+        k += 1
+    return Plan(program=program, limits=limits, moves=tuple(planned), dwells=tuple(dwell_at),
+                total_time_s=t, settle_s=settle)
+
+
+# ----------------------------------------------------------------------------- sampling
+
+@dataclasses.dataclass(frozen=True, kw_only=True, eq=False)
+class ReferencePath:
+    """The planned path sampled at the CNC period: the simulator's reference.
+
+    Attributes
+    ----------
+    ts_s : float
+        Sampling period [s].
+    t_s : (K,) s
+        ``k * ts_s``.
+    x_mm, y_mm : (K,) mm
+        Reference position.
+    vx_mm_s, vy_mm_s : (K,) mm/s
+        Reference velocity (exact, from the profile; for the feed-forward).
+    speed_mm_s : (K,) mm/s
+        Path speed.
+    segment : (K,) int
+        Index of the move (in ``program.moves``) each sample lies on; during a dwell and
+        after the end, the last move started (0 before the first).
+    beam_on : (K,) bool
+        Beam state of that move (or dwell).
+    moving : (K,) bool
+        False during dwells and the final standstill.
+    """
+
+    ts_s: float
+    t_s: NDArray[np.float64]
+    x_mm: NDArray[np.float64]
+    y_mm: NDArray[np.float64]
+    vx_mm_s: NDArray[np.float64]
+    vy_mm_s: NDArray[np.float64]
+    speed_mm_s: NDArray[np.float64]
+    segment: NDArray[np.int64]
+    beam_on: NDArray[np.bool_]
+    moving: NDArray[np.bool_]
+
+    @property
+    def n_samples(self) -> int:
+        """Number of samples K."""
+        return int(self.t_s.size)
+
+    def to_dict(self) -> dict:
+        """JSON-safe summary."""
+        return {"ts_s": self.ts_s, "n_samples": self.n_samples,
+                "duration_s": float(self.t_s[-1]) if self.n_samples else 0.0}
+
+
+def sample_plan(plan: Plan, *, ts_s: float, settle_s: float = 0.05) -> ReferencePath:
+    """Sample a plan at ``ts_s`` (exact positions of the piecewise-quadratic profile).
+
+    Parameters
+    ----------
+    plan : Plan
+    ts_s : float
+        CNC period [s] (the preset's ``cnc.ts_s``).
+    settle_s : float
+        Standstill appended after the last move [s], so that a simulation settles.
+
+    Returns
+    -------
+    ReferencePath
+        ``K = ceil((T + settle_s) / ts_s) + 1`` samples.
+
+    Raises
+    ------
+    InputError
+        Non-positive period or negative settle time.
+    """
+    ts_s = float(ts_s)
+    if not (math.isfinite(ts_s) and ts_s > 0):
+        raise InputError(f"ts_s: expected a positive period, got {ts_s!r}")
+    if not (math.isfinite(settle_s) and settle_s >= 0):
+        raise InputError(f"settle_s: expected a time >= 0, got {settle_s!r}")
+    moves = plan.moves
+    # pieces: (t0, seg index, s0, v0, a, duration, moving, beam)
+    t0s, segs, s0s, v0s, accs, durs, mov, beams = [], [], [], [], [], [], [], []
+
+    def piece(t0, k, s0, v0, a, dur, moving, beam):
+        t0s.append(t0), segs.append(k), s0s.append(s0), v0s.append(v0), accs.append(a)
+        durs.append(dur), mov.append(moving), beams.append(beam)
+
+    events: list[tuple[float, int, Any]] = [(pm.t_start_s, 1, pm) for pm in moves]
+    events += [(t, 0, d) for t, d in plan.dwells]
+    events.sort(key=lambda e: (e[0], e[1]))
+    last = 0
+    last_s = 0.0
+    for t, kind, obj in events:
+        if kind == 0:
+            piece(t, last, last_s, 0.0, 0.0, obj.seconds, False, obj.beam_on)
+            continue
+        pm: PlannedMove = obj
+        a = pm.accel_mm_s2
+        L = pm.move.length_mm
+        s_acc = pm.v_entry_mm_s * pm.t_accel_s + a * pm.t_accel_s ** 2 / 2
+        s_cru = s_acc + pm.v_peak_mm_s * pm.t_cruise_s
+        beam = pm.move.beam_on
+        piece(t, pm.index, 0.0, pm.v_entry_mm_s, a, pm.t_accel_s, True, beam)
+        piece(t + pm.t_accel_s, pm.index, s_acc, pm.v_peak_mm_s, 0.0, pm.t_cruise_s, True, beam)
+        piece(t + pm.t_accel_s + pm.t_cruise_s, pm.index, s_cru, pm.v_peak_mm_s, -a,
+              pm.t_decel_s, True, beam)
+        last, last_s = pm.index, L
+    piece(plan.total_time_s, last, last_s, 0.0, 0.0, math.inf, False, False)
+
+    t0a = np.array(t0s)
+    from feeddrive.cnc.trajectory import check_sample_count
+
+    n_k = check_sample_count(math.ceil((plan.total_time_s + settle_s) / ts_s - 1e-9) + 1,
+                             ts_s=ts_s, what="program")
+    t = np.arange(n_k) * ts_s
+    idx = np.searchsorted(t0a, t, side="right") - 1
+    idx = np.clip(idx, 0, len(t0a) - 1)
+    tau = np.minimum(t - t0a[idx], np.array(durs)[idx])
+    a_p = np.array(accs)[idx]
+    v_p = np.array(v0s)[idx]
+    s = np.array(s0s)[idx] + v_p * tau + a_p * tau ** 2 / 2
+    speed = np.maximum(v_p + a_p * tau, 0.0)
+    seg = np.array(segs, dtype=np.int64)[idx]
+    lengths = np.array([pm.move.length_mm for pm in moves])
+    s = np.clip(s, 0.0, lengths[seg])
+    speed = np.where(np.array(mov)[idx], speed, 0.0)
+
+    # geometry, vectorised over the samples by gathering element parameters
+    m = len(moves)
+    is_arc = np.zeros(m, dtype=bool)
+    p0 = np.zeros((m, 2))
+    u = np.zeros((m, 2))
+    cen = np.zeros((m, 2))
+    rad = np.ones(m)
+    a0 = np.zeros(m)
+    sgn = np.ones(m)
+    for i, pm in enumerate(moves):
+        e = pm.move.segment
+        if isinstance(e, Arc):
+            is_arc[i] = True
+            cen[i] = e.centre_mm
+            rad[i] = e.radius_mm
+            a0[i] = e.start_angle_rad
+            sgn[i] = e.sign
+        else:
+            p0[i] = e.start_mm
+            u[i] = e.direction_vector
+    arc = is_arc[seg]
+    ang = a0[seg] + sgn[seg] * s / rad[seg]
+    ca, sa = np.cos(ang), np.sin(ang)
+    x = np.where(arc, cen[seg, 0] + rad[seg] * ca, p0[seg, 0] + s * u[seg, 0])
+    y = np.where(arc, cen[seg, 1] + rad[seg] * sa, p0[seg, 1] + s * u[seg, 1])
+    tx = np.where(arc, -sgn[seg] * sa, u[seg, 0])
+    ty = np.where(arc, sgn[seg] * ca, u[seg, 1])
+    return ReferencePath(ts_s=ts_s, t_s=t, x_mm=x, y_mm=y, vx_mm_s=speed * tx,
+                         vy_mm_s=speed * ty, speed_mm_s=speed, segment=seg,
+                         beam_on=np.array(beams, dtype=bool)[idx],
+                         moving=np.array(mov, dtype=bool)[idx])

@@ -1,0 +1,302 @@
+"""Linear transfer-function model of one feed drive (thesis 3.16, fig. 3.3) with python-control.
+
+Blocks (SI)::
+
+    speed loop      S(s) = K1 / (1 + tau s)                 [rad/s per V]   (3.16)
+    transmission    Kg / s                                  [m per rad/s]   (3.18)
+    controller      C(s) = kp + kd s                        [V per m]       (3.23)
+    feed-forward    kff s (on the reference position)       [V per m]
+    CNC period      e^(-Td s) ~ Pade(Td, order)             (optional)
+
+    open loop       L(s) = C(s) S(s) Kg / s * delay(s)
+    closed loop     T(s) = (C(s) + kff s) S(s) Kg / s * delay(s) / (1 + L(s))
+
+``inertia="motor"`` uses the thesis's tau (the motor's own J in tau_m, 3.10);
+``inertia="total"`` puts the axis's total inertia Jt (3.35) into tau_m instead, which is
+what the load really sees (tau grows from 3.0 ms to 6.1 ms on the thesis's X axis).
+
+:func:`analyze_axis` returns a :class:`LoopAnalysis` with the closed-loop poles, the
+damping and natural frequency of the dominant pair, gain and phase margins, -3 dB
+bandwidth, step-response figures and the data the plots need
+(:mod:`feeddrive.plot.model`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from feeddrive.errors import ComputationError, InputError
+from feeddrive.machine import derived, moments, units
+from feeddrive.machine.params import Machine
+
+INERTIA_CHOICES = ("motor", "total")
+
+__all__ = [
+    "INERTIA_CHOICES", "DriveModel", "LoopAnalysis", "drive_model", "speed_loop",
+    "open_loop", "closed_loop", "delay_tf", "analyze", "analyze_axis",
+]
+
+
+@dataclass(frozen=True, kw_only=True)
+class DriveModel:
+    """Scalar parameters of the linear model of one axis (SI)."""
+
+    axis: str
+    k1_rad_per_v_s: float
+    tau_s: float
+    kg_m_per_rad: float
+    gains: units.LoopGains
+    delay_s: float = 0.0
+    pade_order: int = 3
+    inertia: str = "motor"
+
+    def __post_init__(self) -> None:
+        for name in ("k1_rad_per_v_s", "tau_s", "kg_m_per_rad"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise InputError(f"{name}: expected a positive number, got {v!r}")
+        if not (math.isfinite(self.delay_s) and self.delay_s >= 0):
+            raise InputError(f"delay_s: expected a number >= 0, got {self.delay_s!r}")
+        if not (isinstance(self.pade_order, int) and 1 <= self.pade_order <= 10):
+            raise InputError(f"pade_order: expected an integer from 1 to 10, "
+                             f"got {self.pade_order!r}")
+        if self.inertia not in INERTIA_CHOICES:
+            raise InputError(f"inertia: expected one of {', '.join(INERTIA_CHOICES)}, "
+                             f"got {self.inertia!r}")
+
+    @property
+    def kv_per_s(self) -> float:
+        """Loop gain Kv = kp K1 Kg [1/s]."""
+        return self.gains.kp_v_per_m * self.k1_rad_per_v_s * self.kg_m_per_rad
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe dict."""
+        return {"axis": self.axis, "k1_rad_per_v_s": self.k1_rad_per_v_s, "tau_s": self.tau_s,
+                "kg_m_per_rad": self.kg_m_per_rad, **self.gains.to_dict(),
+                "kv_per_s": self.kv_per_s, "delay_s": self.delay_s,
+                "pade_order": self.pade_order, "inertia": self.inertia}
+
+
+def drive_model(machine: Machine, axis: str, *, kp: float | None = None,
+                kd: float | None = None, kff: float | None = None, delay: bool = False,
+                pade_order: int = 3, inertia: str = "motor") -> DriveModel:
+    """Build the :class:`DriveModel` of ``axis`` (panel kp/kd/kff override the preset).
+
+    ``delay=True`` adds a pure delay of one CNC period Ts (Pade approximation).
+    """
+    if inertia not in INERTIA_CHOICES:
+        raise InputError(f"inertia: expected one of {', '.join(INERTIA_CHOICES)}, "
+                         f"got {inertia!r}")
+    ax = machine.axis(axis)
+    j = None if inertia == "motor" else moments.inertia(ax).total_kgm2
+    return DriveModel(
+        axis=ax.name,
+        k1_rad_per_v_s=derived.k1_rad_per_v_s(ax.motor, ax.speed_loop, machine.dac),
+        tau_s=derived.tau_s(ax.motor, ax.speed_loop, machine.dac, j_kgm2=j),
+        kg_m_per_rad=derived.kg_m_per_rad(ax.transmission),
+        gains=derived.loop_gains(machine, axis, kp=kp, kd=kd, kff=kff),
+        delay_s=machine.cnc.ts_s if delay else 0.0, pade_order=pade_order, inertia=inertia,
+    )
+
+
+def speed_loop(model: DriveModel):  # noqa: ANN201 - control.TransferFunction
+    """Speed loop K1 / (1 + tau s) [rad/s per V] (3.16)."""
+    import control
+
+    return control.tf([model.k1_rad_per_v_s], [model.tau_s, 1.0])
+
+
+def delay_tf(model: DriveModel):  # noqa: ANN201
+    """Pade approximation of e^(-delay s) (1 if no delay)."""
+    import control
+
+    if model.delay_s == 0:
+        return control.tf([1.0], [1.0])
+    num, den = control.pade(model.delay_s, model.pade_order)
+    return control.tf(num, den)
+
+
+def _plant(model: DriveModel):  # noqa: ANN202
+    import control
+
+    return speed_loop(model) * control.tf([model.kg_m_per_rad], [1.0, 0.0]) * delay_tf(model)
+
+
+def open_loop(model: DriveModel):  # noqa: ANN201
+    """Open position loop L(s) = (kp + kd s) K1 Kg / (s (1 + tau s)) * delay [m/m]."""
+    import control
+
+    g = model.gains
+    return control.tf([g.kd_v_per_m_s, g.kp_v_per_m], [1.0]) * _plant(model)
+
+
+def closed_loop(model: DriveModel):  # noqa: ANN201
+    """Closed position loop from reference to table position, with feed-forward [m/m]."""
+    import control
+
+    g = model.gains
+    plant = _plant(model)
+    forward = control.tf([g.kd_v_per_m_s + g.kff_v_per_m_s, g.kp_v_per_m], [1.0]) * plant
+    loop = open_loop(model)
+    return control.minreal(forward / (1 + loop), verbose=False)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class LoopAnalysis:
+    """Poles, damping, margins, bandwidth and step figures of one position loop.
+
+    ``damping_ratio`` and ``natural_frequency_rad_s`` belong to the dominant (slowest)
+    closed-loop pole or pair (1.0 for a real pole); ``loop_damping_ratio`` is
+    (1 + Kv Td) / (2 sqrt(Kv tau)) of the second-order loop without delay, which exceeds 1
+    when the loop is overdamped. Margins as python-control's ``stability_margins``
+    (``returnall=True``), taking the smallest margin over all crossovers (python-control's
+    own choice can pick a later crossover on an unstable loop); infinite gain margin when
+    the phase never crosses -180 degrees.
+    """
+
+    model: DriveModel
+    poles: NDArray[np.complex128]
+    stable: bool
+    damping_ratio: float
+    natural_frequency_rad_s: float
+    loop_damping_ratio: float
+    gain_margin: float
+    gain_margin_db: float
+    phase_margin_deg: float
+    gain_crossover_rad_s: float
+    phase_crossover_rad_s: float
+    bandwidth_rad_s: float
+    overshoot_percent: float
+    rise_time_s: float
+    settling_time_s: float
+    omega_rad_s: NDArray[np.float64]
+    open_loop_mag: NDArray[np.float64]
+    open_loop_phase_deg: NDArray[np.float64]
+    closed_loop_mag: NDArray[np.float64]
+    step_t_s: NDArray[np.float64]
+    step_y: NDArray[np.float64]
+
+    @property
+    def bandwidth_hz(self) -> float:
+        """-3 dB bandwidth [Hz]."""
+        return self.bandwidth_rad_s / (2 * math.pi)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe summary (no curves). Infinite margins become null in JSON."""
+        return {
+            "model": self.model.to_dict(),
+            "poles": [[float(p.real), float(p.imag)] for p in self.poles],
+            "stable": self.stable,
+            "damping_ratio": self.damping_ratio,
+            "natural_frequency_rad_s": self.natural_frequency_rad_s,
+            "loop_damping_ratio": self.loop_damping_ratio,
+            "gain_margin": self.gain_margin, "gain_margin_db": self.gain_margin_db,
+            "phase_margin_deg": self.phase_margin_deg,
+            "gain_crossover_rad_s": self.gain_crossover_rad_s,
+            "phase_crossover_rad_s": self.phase_crossover_rad_s,
+            "bandwidth_rad_s": self.bandwidth_rad_s, "bandwidth_hz": self.bandwidth_hz,
+            "overshoot_percent": self.overshoot_percent, "rise_time_s": self.rise_time_s,
+            "settling_time_s": self.settling_time_s,
+        }
+
+    def plot(self, *, ax=None):  # noqa: ANN001, ANN201
+        """Bode plot of the loop (see :func:`feeddrive.plot.model.plot_bode`)."""
+        from feeddrive.plot.model import plot_bode
+
+        return plot_bode(self, ax=ax)
+
+
+def _smallest(margins: Any, freqs: Any) -> tuple[float, float]:
+    """The smallest margin of all crossovers and its frequency (inf, nan if none)."""
+    m = np.atleast_1d(np.asarray(margins, dtype=float))
+    w = np.atleast_1d(np.asarray(freqs, dtype=float))
+    if m.size == 0:
+        return math.inf, math.nan
+    k = int(np.argmin(m))
+    return float(m[k]), float(w[k])
+
+
+def _dominant(poles: NDArray[np.complex128]) -> tuple[float, float]:
+    """Damping and natural frequency of the slowest pole (pair)."""
+    if poles.size == 0:
+        return math.nan, math.nan
+    p = poles[np.argmin(np.abs(poles.real))]
+    wn = float(abs(p))
+    return (float(-p.real / wn) if wn > 0 else math.nan), wn
+
+
+def analyze(model: DriveModel) -> LoopAnalysis:
+    """Analyse the position loop of ``model`` with python-control.
+
+    Returns
+    -------
+    LoopAnalysis
+
+    Raises
+    ------
+    ComputationError
+        If python-control cannot compute the margins (a degenerate loop).
+
+    Examples
+    --------
+    >>> from feeddrive.machine.params import load_machine
+    >>> a = analyze(drive_model(load_machine("mazak-stx48"), "x", kp=20480))
+    >>> round(a.damping_ratio, 2)
+    0.5
+    """
+    import control
+
+    loop = open_loop(model)
+    cl = closed_loop(model)
+    poles = np.sort_complex(np.asarray(cl.poles(), dtype=complex))
+    stable = bool(np.all(poles.real < 0))
+    zeta, wn = _dominant(poles)
+    try:
+        gms, pms, _sms, wpcs, wgcs, _wms = control.stability_margins(loop, returnall=True)
+    except Exception as exc:  # noqa: BLE001 - python-control raises several kinds
+        raise ComputationError(f"stability margins failed: {exc}") from exc
+    gm, wpc = _smallest(gms, wpcs)
+    pm, wgc = _smallest(pms, wgcs)
+    gm_db = 20 * math.log10(gm) if math.isfinite(gm) and gm > 0 else math.inf
+
+    scale = max(wn if math.isfinite(wn) else 1.0, 1.0)
+    omega = np.logspace(math.log10(scale) - 3, math.log10(scale) + 2.5, 600)
+    resp = control.frequency_response(loop, omega)
+    mag = np.asarray(resp.magnitude, dtype=float).ravel()
+    phase = np.degrees(np.unwrap(np.asarray(resp.phase, dtype=float).ravel()))
+    cl_mag = np.asarray(control.frequency_response(cl, omega).magnitude, dtype=float).ravel()
+
+    if stable:
+        bw = float(control.bandwidth(cl))
+        sigma = float(np.min(np.abs(poles.real)))
+        t = np.linspace(0.0, min(12.0 / sigma, 10.0), 3000)
+        step = control.step_response(cl, t)
+        y = np.asarray(step.outputs, dtype=float).ravel()
+        info = control.step_info(cl, timepts=t)
+        overshoot, rise, settle = (float(info["Overshoot"]), float(info["RiseTime"]),
+                                   float(info["SettlingTime"]))
+    else:
+        bw = overshoot = rise = settle = math.nan
+        t = np.linspace(0.0, 0.1, 200)
+        y = np.full_like(t, np.nan)
+    return LoopAnalysis(
+        model=model, poles=poles, stable=stable, damping_ratio=zeta,
+        natural_frequency_rad_s=wn,
+        loop_damping_ratio=derived.damping_ratio(model.kv_per_s, model.tau_s,
+                                                 td_s=model.gains.td_s),
+        gain_margin=gm, gain_margin_db=gm_db,
+        phase_margin_deg=float(pm), gain_crossover_rad_s=float(wgc),
+        phase_crossover_rad_s=float(wpc), bandwidth_rad_s=bw, overshoot_percent=overshoot,
+        rise_time_s=rise, settling_time_s=settle, omega_rad_s=omega, open_loop_mag=mag,
+        open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=t, step_y=y,
+    )
+
+
+def analyze_axis(machine: Machine, axis: str, **kwargs: Any) -> LoopAnalysis:
+    """:func:`drive_model` then :func:`analyze` (keyword arguments of drive_model)."""
+    return analyze(drive_model(machine, axis, **kwargs))

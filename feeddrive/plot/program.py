@@ -1,0 +1,148 @@
+"""Plots of a simulated part program (matplotlib; imported only when plotting).
+
+``plot_x(result, *, ax=None) -> Axes``: a fresh figure when ``ax`` is None; the CLI saves
+and closes the figures.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from feeddrive.cnc.path import Arc
+
+__all__ = ["deviation_map_points", "plot_deviation_map", "plot_program_path"]
+
+
+def _axes(ax: Any) -> Any:
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=(8, 6))
+    return ax
+
+
+def _left_normals(sim: Any, sel: NDArray[np.intp]) -> NDArray[np.float64]:
+    """Left normal of the nearest element's direction of travel at each selected sample."""
+    moves = sim.plan.moves
+    el = sim.contour_element[sel]
+    out = np.empty((sel.size, 2))
+    for k in np.unique(el):
+        m = el == k
+        seg = moves[int(k)].move.segment
+        if isinstance(seg, Arc):
+            a = np.arctan2(sim.y_mm[sel][m] - seg.centre_mm[1], sim.x_mm[sel][m]
+                           - seg.centre_mm[0])
+            # tangent sign*(-sin, cos); left of it: sign*(-cos, -sin)
+            out[m] = seg.sign * np.column_stack([-np.cos(a), -np.sin(a)])
+        else:
+            u = seg.direction_vector
+            out[m] = (-u[1], u[0])
+    return out
+
+
+def deviation_map_points(sim: Any, magnification: float) -> NDArray[np.float64]:
+    """Cut samples drawn at their nearest programmed point + magnification x error.
+
+    Parameters
+    ----------
+    sim : feeddrive.studies.program.ProgramSimulation
+    magnification : float
+
+    Returns
+    -------
+    (N, 2) mm
+        For the cutting samples (``sim.cutting``) in time order: ``p + (M - 1) e n``
+        with ``p`` the simulated point, ``e`` the signed contour error [mm] and ``n`` the
+        left normal of the nearest element (so ``p - e n`` is the foot point).
+    """
+    sel = np.flatnonzero(sim.cutting)
+    n = _left_normals(sim, sel)
+    e_mm = sim.contour_error_um[sel] / 1000.0
+    pts = np.column_stack([sim.x_mm[sel], sim.y_mm[sel]])
+    return pts + (magnification - 1.0) * e_mm[:, None] * n
+
+
+def plot_deviation_map(sim: Any, *, magnification: float | None = None,
+                       ax: Any = None) -> Any:
+    """The cut path coloured by contour error, with the error magnified.
+
+    Parameters
+    ----------
+    sim : feeddrive.studies.program.ProgramSimulation
+    magnification : float, optional
+        Default: the largest error drawn as about 3 % of the part's extent (rounded down
+        to 1, 2 or 5 times a power of ten).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    Axes
+        Grey: programmed cut path; coloured points: the simulated tool path at
+        ``magnification`` times its contour error (colour: the error in µm, + left of the
+        direction of travel). Rapid moves are not drawn. Equal aspect.
+    """
+    ax = _axes(ax)
+    cut = sim.cutting
+    r = sim.reference
+    e = sim.contour_error_um[cut]
+    peak = float(np.max(np.abs(e))) if e.size else 0.0
+    xs, ys = r.x_mm[cut], r.y_mm[cut]
+    extent = float(max(np.ptp(xs), np.ptp(ys))) if xs.size else 1.0
+    if magnification is None:
+        if peak > 0:
+            raw = 0.03 * extent / (peak / 1000.0)
+            decade = 10.0 ** np.floor(np.log10(raw)) if raw >= 1 else 1.0
+            magnification = float(max(m * decade for m in (1, 2, 5) if m * decade <= raw)
+                                  if raw >= 1 else 1.0)
+        else:
+            magnification = 1.0
+    ref = np.where(cut, 0.0, np.nan)
+    ax.plot(r.x_mm + ref, r.y_mm + ref, color="0.6", lw=0.7, label="programmed (cut)")
+    pts = deviation_map_points(sim, magnification)
+    lim = peak or 1.0
+    sc = ax.scatter(pts[:, 0], pts[:, 1], c=e, s=1.5, cmap="coolwarm", vmin=-lim, vmax=lim,
+                    label=f"simulated, deviation x{magnification:g}")
+    ax.figure.colorbar(sc, ax=ax, label="contour error [µm] (+ left of travel)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(f"deviation map, contour error magnified x{magnification:g} "
+                 f"(max |e| = {peak:.3g} µm)")
+    ax.legend(loc="upper right", fontsize="small", markerscale=6)
+    return ax
+
+
+def plot_program_path(program: Any, *, ax: Any = None) -> Any:
+    """The programmed path: cutting moves solid, other feed moves dashed, rapids dotted.
+
+    Parameters
+    ----------
+    program : feeddrive.cnc.gcode.Program
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    ax = _axes(ax)
+    styles = {"cut": dict(color="tab:blue", lw=1.0, ls="-"),
+              "feed": dict(color="tab:green", lw=0.8, ls="--"),
+              "rapid": dict(color="0.5", lw=0.6, ls=":")}
+    seen: set[str] = set()
+    for m in program.moves:
+        kind = "rapid" if m.rapid else ("cut" if m.beam_on else "feed")
+        seg = m.segment
+        s = np.linspace(0.0, seg.length_mm, max(2, int(seg.length_mm * 2) + 2)) \
+            if isinstance(seg, Arc) else np.array([0.0, seg.length_mm])
+        p = seg.point_at(s)
+        ax.plot(p[:, 0], p[:, 1], **styles[kind], label=None if kind in seen else kind)
+        seen.add(kind)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title(f"{program.source}: programmed path")
+    ax.legend(loc="upper right", fontsize="small")
+    return ax
