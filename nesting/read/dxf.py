@@ -22,24 +22,25 @@ without units (``$INSUNITS`` 0 or missing) needs ``units=``; a ``units=`` that c
 
 A damaged file is read again with ``ezdxf.recover``; what it fixed is listed in the plan's
 problems (code ``recovered``).
+
+This module loads the file, settles the units and runs the stages: entities are walked and
+flattened by :mod:`nesting.read.dxf_entities`, pieces become closed contours in
+:mod:`nesting.read.dxf_loops`.
 """
 
 from __future__ import annotations
 
 import logging
-import math
 import os
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass
+from collections.abc import Iterable
 from typing import Any
-
-import numpy as np
-from shapely.geometry import Polygon
 
 from nesting.errors import InputError, UnitsError
 from nesting.plan import Ignored, Plan, Problem
 from nesting.read import curves
-from nesting.regions import Loop, classify
+from nesting.read.dxf_entities import _entities, _flatten, _planar, _Raw, _where, _xy
+from nesting.read.dxf_loops import _chain, _loops_from, _Piece
+from nesting.regions import classify
 
 log = logging.getLogger(__name__)
 
@@ -51,13 +52,6 @@ _INSUNITS_SUPPORTED = {1: "inch", 4: "mm", 5: "cm", 6: "m"}
 _TEXT_TYPES = {"TEXT", "MTEXT", "ATTRIB", "ATTDEF", "DIMENSION", "LEADER", "MLEADER", "POINT",
                "HATCH"}
 _OPEN_TYPES = {"LINE", "ARC"}
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class _Piece:
-    flat: curves.Flat
-    layer: str
-    where: str
 
 
 def _units_factor(doc: Any, units: str | None, source: str) -> tuple[float, str, list[Problem]]:
@@ -108,328 +102,6 @@ def _load(path: str) -> tuple[Any, list[Problem]]:
     for err in auditor.errors:
         problems.append(Problem(code="recover_error", message=str(err.message)))
     return doc, problems
-
-
-def _entities(layout: Iterable[Any], depth: int = 0,
-              parent_layer: str | None = None) -> Iterator[tuple[Any, str]]:
-    """Yield (entity, effective layer) with INSERTs expanded recursively (virtual entities)."""
-    for e in layout:
-        layer = e.dxf.get("layer", "0")
-        if parent_layer is not None and layer == "0":
-            layer = parent_layer
-        if e.dxftype() == "INSERT":
-            if depth > 32:
-                raise InputError(f"block {e.dxf.name}: nested more than 32 levels deep")
-            if e.mcount > 1:  # MINSERT: a rows x columns array of the block
-                for single in e.multi_insert():
-                    yield from _entities(single.virtual_entities(), depth + 1, layer)
-            else:
-                yield from _entities(e.virtual_entities(), depth + 1, layer)
-        else:
-            yield e, layer
-
-
-def _where(e: Any) -> str:
-    handle = e.dxf.get("handle", None)
-    return f"{e.dxftype()} {handle}" if handle else f"{e.dxftype()} (in block)"
-
-
-def _xy(v: Any) -> tuple[float, float]:
-    return (float(v[0]), float(v[1]))
-
-
-def _planar(e: Any) -> bool:
-    ext = e.dxf.get("extrusion", (0.0, 0.0, 1.0))
-    return abs(ext[0]) < 1e-9 and abs(ext[1]) < 1e-9
-
-
-def _join(pieces: list[curves.Flat]) -> curves.Flat:
-    pts = np.vstack([pieces[0].points] + [p.points[1:] for p in pieces[1:]])
-    corr = math.fsum(p.area_correction_mm2 for p in pieces)
-    return curves.Flat(points=pts, area_correction_mm2=corr,
-                       length_mm=math.fsum(p.length_mm for p in pieces))
-
-
-def _flatten(e: Any, tol: float) -> tuple[curves.Flat | _Raw, bool] | None:
-    """(flat piece, closed) for a supported entity; None for a degenerate one.
-
-    Polylines and circles come back as :class:`_Raw`, flattened later in one batch.
-    """
-    t = e.dxftype()
-    if t == "LINE":
-        p0, p1 = _xy(e.dxf.start), _xy(e.dxf.end)
-        return (curves.line(p0, p1), False) if p0 != p1 else None
-    if t in ("ARC", "CIRCLE"):
-        r = float(e.dxf.radius)
-        if r <= 0:
-            return None
-        sign = 1.0 if e.dxf.extrusion[2] >= 0 else -1.0
-        center = _xy(e.ocs().to_wcs(e.dxf.center))
-        if t == "CIRCLE":
-            cx, cy = center
-            return _Raw(points=np.array([(cx + r, cy), (cx - r, cy)]),
-                        bulges=np.array([1.0, 1.0]), closed=True), True
-        sweep = math.radians((e.dxf.end_angle - e.dxf.start_angle) % 360.0) or 2 * math.pi
-        sp, ep = _xy(e.start_point), _xy(e.end_point)
-        start = math.atan2(sp[1] - center[1], sp[0] - center[0])
-        return curves.arc(center, r, start, sign * sweep, tol=tol, endpoints=(sp, ep)), False
-    if t == "LWPOLYLINE":
-        if e.dxf.extrusion[2] > 0 and tuple(e.dxf.extrusion) == (0.0, 0.0, 1.0):
-            xyb = e.get_points("xyb")  # OCS = WCS in XY
-            pts = [(float(x), float(y)) for x, y, _ in xyb]
-            bulges = [float(b) for _, _, b in xyb]
-        else:
-            pts = [_xy(v) for v in e.vertices_in_wcs()]
-            bulges = [-float(b) for (b,) in e.get_points("b")]  # mirrored OCS (0, 0, -1)
-        return _poly(pts, bulges, bool(e.closed), tol)
-    if t == "POLYLINE":
-        if e.is_poly_face_mesh or e.is_polygon_mesh:
-            return None
-        pts = [_xy(v) for v in e.points_in_wcs()]
-        bulges = [float(v.dxf.get("bulge", 0.0)) if e.is_2d_polyline else 0.0 for v in e.vertices]
-        if e.is_2d_polyline and e.dxf.extrusion[2] < 0:
-            bulges = [-b for b in bulges]
-        return _poly(pts, bulges, bool(e.is_closed), tol)
-    if t == "ELLIPSE":
-        ext = e.dxf.extrusion
-        t0, t1 = float(e.dxf.start_param), float(e.dxf.end_param)
-        full = math.isclose((t1 - t0) % (2 * math.pi), 0.0, abs_tol=1e-9)
-        if full:
-            t1 = t0 + 2 * math.pi
-        elif t1 <= t0:
-            t1 += 2 * math.pi
-        center = _xy(e.dxf.center)
-        flat = curves.ellipse(center, _xy(e.dxf.major_axis), float(e.dxf.ratio), t0, t1, tol=tol,
-                              ccw=ext[2] >= 0)
-        return flat, full
-    if t == "SPLINE":
-        bs = e.construction_tool()
-        knots = np.asarray(bs.knots(), dtype=float)
-        tmax = float(bs.max_t)
-        breaks = knots[(knots >= 0) & (knots <= tmax)]
-        if len(breaks) < 2:
-            breaks = np.array([0.0, tmax])
-
-        def point_at(ts: np.ndarray) -> np.ndarray:
-            return np.array([_xy(p) for p in bs.points(np.clip(ts, 0.0, tmax))], dtype=float)
-
-        flat = curves.parametric(point_at, breaks, tol=tol)
-        p = flat.points
-        closed = bool(np.hypot(*(p[-1] - p[0])) <= 1e-9 * max(1.0, np.ptp(p)))
-        return flat, closed
-    raise AssertionError(t)  # pragma: no cover
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class _Raw:
-    """A polyline (or circle) with bulges, flattened later in one batch for all entities."""
-
-    points: np.ndarray
-    bulges: np.ndarray
-    closed: bool
-
-
-def _poly(pts: list[tuple[float, float]], bulges: list[float], closed: bool,
-          tol: float) -> tuple[_Raw, bool] | None:
-    # drop consecutive repeated vertices (keep the bulge of the last)
-    clean_p, clean_b = [], []
-    for p, b in zip(pts, bulges, strict=True):
-        if clean_p and p == clean_p[-1]:
-            clean_b[-1] = b
-            continue
-        clean_p.append(p)
-        clean_b.append(b)
-    if len(clean_p) > 2 and clean_p[0] == clean_p[-1]:
-        clean_p.pop()
-        clean_b.pop()
-        closed = True
-    if len(clean_p) < 2:
-        return None
-    return _Raw(points=np.array(clean_p), bulges=np.array(clean_b), closed=closed), closed
-
-
-class _Grid:
-    """Endpoint snapping on a grid of cell ``tol``: points within ``tol`` share a node."""
-
-    def __init__(self, tol: float) -> None:
-        self.tol = tol
-        self.cells: dict[tuple[int, int], list[int]] = {}
-        self.points: list[tuple[float, float]] = []
-
-    def node(self, p: tuple[float, float]) -> int:
-        cx, cy = math.floor(p[0] / self.tol), math.floor(p[1] / self.tol)
-        best, best_d = -1, self.tol
-        for i in (cx - 1, cx, cx + 1):
-            for j in (cy - 1, cy, cy + 1):
-                for k in self.cells.get((i, j), ()):
-                    q = self.points[k]
-                    d = math.hypot(p[0] - q[0], p[1] - q[1])
-                    if d <= best_d:
-                        best, best_d = k, d
-        if best >= 0:
-            return best
-        self.points.append(p)
-        self.cells.setdefault((cx, cy), []).append(len(self.points) - 1)
-        return len(self.points) - 1
-
-
-def _chain(pieces: list[_Piece], tol: float, open_loops: str,
-           problems: list[Problem], ignored: list[Ignored]) -> list[Loop]:
-    """Chain open pieces into closed loops through shared endpoints."""
-    grid = _Grid(tol)
-    ends = []
-    seen: dict[tuple, int] = {}
-    kept: list[_Piece] = []
-    dup = 0
-    for pc in pieces:
-        a = grid.node(_xy(pc.flat.points[0]))
-        b = grid.node(_xy(pc.flat.points[-1]))
-        mid = pc.flat.points.mean(axis=0)  # the same for a piece drawn backwards
-        key = (min(a, b), max(a, b), round(pc.flat.length_mm / tol),
-               round(float(mid[0]) / tol), round(float(mid[1]) / tol))
-        if key in seen:
-            dup += 1
-            continue
-        seen[key] = 1
-        kept.append(pc)
-        ends.append((a, b))
-    if dup:
-        problems.append(Problem(code="duplicate_removed",
-                                message=f"{dup} duplicate piece(s) (lines or arcs drawn twice) "
-                                        "removed"))
-    incident: dict[int, list[int]] = {}
-    for k, (a, b) in enumerate(ends):
-        incident.setdefault(a, []).append(k)
-        incident.setdefault(b, []).append(k)
-    branch = [n for n, ks in incident.items() if len(ks) > 2]
-    for n in branch[:20]:
-        x, y = grid.points[n]
-        problems.append(Problem(code="branch_point",
-                                message=f"{len(incident[n])} pieces meet at one point; "
-                                        "chained in drawing order", where=f"x={x:.4f} y={y:.4f}"))
-    used = [False] * len(kept)
-    loops: list[Loop] = []
-
-    def walk(start_piece: int, start_node: int) -> tuple[list[tuple[int, bool]], int]:
-        """Follow pieces from start_node; list of (piece, reversed) and the end node."""
-        seq = []
-        node = start_node
-        k = start_piece
-        while True:
-            used[k] = True
-            a, b = ends[k]
-            rev = a != node
-            seq.append((k, rev))
-            node = a if rev else b
-            nxt = [j for j in incident[node] if not used[j]]
-            if not nxt:
-                return seq, node
-            k = nxt[0]
-
-    for k0 in range(len(kept)):
-        if used[k0]:
-            continue
-        a0, b0 = ends[k0]
-        seq, end = walk(k0, a0)
-        if end != a0:
-            # open so far: extend backwards from a0
-            back = [j for j in incident[a0] if not used[j]]
-            if back:
-                seq2, start = walk(back[0], a0)
-                seq = [(j, not r) for j, r in reversed(seq2)] + seq
-                a0 = start
-        flats = [kept[j].flat.reversed() if r else kept[j].flat for j, r in seq]
-        layer = kept[seq[0][0]].layer
-        where = ", ".join(kept[j].where for j, _ in seq[:3]) + (" ..." if len(seq) > 3 else "")
-        p_start = grid.points[a0]
-        p_end = _xy(flats[-1].points[-1])
-        closes = grid.node(p_end) == a0 if end != a0 else True
-        if not closes:
-            gap = math.hypot(p_end[0] - p_start[0], p_end[1] - p_start[1])
-            msg = (f"open contour: gap of {gap:.4f} mm between x={p_end[0]:.4f} y={p_end[1]:.4f} "
-                   f"and x={p_start[0]:.4f} y={p_start[1]:.4f}")
-            if open_loops == "close" and len(seq) >= 1:
-                flats.append(curves.line(p_end, p_start))
-                problems.append(Problem(code="gap_closed", message=msg + "; closed by a line",
-                                        where=where))
-            else:
-                problems.append(Problem(code="open_loop", message=msg + "; excluded", where=where))
-                ignored.append(Ignored(kind="open_loop", x_mm=p_end[0], y_mm=p_end[1],
-                                       detail=f"gap {gap:.4f} mm to x={p_start[0]:.4f} "
-                                              f"y={p_start[1]:.4f}"))
-                continue
-        loop = _loop_from(_join(flats), layer, where)
-        if loop is None:
-            ignored.append(Ignored(kind="degenerate", x_mm=p_start[0], y_mm=p_start[1],
-                                   detail=f"contour without area ({where})"))
-        else:
-            loops.append(loop)
-    return loops
-
-
-def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
-                problems: list[Problem]) -> list[Loop]:
-    """Closed flats -> Loops, with the polygons built and validated in one vectorised call."""
-    import shapely
-
-    if not pending:
-        return []
-    rings = []
-    for flat, *_ in pending:
-        pts = flat.points
-        if len(pts) > 1 and pts[0, 0] == pts[-1, 0] and pts[0, 1] == pts[-1, 1]:
-            pts = pts[:-1]
-        rings.append(pts)
-    counts = np.array([len(r) for r in rings])
-    coords = np.vstack(rings)
-    ring_of = np.repeat(np.arange(len(rings)), counts)
-    first = np.cumsum(counts) - counts
-    rel = coords - coords[first][ring_of]
-    cross = rel[:-1, 0] * rel[1:, 1] - rel[1:, 0] * rel[:-1, 1]
-    cross[ring_of[:-1] != ring_of[1:]] = 0.0  # the closing term vanishes about the first point
-    signed = np.bincount(ring_of[:-1], weights=cross, minlength=len(rings)) * 0.5
-    signed += np.array([f.area_correction_mm2 for f, *_ in pending])
-    ok = (counts >= 3) & (signed != 0)
-    loops: list[Loop] = []
-    polys = np.full(len(rings), None, dtype=object)
-    if ok.any():
-        sel = np.flatnonzero(ok)
-        keep = ok[ring_of]
-        lr = shapely.linearrings(coords[keep], indices=ring_of[keep])
-        polys[sel] = shapely.polygons(lr)
-        convex = np.array([c for *_, c in pending], dtype=bool)
-        check = sel[~convex[sel]]
-        if len(check):
-            ok[check] &= shapely.is_valid(polys[check])
-    for k, (flat, layer, where, _) in enumerate(pending):
-        if not ok[k]:
-            problems.append(Problem(code="degenerate",
-                                    message="closed contour without area or self-crossing; "
-                                            "left out", where=where))
-            continue
-        loops.append(Loop(polygon=polys[k], area_mm2=abs(float(signed[k])),
-                          length_mm=flat.length_mm, layer=layer, where=where))
-    return loops
-
-
-def _loop_from(flat: curves.Flat, layer: str, where: str, *, convex: bool = False) -> Loop | None:
-    pts = flat.points
-    if len(pts) > 1 and np.array_equal(pts[0], pts[-1]):
-        pts = pts[:-1]
-    if len(pts) < 3:
-        # two half arcs (a circle as two arcs) still have area through the corrections
-        if len(pts) < 2 or flat.area_correction_mm2 == 0:
-            return None
-    signed = curves.shoelace(pts) + flat.area_correction_mm2
-    if signed == 0:
-        return None
-    if signed < 0:
-        pts = pts[::-1]
-    poly = Polygon(pts)
-    if not convex and not poly.is_valid:  # circles and ellipses are valid by construction
-        return None
-    return Loop(polygon=poly, area_mm2=abs(signed), length_mm=flat.length_mm, layer=layer,
-                where=where)
 
 
 def read_dxf(path: str | os.PathLike, *, units: str | None = None,

@@ -17,13 +17,8 @@ from shapely.geometry import Point, box
 
 from nesting.errors import InputError
 from nesting.plan import Part, Plan, Sheet
-from nesting.read.raster import (
-    parse_print_scale,
-    parse_reference,
-    parse_sheet,
-    plan_from_grey,
-    read_plan_image,
-)
+from nesting.read.raster import plan_from_grey, read_plan_image
+from nesting.read.raster_scale import parse_print_scale, parse_reference, parse_sheet
 from nesting.report.render import exact_utilisation, png_bytes, random_plan, render_plan
 from nesting.samples import thesis_like_plan
 
