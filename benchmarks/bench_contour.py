@@ -16,7 +16,8 @@ import time
 
 import numpy as np
 
-from feeddrive.cnc.path import Arc, Line, circle
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.path import Line, circle
 from feeddrive.contour.error import contour_error
 
 N = 1_000_000

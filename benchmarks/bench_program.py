@@ -22,7 +22,8 @@ import sys
 import time
 
 from feeddrive.cnc.gcode import parse_gcode
-from feeddrive.cnc.plan import plan_program, sample_plan
+from feeddrive.cnc.plan import plan_program
+from feeddrive.cnc.reference import sample_plan
 from feeddrive.machine.params import load_machine
 from feeddrive.studies.program import simulate_program
 from metro.resources import data_path

@@ -1,8 +1,11 @@
 """Command-line plumbing shared by the ``metro``, ``nesting`` and ``feeddrive`` CLIs.
 
 One place for what every subcommand needs: the click group with ``--version``,
-``-v/-q`` and ``--debug``; the exit codes; one-line error messages; ``--json``
-output; atomic files and report folders; saving figures.
+``-v/-q`` and ``--debug``; the exit codes; one-line error messages; the shared options
+(``--json``, ``--out``, the executor's); whether to show a progress bar. What a command
+writes lives beside it: :mod:`metro.output` (the ``--json`` document, the report folder,
+:func:`~metro.output.emit`) and :mod:`metro.atomic` (atomic files, report folders,
+figures).
 
 Exit codes (STYLE.md):
 
@@ -25,17 +28,12 @@ so ``--help`` starts fast; heavy imports live inside the command functions.
 from __future__ import annotations
 
 import contextlib
-import functools
 import importlib
-import json
 import logging
-import math
 import os
 import pkgutil
-import shutil
 import sys
-import tempfile
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -295,155 +293,6 @@ def executor_options(default: str = "auto") -> Callable[[Callable], Callable]:
 
     return decorate
 
-
-# ----------------------------------------------------------------------------- JSON
-
-def _json_default(obj: Any) -> Any:
-    try:
-        import numpy as np
-    except ImportError:  # pragma: no cover
-        np = None
-    if np is not None:
-        if isinstance(obj, np.generic):
-            return obj.item()
-        if isinstance(obj, np.ndarray):
-            return obj.tolist()
-    if isinstance(obj, Path):
-        return str(obj)
-    if hasattr(obj, "to_dict"):
-        return obj.to_dict()
-    from decimal import Decimal
-
-    if isinstance(obj, Decimal):
-        return str(obj)
-    raise TypeError(f"cannot write {type(obj).__name__} as JSON")
-
-
-def _finite(obj: Any) -> Any:
-    """Replace non-finite floats by None so that the document is strict JSON."""
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_finite(v) for v in obj]
-    return obj
-
-
-def json_document(payload: dict[str, Any], *, schema: str, units: dict[str, str]) -> str:
-    """Serialise ``payload`` with the toolkit's envelope: ``schema``, ``version``, ``units``.
-
-    NumPy scalars and arrays, ``Path``, ``Decimal`` (as a string) and objects with
-    ``to_dict()`` are converted; NaN and infinities become ``null``.
-    """
-    doc = {"schema": schema, "version": toolkit_version(), "units": dict(units)}
-    doc.update(payload)
-    text = json.dumps(doc, default=_json_default, allow_nan=True)
-    return json.dumps(_finite(json.loads(text)), indent=2, allow_nan=False) + "\n"
-
-
-def echo_json(payload: dict[str, Any], *, schema: str, units: dict[str, str]) -> None:
-    """Print one JSON document on stdout (see :func:`json_document`)."""
-    click.echo(json_document(payload, schema=schema, units=units), nl=False)
-
-
-# ----------------------------------------------------------------------------- files
-
-@functools.cache
-def _umask() -> int:
-    """The process's umask (read once: ``os.umask`` can only be read by setting it)."""
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
-def _chmod_default(path: str | os.PathLike, *, folder: bool = False) -> None:
-    """Give a ``mkstemp``/``mkdtemp`` file (0600) or folder (0700) the usual umask mode."""
-    os.chmod(path, (0o777 if folder else 0o666) & ~_umask())
-
-
-def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
-    path = Path(path)
-    mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        text_args = {} if mode == "wb" else {"encoding": "utf-8", "newline": ""}
-        with os.fdopen(fd, mode, **text_args) as fh:
-            fh.write(data)
-        _chmod_default(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    return path
-
-
-def check_new_output(path: Path | None, overwrite: bool) -> None:
-    """Raise a usage error (exit 2) if ``path`` exists and ``--overwrite`` was not given."""
-    if path is not None and path.exists() and not overwrite:
-        raise click.UsageError(f"{path} exists; pass --overwrite to replace it")
-
-
-@contextlib.contextmanager
-def report_folder(out_dir: str | os.PathLike, *, overwrite: bool = False) -> Iterator[Path]:
-    """Yield a temporary folder that becomes ``out_dir`` only if the block succeeds.
-
-    The temporary folder sits beside ``out_dir`` (same file system), so the final
-    step is a rename. On any exception it is removed and ``out_dir`` is left as it
-    was: a failed run leaves no half-written report. An existing ``out_dir`` is
-    refused (exit 2) unless ``overwrite``.
-    """
-    out_dir = Path(out_dir)
-    check_new_output(out_dir, overwrite)
-    parent = out_dir.resolve().parent
-    if not parent.is_dir():
-        why = "is not a folder" if parent.exists() else "does not exist"
-        raise click.UsageError(f"cannot write {out_dir}: {parent} {why}")
-    tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".tmp"))
-    try:
-        _chmod_default(tmp, folder=True)
-        yield tmp
-        if out_dir.exists():
-            old = Path(tempfile.mkdtemp(dir=parent, prefix=f".{out_dir.name}.", suffix=".old"))
-            os.replace(out_dir, old / "previous")
-            os.replace(tmp, out_dir)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, out_dir)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-
-
-def save_figure(fig: Any, path: str | os.PathLike, *, dpi: int = 150) -> Path:
-    """Save a matplotlib figure atomically and close it (only the CLI saves figures)."""
-    import matplotlib.pyplot as plt
-
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
-        _chmod_default(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-    finally:
-        plt.close(fig)
-    return path
-
-
-def use_agg() -> None:
-    """Select matplotlib's non-interactive Agg backend (call before pyplot is imported)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-
-
 # ----------------------------------------------------------------------------- output
 
 def progress_wanted(ctx: click.Context | None = None) -> bool:
@@ -451,67 +300,3 @@ def progress_wanted(ctx: click.Context | None = None) -> bool:
     ctx = ctx if ctx is not None else click.get_current_context(silent=True)
     state = ctx.find_root().obj if ctx is not None else None
     return sys.stderr.isatty() and getattr(state, "verbosity", 0) >= 0
-
-
-class ReportWriter:
-    """The temporary report folder handed to the ``write`` callback of :func:`emit`.
-
-    ``folder`` is the temporary folder (it becomes ``--out`` when the command succeeds);
-    :meth:`figure` saves and closes a matplotlib figure there, :meth:`text` writes a file,
-    :meth:`markdown` writes ``report.md``. ``report.json`` is written by :func:`emit`.
-    """
-
-    def __init__(self, folder: Path) -> None:
-        self.folder = Path(folder)
-
-    def figure(self, fig: Any, name: str) -> str:
-        """Save ``fig`` as ``name`` in the report folder; return ``name``."""
-        save_figure(fig, self.folder / name)
-        return name
-
-    def text(self, name: str, data: str | bytes) -> Path:
-        """Write ``data`` to the file ``name`` of the report folder."""
-        return atomic_write(self.folder / name, data)
-
-    def markdown(self, lines: str | list[str]) -> Path:
-        """Write ``report.md`` (a string, or lines joined with newlines)."""
-        return self.text("report.md", lines if isinstance(lines, str) else "\n".join(lines))
-
-
-def write_report(out_dir: str | os.PathLike, doc: dict[str, Any], *, schema: str,
-                 units: dict[str, str], overwrite: bool,
-                 write: Callable[[ReportWriter], None]) -> Path:
-    """Write a report folder: ``write(writer)`` adds plots and Markdown, then ``report.json``.
-
-    Everything is written inside :func:`report_folder`: an exception leaves no folder.
-    """
-    use_agg()
-    with report_folder(out_dir, overwrite=overwrite) as tmp:
-        write(ReportWriter(tmp))
-        atomic_write(tmp / "report.json", json_document(doc, schema=schema, units=units))
-    return Path(out_dir)
-
-
-def emit(doc: dict[str, Any], *, schema: str, units: dict[str, str], as_json: bool,
-         summary_lines: Callable[[dict[str, Any]], list[str]],
-         out_dir: str | os.PathLike | None = None, overwrite: bool = False,
-         write: Callable[[ReportWriter], None] | None = None) -> None:
-    """Finish a command: write the ``--out`` report, then print JSON or the summary.
-
-    With ``out_dir`` the report folder is written first (:func:`write_report`, ``write``
-    adds the plots and ``report.md``; ``report.json`` is the same document as ``--json``).
-    Then either one JSON document on stdout (``as_json``), or ``summary_lines(doc)`` one
-    per line followed by ``report written to OUT`` when a report was written.
-    """
-    if out_dir is not None:
-        if write is None:
-            raise TypeError("emit: out_dir needs a write callback")
-        write_report(out_dir, doc, schema=schema, units=units, overwrite=overwrite,
-                     write=write)
-    if as_json:
-        echo_json(doc, schema=schema, units=units)
-        return
-    for line in summary_lines(doc):
-        click.echo(line)
-    if out_dir is not None:
-        click.echo(f"report written to {out_dir}")

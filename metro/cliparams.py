@@ -55,9 +55,9 @@ class InputFile(click.ParamType):
 
 def check_output_target(path: Path | None, overwrite: bool, *, option: str = "--out") -> None:
     """Refuse, before any work is done, an output that exists (without ``--overwrite``) or
-    whose folder does not exist (usage errors, exit 2, as :func:`metro.clikit.report_folder`
-    and :func:`metro.clikit.check_new_output` would raise after the work)."""
-    from metro.clikit import check_new_output
+    whose folder does not exist (usage errors, exit 2, as :func:`metro.atomic.report_folder`
+    and :func:`metro.atomic.check_new_output` would raise after the work)."""
+    from metro.atomic import check_new_output
 
     if path is None:
         return

@@ -190,7 +190,7 @@ def _header(name: str, params: Any) -> list[str]:
 
 
 def _write_csv(path: Path, points: NDArray, header: list[str]) -> None:
-    from metro.clikit import atomic_write
+    from metro.atomic import atomic_write
 
     body = [",".join(f"{v:.6f}" for v in row) for row in points]
     atomic_write(path, "\n".join([*header, "x,y,z", *body]) + "\n")

@@ -363,7 +363,8 @@ CORNER = [
     from feeddrive.machine.derived import blu_m
     from feeddrive.machine.params import load_machine
     from feeddrive.plot.corner import plot_corner_deviation_sets, plot_corner_detail
-    from feeddrive.studies.corner import THESIS_SETS, CornerSettings, corner_study
+    from feeddrive.studies.corner import corner_study
+    from feeddrive.studies.corner_settings import THESIS_SETS, CornerSettings
     from feeddrive.machine.units import kd_to_td_s, td_s_to_kd
 
     machine = load_machine("mazak-stx48")
@@ -664,7 +665,8 @@ PROGRAM = [
 
     from feeddrive.cnc.gcode import read_gcode
     from feeddrive.machine.params import load_machine
-    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
     from feeddrive.plot.program import plot_deviation_map
     from feeddrive.studies.program import feature_table, simulate_program
     from metro.fit.circle import fit_circle

@@ -1,7 +1,7 @@
 """Text shared by the feeddrive study commands: the "ours beside the thesis" lines and table.
 
 The generic end of every command (report folder, ``--json`` or summary, where the report
-went) is :func:`metro.clikit.emit`; this module holds what only the studies print.
+went) is :func:`metro.output.emit`; this module holds what only the studies print.
 Module-level imports: none beyond the standard library (``--help`` stays fast).
 """
 

@@ -16,7 +16,9 @@ from feeddrive.commands._machine_options import (
     preset_options,
 )
 from feeddrive.commands.program import dwell_option, in_position_option, read_program
-from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
+from metro.atomic import check_new_output
+from metro.clikit import json_option, out_options, progress_wanted
+from metro.output import emit
 
 SCHEMA = "feeddrive.simulate.program/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "contour_error": "µm",
@@ -177,7 +179,8 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             tolerance_um: float | None,
             dwell_p_units: str, in_position_s: float, in_position_um: float | None,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
     from feeddrive.studies.program import feature_table, simulate_program
 
     check_new_output(out_dir, overwrite)  # fail before the simulation runs

@@ -17,7 +17,9 @@ from feeddrive.commands._machine_options import (
     preset_options,
 )
 from feeddrive.commands._output import thesis_lines, thesis_rows
-from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
+from metro.atomic import check_new_output
+from metro.clikit import json_option, out_options, progress_wanted
+from metro.output import emit
 
 SCHEMA = "feeddrive.study.circle/1"
 UNITS = {

@@ -19,7 +19,9 @@ from feeddrive.commands._machine_options import (
     preset_options,
 )
 from feeddrive.commands._output import fmt_value, thesis_lines, thesis_rows
-from metro.clikit import check_new_output, emit, json_option, out_options, progress_wanted
+from metro.atomic import check_new_output
+from metro.clikit import json_option, out_options, progress_wanted
+from metro.output import emit
 
 SCHEMA = "feeddrive.study.corner/1"
 UNITS = {
@@ -116,7 +118,8 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm
             mode: str, leg_mm: float, accel_mm_s2: float | None,
             in_position_um: float | None, ideal: bool, inertia: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
-    from feeddrive.studies.corner import CornerSettings, corner_study
+    from feeddrive.studies.corner import corner_study
+    from feeddrive.studies.corner_settings import CornerSettings
 
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)

@@ -16,7 +16,9 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from metro.clikit import EXIT_CODES_HELP, check_new_output, emit, json_option, out_options
+from metro.atomic import check_new_output
+from metro.clikit import EXIT_CODES_HELP, json_option, out_options
+from metro.output import emit
 
 SCHEMA = "feeddrive.study.positioning/1"
 UNITS = {

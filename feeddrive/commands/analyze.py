@@ -15,7 +15,8 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from metro.clikit import emit, json_option, out_options
+from metro.clikit import json_option, out_options
+from metro.output import emit
 
 SCHEMA = "feeddrive.analyze/1"
 UNITS = {"damping_ratio": "1", "loop_damping_ratio": "1", "gain_margin": "1",

@@ -6,7 +6,8 @@ from typing import Any
 
 import click
 
-from metro.clikit import emit, json_option, out_options
+from metro.clikit import json_option, out_options
+from metro.output import emit
 
 SCHEMA = "feeddrive.interpolation/1"
 UNITS = {
@@ -15,7 +16,8 @@ UNITS = {
     "radius_drift_um": "um", "feed_error_pct": "%", "gain": "1", "ts_max_s": "s",
     "radius_min_mm": "mm",
 }
-METHOD_CHOICES = ("exact", "euler", "taylor2", "taylor3", "tustin", "all")  # + interpolate.METHODS
+# feeddrive.cnc.reference_word.METHODS, and "all"
+METHOD_CHOICES = ("exact", "euler", "taylor2", "taylor3", "tustin", "all")
 
 
 def summary_lines(doc: dict[str, Any]) -> list[str]:
@@ -64,7 +66,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
             blu_um: float | None, preset: str | None, as_json: bool, out_dir: Any,
             overwrite: bool) -> None:
-    from feeddrive.cnc import interpolate as ip
+    from feeddrive.cnc import chord_error as ce
+    from feeddrive.cnc.reference_word import METHODS
 
     blu_source = "option"
     if blu_um is None and preset is not None:
@@ -74,10 +77,10 @@ def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
         blu_um = max(derived.blu_m(a.transmission, a.encoder) for a in machine.axes.values()) * 1e6
         blu_source = f"preset {machine.name}"
     elif blu_um is None:
-        blu_um = ip.DEFAULT_BLU_MM * 1000.0
+        blu_um = ce.DEFAULT_BLU_MM * 1000.0
         blu_source = "default (thesis machine)"
-    methods = ip.METHODS if method == "all" else (method,)
-    errors = [ip.circle_errors(radius_mm=radius_mm, feed_mm_min=feed_mm_min, ts_s=ts_s,
+    methods = METHODS if method == "all" else (method,)
+    errors = [ce.circle_errors(radius_mm=radius_mm, feed_mm_min=feed_mm_min, ts_s=ts_s,
                                method=m, blu_mm=blu_um / 1000.0) for m in methods]
     e0 = errors[0]
     doc = {
@@ -86,9 +89,9 @@ def command(radius_mm: float, feed_mm_min: float, ts_s: float, method: str,
         "step_angle_rad": e0.step_angle_rad, "n_samples": e0.n_samples,
         "n_steps": e0.n_steps,
         "methods": {e.method: e.to_dict() for e in errors},
-        "ts_max_s": ip.max_ts_for_chord(radius_mm=radius_mm, feed_mm_min=feed_mm_min,
+        "ts_max_s": ce.max_ts_for_chord(radius_mm=radius_mm, feed_mm_min=feed_mm_min,
                                         blu_mm=blu_um / 1000.0),
-        "radius_min_mm": ip.min_radius_for_chord(feed_mm_min=feed_mm_min, ts_s=ts_s,
+        "radius_min_mm": ce.min_radius_for_chord(feed_mm_min=feed_mm_min, ts_s=ts_s,
                                                  blu_mm=blu_um / 1000.0),
     }
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,

@@ -13,7 +13,8 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from metro.clikit import echo_json, json_option
+from metro.clikit import json_option
+from metro.output import echo_json
 
 SCHEMA_SHOW = "feeddrive.machine-show/1"
 SCHEMA_LIST = "feeddrive.machine-list/1"

@@ -11,7 +11,8 @@ from typing import Any
 import click
 
 from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import emit, json_option
+from metro.clikit import json_option
+from metro.output import emit
 
 SCHEMA = "feeddrive.program.info/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "extent": "mm"}

@@ -12,14 +12,9 @@ from feeddrive.commands._machine_options import (
     load,
     preset_options,
 )
-from metro.clikit import (
-    check_new_output,
-    emit,
-    executor_options,
-    json_option,
-    out_options,
-    progress_wanted,
-)
+from metro.atomic import check_new_output
+from metro.clikit import executor_options, json_option, out_options, progress_wanted
+from metro.output import emit
 
 SCHEMA = "feeddrive.tune/1"
 UNITS = {

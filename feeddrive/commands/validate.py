@@ -7,15 +7,9 @@ from typing import Any
 import click
 
 from feeddrive.commands._machine_options import load, preset_options
-from metro.clikit import (
-    EXIT_CODES_HELP,
-    EXIT_VERDICT,
-    check_new_output,
-    emit,
-    json_option,
-    out_options,
-    progress_wanted,
-)
+from metro.atomic import check_new_output
+from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, json_option, out_options, progress_wanted
+from metro.output import emit
 
 SCHEMA = "feeddrive.validate.thesis/1"
 UNITS = {"rows.thesis": "rows.unit", "rows.ours": "rows.unit",

@@ -34,7 +34,8 @@ from dataclasses import asdict, dataclass
 
 from feeddrive.errors import InputError
 from feeddrive.machine import units
-from feeddrive.machine.params import Dac, Machine, Motor, SpeedLoop, Transmission
+from feeddrive.machine.params import Machine
+from feeddrive.machine.sections import Dac, Motor, SpeedLoop, Transmission
 
 __all__ = [
     "ub_v", "ka", "tau_m_s", "alpha", "tau_s", "k1_rad_per_v_s", "kc_v_per_bit",

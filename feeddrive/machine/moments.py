@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from feeddrive.machine import units
-from feeddrive.machine.params import Axis, Transmission
+from feeddrive.machine.sections import Axis, Transmission
 
 G_M_S2 = 9.81  # the thesis's g (4.11)
 

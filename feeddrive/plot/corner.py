@@ -2,7 +2,7 @@
 
 Every function draws into ``ax`` (a fresh figure when None) and returns the Axes;
 the CLI saves and closes the figures. ``study`` is a
-:class:`feeddrive.studies.corner.CornerStudy`.
+:class:`feeddrive.studies.corner_result.CornerStudy`.
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from feeddrive.cnc.path import Arc
+from feeddrive.cnc.arc import Arc
 
 __all__ = ["deviation_map_points", "plot_deviation_map", "plot_program_path"]
 

@@ -5,4 +5,8 @@
 
 Each study returns a frozen result with ``to_dict()`` (the ``--json`` document), a list
 of comparisons with the numbers the thesis reports, and plot functions.
+
+Modules: ``positioning`` · ``circle`` · ``corner`` (the simulation and its measures) with
+``corner_settings`` (inputs), ``corner_result`` (runs and study), ``corner_reference`` and
+``corner_thesis`` · ``program``.
 """

@@ -88,7 +88,7 @@ class CircleSettings:
     inertia : {"motor", "total"}
         ``"motor"``: the rotor's J (the thesis's tau = 3.0 ms); ``"total"``: Jt (3.35).
     method : str
-        Reference-word method of the interpolator (:data:`feeddrive.cnc.interpolate.METHODS`).
+        Reference-word method of the interpolator (:data:`feeddrive.cnc.reference_word.METHODS`).
     revolutions : float
         Length of the evaluated run in revolutions (> 0), after the start transient: the
         simulation starts from rest on the circle and runs ``settle_s`` (10 / min Kv, plus

@@ -75,6 +75,13 @@ the damping ratio ``1 / (2 sqrt(Kv tau))`` of the P loop with the first-order sp
 Every run also simulates the thesis's four controller settings (Kd, Kff) = (0, 0),
 (10, 0), (10, 0.1), (10, 0.08) with the requested Kp in the same batch (``sweep``).
 
+Modules
+-------
+The inputs are :class:`~feeddrive.studies.corner_settings.CornerSettings`, the result
+:class:`~feeddrive.studies.corner_result.CornerStudy`; the reference and the closed forms are
+in :mod:`feeddrive.studies.corner_reference`, the comparison with the text in
+:mod:`feeddrive.studies.corner_thesis`. This module simulates and measures.
+
 References
 ----------
 Thesis sec. 4.7 (figs. 4.34-4.39), sec. 5.5; THESIS.md.
@@ -83,116 +90,24 @@ Thesis sec. 4.7 (figs. 4.34-4.39), sec. 5.5; THESIS.md.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from feeddrive.checks import nonnegative, positive
-from feeddrive.errors import InputError
 from feeddrive.studies.corner_reference import (
-    MODES,
     corner_reference,
     first_order_corner_mm,
     sampled_first_order_corner_mm,
 )
+from feeddrive.studies.corner_result import CornerRun, CornerStudy
+from feeddrive.studies.corner_settings import IN_POSITION_PROBE_S, THESIS_SETS, CornerSettings
 
-__all__ = ["MODES", "CORNERS", "THESIS_SETS", "CornerSettings", "CornerRun", "CornerStudy",
-           "corner_study", "corner_reference", "oscillation", "first_order_corner_mm",
-           "sampled_first_order_corner_mm"]
+__all__ = ["corner_study", "oscillation"]
 
-CORNERS = ("outer", "inner")
-INERTIAS = ("motor", "total")
-#: the thesis's corner settings (sec. 4.7 / 5.5): label -> (kd, kff)
-THESIS_SETS = {"kd0_kff0": (0.0, 0.0), "kd10_kff0": (10.0, 0.0),
-               "kd10_kff0.1": (10.0, 0.1), "kd10_kff0.08": (10.0, 0.08)}
-THESIS_KP = 20480.0
-THESIS_FEED = 15000.0
+
 _THRESH_FRACTION = 0.05
 _THRESH_MIN_UM = 1e-3
-#: the standstill at the corner of the first pass that finds the in-position waits [s]
-IN_POSITION_PROBE_S = 2.0
-
-
-@dataclass(frozen=True, kw_only=True)
-class CornerSettings:
-    """Inputs of the corner study.
-
-    Parameters
-    ----------
-    feed_mm_min : float
-        Programmed feed F [mm/min] (thesis: 15000).
-    kp, kpy : float, optional
-        Panel Kp [bit/mm] of X and Y (``kpy`` default ``kp``; ``kp`` default: preset).
-    kd, kff : float, optional
-        Panel Kd and Kff of both axes (default: preset).
-    corner : {"outer", "inner"}
-        Side of the material (module docstring).
-    mode : {"exact-stop", "continuous", "both"}
-    leg_mm : float
-        Length L of each leg [mm].
-    accel_mm_s2 : float, optional
-        Path acceleration [mm/s²]; None: the preset's cutting acceleration; ``inf``:
-        feed steps.
-    ideal : bool
-        Linear loop (no quantisation, saturation, current limit, friction).
-    inertia : {"motor", "total"}
-        Inertia of the speed loop (as in the circle study; "motor": tau = 3.0 ms).
-    dwell_s : float, optional
-        Standstill simulated after the end (default ``max(0.02, 10 / min Kv)``).
-    in_position_um : float, optional
-        Exact stop with an in-position check (Fanuc G61): the second block starts when
-        both axes are within this band [µm], found per controller set by a first
-        simulation with a probe standstill (:data:`IN_POSITION_PROBE_S`) at the corner.
-        None (default): the thesis's reading, the second block starts when the first
-        block's reference has stopped.
-    """
-
-    feed_mm_min: float = THESIS_FEED
-    kp: float | None = None
-    kpy: float | None = None
-    kd: float | None = None
-    kff: float | None = None
-    corner: str = "outer"
-    mode: str = "exact-stop"
-    leg_mm: float = 20.0
-    accel_mm_s2: float | None = None
-    ideal: bool = False
-    inertia: str = "motor"
-    dwell_s: float | None = None
-    in_position_um: float | None = None
-
-    def __post_init__(self) -> None:
-        for name, valid in (("corner", CORNERS), ("mode", MODES), ("inertia", INERTIAS)):
-            if getattr(self, name) not in valid:
-                raise InputError(f"{name}: expected one of {', '.join(valid)}, got "
-                                 f"{getattr(self, name)!r}")
-        for name in ("feed_mm_min", "leg_mm"):
-            positive(name, getattr(self, name))
-        for name in ("kp", "kpy"):
-            positive(name, getattr(self, name), optional=True)
-        for name in ("kd", "kff"):
-            nonnegative(name, getattr(self, name), optional=True)
-        a = self.accel_mm_s2
-        if a is not None and not (a > 0 and not math.isnan(a)):
-            raise InputError(f"accel_mm_s2: must be > 0 (or inf for feed steps), got {a!r}")
-        nonnegative("dwell_s", self.dwell_s, optional=True)
-        positive("in_position_um", self.in_position_um, optional=True)
-
-    @property
-    def modes(self) -> tuple[str, ...]:
-        """The modes simulated."""
-        return ("exact-stop", "continuous") if self.mode == "both" else (self.mode,)
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe (an infinite acceleration as the string "inf")."""
-        out = {k: getattr(self, k) for k in (
-            "feed_mm_min", "kp", "kpy", "kd", "kff", "corner", "mode", "leg_mm",
-            "accel_mm_s2", "ideal", "inertia", "dwell_s", "in_position_um")}
-        if out["accel_mm_s2"] is not None and math.isinf(out["accel_mm_s2"]):
-            out["accel_mm_s2"] = "inf"
-        return out
 
 
 # ------------------------------------------------------------------ measures
@@ -221,29 +136,6 @@ def oscillation(error_um: NDArray[np.float64], *, threshold_um: float) -> dict[s
 
 def _sense(value: float) -> str:
     return "none" if value == 0 else ("undercut" if value > 0 else "overcut")
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class CornerRun:
-    """One simulated set of one mode (signals of shape (K,) or (K, 2))."""
-
-    mode: str
-    label: str
-    kd: float
-    kff: float
-    t_s: NDArray[np.float64]
-    corner_time_s: float
-    reference_mm: NDArray[np.float64]
-    position_mm: NDArray[np.float64]
-    velocity_mm_s: NDArray[np.float64]
-    reference_velocity_mm_s: NDArray[np.float64]
-    following_error_um: NDArray[np.float64]
-    current_a: NDArray[np.float64]
-    contour_error_um: NDArray[np.float64]
-    element: NDArray[np.int64]
-    segment: NDArray[np.int64]
-    zone: NDArray[np.bool_]
-    summary: dict[str, Any] = field(default_factory=dict)
 
 
 def _measure(run_kw: dict[str, Any], *, leg: float, corner: str, metrics: dict[str, Any],
@@ -286,43 +178,6 @@ def _measure(run_kw: dict[str, Any], *, leg: float, corner: str, metrics: dict[s
         "corner_time_s": run_kw["corner_time_s"],
         "corner_speed_mm_s": corner_speed,
     }
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class CornerStudy:
-    """Result of :func:`corner_study`: the runs and the summary document."""
-
-    settings: CornerSettings
-    machine: str
-    leg_mm: float
-    imax_a: float
-    runs: tuple[CornerRun, ...]
-    summary: dict[str, Any] = field(default_factory=dict)
-
-    def run(self, mode: str | None = None, label: str = "requested") -> CornerRun:
-        """The run of ``mode`` (default: the first simulated) and set ``label``."""
-        mode = mode or self.settings.modes[0]
-        for r in self.runs:
-            if r.mode == mode and r.label == label:
-                return r
-        raise InputError(f"run: no run {mode!r}/{label!r}; have "
-                         f"{', '.join(sorted({r.mode + '/' + r.label for r in self.runs}))}")
-
-    def to_dict(self) -> dict[str, Any]:
-        """The ``--json`` document (without the envelope)."""
-        return dict(self.summary)
-
-    def predicted(self, mode: str | None = None):  # noqa: ANN201 - PredictedContour
-        """The requested run of ``mode`` as a :class:`metro.io.predicted.PredictedContour`
-        (every sample cut: the two moves from rest to rest are the corner test)."""
-        from metro.io.predicted import PredictedContour
-
-        r = self.run(mode)
-        return PredictedContour(t_s=r.t_s, x_ref_mm=r.reference_mm[:, 0],
-                                y_ref_mm=r.reference_mm[:, 1], x_mm=r.position_mm[:, 0],
-                                y_mm=r.position_mm[:, 1], segment=r.segment,
-                                contour_error_um=r.contour_error_um,
-                                cut=np.ones(r.t_s.size, dtype=bool))
 
 
 def _key(mode: str) -> str:

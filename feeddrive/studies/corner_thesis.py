@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from feeddrive.studies.corner import THESIS_FEED, THESIS_KP, CornerSettings
+from feeddrive.studies.corner_settings import THESIS_FEED, THESIS_KP, CornerSettings
 
 __all__ = ["thesis_comparison"]
 

@@ -1,7 +1,7 @@
 """Simulate a whole part program on both axes and evaluate it feature by feature.
 
 :func:`simulate_program` runs the batch simulator (:func:`feeddrive.drive.simulate.simulate`) on
-the planned reference of a program (:func:`feeddrive.cnc.plan.sample_plan`) for the X and Y
+the planned reference of a program (:func:`feeddrive.cnc.reference.sample_plan`) for the X and Y
 drives, computes the contour error of every sample (:func:`feeddrive.contour.error.contour_error`,
 sign ``+`` left of the direction of travel) and returns a :class:`ProgramSimulation`;
 :func:`feature_table` reports each cut feature: every arc (radius error, roundness), every
@@ -30,8 +30,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from feeddrive.cnc.path import Arc, Line
-from feeddrive.cnc.plan import Plan, ReferencePath
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.path import Line
+from feeddrive.cnc.plan import Plan
+from feeddrive.cnc.reference import ReferencePath
 from feeddrive.errors import InputError
 
 __all__ = ["ProgramSimulation", "feature_table", "simulate_program", "split_points"]

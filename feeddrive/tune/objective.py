@@ -29,7 +29,7 @@ program (any objective)
     the cut elements, with the time hint, as :func:`feeddrive.studies.program.
     simulate_program` measures it) over the samples where a cutting move is executed;
     the program is planned with :func:`feeddrive.cnc.plan.plan_program` and sampled with
-    :func:`feeddrive.cnc.plan.sample_plan` (one run, not split in pieces).
+    :func:`feeddrive.cnc.reference.sample_plan` (one run, not split in pieces).
 corner (any objective)
     ``corner_deviation_um`` of :mod:`feeddrive.studies.corner`: the largest distance of
     the tool to the path S-C-E while it is within L/2 of the corner C (distances to the
@@ -292,7 +292,8 @@ def _program_reference(machine: Any, test: TuneTest, *, ts_s: float) -> _Referen
     samples are those of the cutting moves while moving (as in
     :func:`feeddrive.studies.program.simulate_program`)."""
     from feeddrive.cnc.gcode import read_gcode
-    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
 
     plan = plan_program(read_gcode(test.program_path), machine)
     r = sample_plan(plan, ts_s=ts_s)

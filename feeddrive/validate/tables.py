@@ -67,7 +67,8 @@ def quota_rectangle(machine: Any, *, kpy: float, kpx: float = 2730.7,
     15 mm; height: the same in y on the top and bottom edges, minus 85 mm (Kd = Kff = 0).
     """
     from feeddrive.cnc.gcode import parse_gcode
-    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
     from feeddrive.studies.program import simulate_program
 
     prog = parse_gcode(QUOTA_RECTANGLE_GCODE, source="quota-rectangle")

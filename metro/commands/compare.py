@@ -123,10 +123,10 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
             plane: str | None, magnification: float | None, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
     """Compare and report."""
-    from metro.clikit import echo_json
     from metro.commands._report_common import read_cloud
     from metro.compare.compare import compare
     from metro.io.predicted import read_predicted_csv
+    from metro.output import echo_json
 
     state = ctx.find_root().obj
     quiet = getattr(state, "verbosity", 0) < 0  # warnings go to stderr, also with --json
@@ -149,7 +149,8 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
 
 def _write_report(result: Any, doc: dict[str, Any], out_dir: Path, overwrite: bool,
                   magnification: float | None) -> None:
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+    from metro.atomic import atomic_write, report_folder, save_figure, use_agg
+    from metro.output import json_document
 
     use_agg()
     import matplotlib.pyplot as plt

@@ -209,8 +209,8 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
     """Diagnose, recommend, verify."""
     import sys
 
-    from metro.clikit import json_document
     from metro.cliparams import check_output_target
+    from metro.output import json_document
 
     check_output_target(out_dir, overwrite)
     from metro.errors import InputError
@@ -274,7 +274,7 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
     if out_dir is not None:
         import json
 
-        from metro.clikit import atomic_write, report_folder, save_figure, use_agg
+        from metro.atomic import atomic_write, report_folder, save_figure, use_agg
 
         use_agg()
         from metro.report.plots import plot_polar_deviation

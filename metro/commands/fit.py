@@ -6,8 +6,9 @@ from pathlib import Path
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option
+from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.commands._report_common import input_options, read_cloud
+from metro.output import echo_json
 
 METHOD_CHOICES = ("all", "lsci", "mzci", "mici", "mcci")
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option
+from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.commands._points_options import points_options
+from metro.output import echo_json
 
 
 @click.command(name="info", epilog=EXIT_CODES_HELP)

@@ -79,8 +79,8 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
             feed_mm_min: float | None, reverse_file: Path | None, pdf: bool, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
     """Evaluate and report."""
-    from metro.clikit import json_document
     from metro.cliparams import check_output_target
+    from metro.output import json_document
 
     if pdf and out_dir is None:
         raise click.UsageError("--pdf needs --out DIR")
@@ -88,7 +88,8 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     from metro.errors import InputError
     from metro.evaluate.filter import parse_filter
     from metro.evaluate.roundness import parse_nominal
-    from metro.report.report import SCHEMA, UNITS, evaluate_circle, markdown_report, report_document
+    from metro.report.document import SCHEMA, UNITS, markdown_report, report_document
+    from metro.report.report import evaluate_circle
 
     if tolerance_um is not None and not tolerance_um > 0:
         raise InputError(f"--tolerance-um: expected a positive number of µm, got {tolerance_um}")
@@ -122,7 +123,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     doc = report_document(features, input_block=input_block)
     text = json_document(doc, schema=SCHEMA, units=UNITS)
     if out_dir is not None:
-        from metro.clikit import atomic_write, report_folder, save_figure, use_agg
+        from metro.atomic import atomic_write, report_folder, save_figure, use_agg
 
         use_agg()
         with report_folder(out_dir, overwrite=overwrite) as tmp:

@@ -6,9 +6,10 @@ from pathlib import Path
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option
+from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.cliparams import check_output_target
 from metro.commands._points_options import points_options, warn_skipped
+from metro.output import echo_json
 
 SUFFIXES = {".csv": "csv", ".txt": "csv", ".igs": "iges", ".iges": "iges"}
 

@@ -1,5 +1,8 @@
 """Reading and writing point files: CSV/TXT and IGES.
 
+Modules: ``cloud`` · ``csv`` · ``iges`` (the IGES reader) · ``iges_format`` ·
+``iges_directory`` · ``iges_write`` · ``nurbs`` · ``predicted``.
+
 API (stable; other modules and helpers call these)
 --------------------------------------------------
 ``read_points(path, *, units=None, plane=None, curve_points=200, curve_step_mm=None) -> PointCloud``
@@ -81,7 +84,7 @@ def write_csv(path: str | PathLike, points, *, units: str = "mm", header: bool =
     """Write points (N, 2) or (N, 3) in mm as CSV (comma, ``x,y[,z]`` header, ``# units``)."""
     import numpy as np
 
-    from metro.clikit import atomic_write
+    from metro.atomic import atomic_write
     from metro.io.cloud import check_units
 
     units = check_units(units)

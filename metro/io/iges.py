@@ -45,10 +45,10 @@ from numpy.typing import NDArray
 
 from metro.errors import InputError
 from metro.io.cloud import EntityRecord, PointCloud, Problem, build_cloud, check_units
+from metro.io.iges_directory import ENTITY_NAMES, _check_counts, _directory
 from metro.io.iges_format import (
     _SECTIONS,
     _Err,
-    _field_ints,
     _int,
     _parse_global,
     _read_lines,
@@ -58,26 +58,6 @@ from metro.io.iges_format import (
 )
 from metro.io.nurbs import arc_length_samples, bspline_points
 
-ENTITY_NAMES: dict[int, str] = {
-    0: "null", 100: "circular arc", 102: "composite curve", 104: "conic arc",
-    106: "copious data", 108: "plane", 110: "line", 112: "parametric spline curve",
-    114: "parametric spline surface", 116: "point", 118: "ruled surface",
-    120: "surface of revolution", 122: "tabulated cylinder", 123: "direction",
-    124: "transformation matrix", 125: "flash", 126: "rational B-spline curve",
-    128: "rational B-spline surface", 130: "offset curve", 140: "offset surface",
-    141: "boundary", 142: "curve on a parametric surface", 143: "bounded surface",
-    144: "trimmed surface", 186: "manifold solid B-rep", 190: "plane surface",
-    192: "right circular cylindrical surface", 196: "spherical surface",
-    202: "angular dimension", 204: "curve dimension", 206: "diameter dimension",
-    208: "flag note", 210: "general label", 212: "general note", 214: "leader (arrow)",
-    216: "linear dimension", 218: "ordinate dimension", 220: "point dimension",
-    222: "radius dimension", 228: "general symbol", 230: "sectioned area",
-    302: "associativity definition", 304: "line font definition", 308: "subfigure definition",
-    310: "text font definition", 312: "text display template", 314: "color definition",
-    402: "associativity instance", 404: "drawing", 406: "property",
-    408: "singular subfigure instance", 410: "view", 502: "vertex", 504: "edge", 508: "loop",
-    510: "face", 514: "shell",
-}
 _COPIOUS_POINT_FORMS = {1: 1, 2: 2, 3: 3, 11: 1, 12: 2, 13: 3, 63: 1}
 _COPIOUS_ANNOTATION = {20: "centerline", 21: "centerline", 31: "section", 32: "section",
                        33: "section", 34: "section", 35: "section", 36: "section",
@@ -155,21 +135,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
     if len(dlines) % 2:
         raise err("D", len(dlines), "directory entry has only its first line (truncated)")
     pd, rd, gfields = _parse_global(sections["G"], err)
-    tline = sections["T"][0][1]
-    counts = {}
-    for k, letter in enumerate("SGDP"):
-        chunk = tline[8 * k:8 * k + 8]
-        if chunk[:1] != letter:
-            raise err("T", 1, f"expected {letter} count in columns {8 * k + 1}-{8 * k + 8}, "
-                              f"got {chunk!r}")
-        try:
-            counts[letter] = int(chunk[1:])
-        except ValueError:
-            raise err("T", 1, f"{letter} count {chunk[1:].strip()!r} is not an integer") from None
-    for letter, count in counts.items():
-        if count != sizes[letter]:
-            raise err("T", 1, f"says {count} {letter} lines, the file has "
-                              f"{sizes[letter]} (truncated or edited)")
+    _check_counts(sections, sizes, err)
     unit_name, unit_mm, stated = _units_from_global(gfields, problems)
     try:
         scale = to_float(gfields[12]) if len(gfields) > 12 else 1.0
@@ -180,50 +146,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                 message=f"model space scale {scale:g} ignored "
                                         "(coordinates read as model units)"))
 
-    dir_entries: dict[int, dict] = {}
-    line1, line2 = d_rows[0::2], d_rows[1::2]
-    fields = {}
-    for field_name, rows, j in (("type", line1, 0), ("pptr", line1, 1), ("xform", line1, 6),
-                                ("status", line1, 8), ("type2", line2, 0), ("pcount", line2, 3),
-                                ("form", line2, 4)):
-        values, ok = _field_ints(rows[:, 8 * j:8 * j + 8])
-        if not np.all(ok):
-            k = int(np.flatnonzero(~ok)[0])
-            text = rows[k, 8 * j:8 * j + 8].tobytes().decode("latin-1").strip()
-            raise err("D", 2 * k + 1 + (rows is line2), f"directory entry field {j + 1} "
-                                                         f"{text!r} is not an integer")
-        fields[field_name] = values
-    differ = np.flatnonzero(fields["type"] != fields["type2"])
-    if len(differ):
-        k = int(differ[0])
-        raise err("D", 2 * k + 2, f"entity type {fields['type2'][k]} differs from "
-                                  f"{fields['type'][k]} on line {2 * k + 1}")
-    outside = np.flatnonzero((fields["pptr"] < 1) | (fields["pptr"] + np.maximum(
-        fields["pcount"], 1) - 1 > len(plines)))
-    if len(outside):
-        k = int(outside[0])
-        raise err("D", 2 * k + 1, f"parameter data pointer {fields['pptr'][k]} with "
-                                  f"{fields['pcount'][k]} lines lies outside the P section "
-                                  f"({len(plines)} lines)")
-    # every P line must point back at the directory entry that owns it
-    owner = np.zeros(len(plines), dtype=np.int64)
-    for k, (a, c) in enumerate(zip(fields["pptr"].tolist(), fields["pcount"].tolist(),
-                                   strict=True)):
-        owner[a - 1:a - 1 + c] = 2 * k + 1
-    back, back_ok = plines.back_pointers(0, len(plines))
-    wrong = np.flatnonzero((owner > 0) & ((back != owner) | ~back_ok))
-    if len(wrong):
-        j = int(wrong[0])
-        shown = str(int(back[j])) if back_ok[j] else "?"
-        raise err("P", j + 1, f"belongs to D {shown}, expected D {owner[j]} "
-                              "(inconsistent D-entry pointer)")
-    use_flags = (fields["status"] // 100) % 100
-    for k, (etype, pptr, pcount, form, xform, use) in enumerate(zip(
-            fields["type"].tolist(), fields["pptr"].tolist(), fields["pcount"].tolist(),
-            fields["form"].tolist(), fields["xform"].tolist(), use_flags.tolist(),
-            strict=True)):
-        dir_entries[2 * k + 1] = {"type": etype, "pptr": pptr, "pcount": pcount, "form": form,
-                                  "xform": xform, "use": f"{use:02d}"}
+    dir_entries = _directory(d_rows, plines, err)
 
     def raw_text(seq: int) -> str:
         e = dir_entries[seq]

@@ -138,7 +138,7 @@ def write_iges(path: str | PathLike, points: ArrayLike, *, kind: str = "points",
     >>> read_points(f).points.tolist()
     [[0.0, 0.0], [1.5, 2.0]]
     """
-    from metro.clikit import atomic_write
+    from metro.atomic import atomic_write
 
     path = Path(path)
     return atomic_write(path, iges_text(points, kind=kind, units=units, name=path.name,

@@ -181,7 +181,7 @@ def predicted_csv_text(path: PredictedContour) -> str:
 def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedContour) -> None:
     """Write ``path`` as ``predicted.csv`` to a file name or an open text stream.
 
-    A file name is written atomically (:func:`metro.clikit.atomic_write`); commands
+    A file name is written atomically (:func:`metro.atomic.atomic_write`); commands
     call it inside ``report_folder``, which guards against overwriting.
     """
     if not isinstance(path, PredictedContour):
@@ -191,7 +191,7 @@ def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedCont
         np.savetxt(target, path.to_array(), fmt=_FORMATS, delimiter=",",
                    header=",".join(COLUMNS), comments="")
         return
-    from metro.clikit import atomic_write
+    from metro.atomic import atomic_write
 
     atomic_write(target, predicted_csv_text(path))
 

@@ -7,8 +7,9 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from metro.clikit import EXIT_CODES_HELP, json_option, out_options
 from metro.cliparams import InputFile, check_output_target
+from metro.output import echo_json
 from nesting.commands._options import load_plan, plan_options
 from nesting.errors import InputError
 
@@ -48,7 +49,8 @@ def warn_problems(plan: Any) -> None:
 def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
                  schema: str, quote: Any = None) -> None:
     """Write report.md, report.json and the plots into ``out_dir``."""
-    from metro.clikit import atomic_write, json_document, report_folder, save_figure, use_agg
+    from metro.atomic import atomic_write, report_folder, save_figure, use_agg
+    from metro.output import json_document
 
     use_agg()
     import matplotlib.pyplot as plt

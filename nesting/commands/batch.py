@@ -99,7 +99,7 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
 
     from tqdm import tqdm
 
-    from metro.clikit import atomic_write
+    from metro.atomic import atomic_write
     from metro.cliparams import check_output_target
     from metro.executor import make_executor
 

@@ -7,8 +7,9 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, echo_json, json_option, out_options
+from metro.clikit import EXIT_CODES_HELP, json_option, out_options
 from metro.cliparams import InputFile, check_output_target
+from metro.output import echo_json
 from nesting.commands._options import load_plan, plan_options
 from nesting.errors import InputError
 

@@ -136,7 +136,7 @@ def overlay_image(image: Any, plan: Plan, *, numbers: bool = True) -> NDArray[np
 
 
 def overlay_png(image: Any, plan: Plan) -> bytes:
-    """The overlay as PNG bytes (write them with :func:`metro.clikit.atomic_write`)."""
+    """The overlay as PNG bytes (write them with :func:`metro.atomic.atomic_write`)."""
     import cv2
 
     rgb = overlay_image(image, plan)

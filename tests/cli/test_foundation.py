@@ -8,7 +8,7 @@ import click
 import pytest
 from click.testing import CliRunner
 
-from metro import clikit
+from metro import atomic, clikit, output
 from metro.errors import ComputationError as MetroComputationError
 from metro.errors import InputError as MetroInputError
 from nesting.errors import InputError as NestingInputError
@@ -138,14 +138,14 @@ def _toy_group():
     def _doc(as_json):
         import numpy as np
 
-        clikit.echo_json({"value": np.float64(1.5), "arr": np.arange(3), "nan": float("nan")},
+        output.echo_json({"value": np.float64(1.5), "arr": np.arange(3), "nan": float("nan")},
                          schema="toy/1", units={"value": "mm"})
 
     @group.command("report")
     @clikit.out_options
     @click.option("--fail", is_flag=True)
     def _report(out_dir, overwrite, fail):
-        with clikit.report_folder(out_dir, overwrite=overwrite) as tmp:
+        with atomic.report_folder(out_dir, overwrite=overwrite) as tmp:
             (tmp / "report.md").write_text("# half\n")
             if fail:
                 raise MetroComputationError("simulation diverged")
@@ -219,9 +219,9 @@ def test_report_folder_is_atomic(tmp_path):
 
 def test_atomic_write_leaves_no_temp_on_error(tmp_path):
     target = tmp_path / "a.txt"
-    clikit.atomic_write(target, "one\n")
+    atomic.atomic_write(target, "one\n")
     with pytest.raises(TypeError):
-        clikit.atomic_write(target, 12345)  # not str or bytes
+        atomic.atomic_write(target, 12345)  # not str or bytes
     assert target.read_text() == "one\n"
     assert [p.name for p in tmp_path.iterdir()] == ["a.txt"]
 

@@ -9,7 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from metro.cli import cli
-from metro.evaluate.servo import steady_circle
+from metro.evaluate.loop import steady_circle
 from metro.resources import data_path
 from metro.samples import HoleSample
 

@@ -1,5 +1,5 @@
 """Regressions from an operator's QA pass over the ``feeddrive`` CLI, and the shared output
-helpers (:func:`metro.clikit.emit`) every feeddrive command now finishes with."""
+helpers (:func:`metro.output.emit`) every feeddrive command now finishes with."""
 
 import json
 import os
@@ -16,7 +16,8 @@ from feeddrive.drive.simulate import drives_from_machine
 from feeddrive.drive.stability import check_loop_stable
 from feeddrive.errors import ComputationError
 from feeddrive.machine.params import load_machine
-from metro.clikit import CliState, emit, progress_wanted
+from metro.clikit import CliState, progress_wanted
+from metro.output import emit
 
 SAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "data", "samples")
 

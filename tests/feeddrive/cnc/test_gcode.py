@@ -6,8 +6,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from feeddrive.cnc.arc import Arc
 from feeddrive.cnc.gcode import Dwell, parse_gcode, read_gcode
-from feeddrive.cnc.path import Arc, Line
+from feeddrive.cnc.path import Line
 from feeddrive.errors import InputError
 from metro.resources import data_path
 

@@ -11,7 +11,7 @@ from click.testing import CliRunner
 from feeddrive.cli import cli
 from feeddrive.cnc.gcode import parse_gcode
 from feeddrive.cnc.in_position import in_position_checks, plan_with_in_position
-from feeddrive.cnc.plan import sample_plan
+from feeddrive.cnc.reference import sample_plan
 from feeddrive.drive.simulate import drives_from_machine
 from feeddrive.errors import ComputationError
 from feeddrive.machine.params import load_machine

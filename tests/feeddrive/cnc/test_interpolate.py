@@ -1,4 +1,5 @@
-"""Tests of feeddrive.cnc.interpolate against exact trigonometry and closed forms."""
+"""Tests of feeddrive.cnc.interpolate, reference_word and chord_error against exact trigonometry
+and closed forms."""
 
 import math
 
@@ -7,21 +8,22 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from feeddrive.cnc.interpolate import (
-    METHODS,
-    ReferenceWord,
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.chord_error import (
     circle_errors,
-    circular_interpolation,
-    coefficients,
-    interpolate,
-    linear_interpolation,
     max_ts_for_chord,
     min_radius_for_chord,
-    recursion,
-    recursion_closed_form,
     sagitta_mm,
 )
-from feeddrive.cnc.path import Arc, Line
+from feeddrive.cnc.interpolate import circular_interpolation, interpolate, linear_interpolation
+from feeddrive.cnc.path import Line
+from feeddrive.cnc.reference_word import (
+    METHODS,
+    ReferenceWord,
+    coefficients,
+    recursion,
+    recursion_closed_form,
+)
 from feeddrive.errors import InputError
 
 EPS = np.finfo(float).eps

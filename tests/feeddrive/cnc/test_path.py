@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from feeddrive.cnc.path import Arc, Line, Path, as_elements, circle
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.path import Line, Path, as_elements, circle
 from feeddrive.errors import InputError
 
 coord = st.floats(-100.0, 100.0, allow_nan=False)

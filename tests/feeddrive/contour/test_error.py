@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from feeddrive.cnc.path import Arc, Line, circle
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.path import Line, circle
 from feeddrive.contour.error import contour_error, distance_to_segment
 from feeddrive.errors import InputError
 

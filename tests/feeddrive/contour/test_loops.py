@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from feeddrive.cnc.path import Arc, Line
+from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.path import Line
 from feeddrive.contour.loops import corner_kind, cut_contours, material_sign
 
 

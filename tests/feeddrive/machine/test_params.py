@@ -11,13 +11,8 @@ from hypothesis import strategies as st
 
 from feeddrive.errors import InputError
 from feeddrive.machine import derived, units
-from feeddrive.machine.params import (
-    Controller,
-    Machine,
-    list_presets,
-    load_machine,
-    parse_override,
-)
+from feeddrive.machine.params import Machine, list_presets, load_machine, parse_override
+from feeddrive.machine.sections import Controller
 from metro.resources import data_path
 
 MAZAK = data_path("machines/mazak-stx48.toml").read_text(encoding="utf-8")

@@ -11,14 +11,13 @@ from feeddrive.cnc.path import Line
 from feeddrive.contour.error import contour_error
 from feeddrive.errors import ComputationError, InputError
 from feeddrive.machine.params import load_machine
-from feeddrive.studies.corner import (
-    CornerSettings,
+from feeddrive.studies.corner import corner_study, oscillation
+from feeddrive.studies.corner_reference import (
     corner_reference,
-    corner_study,
     first_order_corner_mm,
-    oscillation,
     sampled_first_order_corner_mm,
 )
+from feeddrive.studies.corner_settings import CornerSettings
 
 V = 250.0  # 15000 mm/min in mm/s
 KV = 327.49309265  # Kp = 20480 on the ST-X48 (THESIS.md)

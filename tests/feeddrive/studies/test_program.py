@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from feeddrive.cnc.gcode import parse_gcode
-from feeddrive.cnc.plan import plan_program, sample_plan
+from feeddrive.cnc.plan import plan_program
+from feeddrive.cnc.reference import sample_plan
 from feeddrive.drive.simulate import drives_from_machine
 from feeddrive.errors import InputError
 from feeddrive.machine.params import load_machine

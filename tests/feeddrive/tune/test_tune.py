@@ -152,7 +152,8 @@ def test_roundness_search_matches_the_axes(machine):
 
 
 def test_corner_measure_matches_corner_study(machine):
-    from feeddrive.studies.corner import CornerSettings, corner_study
+    from feeddrive.studies.corner import corner_study
+    from feeddrive.studies.corner_settings import CornerSettings
 
     study = corner_study(machine, CornerSettings(kp=20480.0, ideal=True, mode="exact-stop"))
     want = study.to_dict()["runs"]["exact_stop"]["corner_deviation_um"]
@@ -195,7 +196,8 @@ def test_program_measure_matches_simulate_program(machine, tmp_path):
     # the program measure equals feeddrive.studies.program's contour error on the cut
     # samples (same plan, same reference, same drives: to round-off)
     from feeddrive.cnc.gcode import read_gcode
-    from feeddrive.cnc.plan import plan_program, sample_plan
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
     from feeddrive.studies.program import simulate_program
 
     nc = tmp_path / "square.nc"

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from feeddrive.errors import InputError
 from feeddrive.machine.params import load_machine
-from feeddrive.validate.claims import KP_2000, KP_15000
+from feeddrive.validate.evaluators import KP_2000, KP_15000
 from feeddrive.validate.report import (
     ROW_KEYS,
     Row,
@@ -205,7 +205,8 @@ def test_circle_claims_come_from_the_study(report, mazak):
 
 
 def test_corner_claims_come_from_the_study(report, mazak):
-    from feeddrive.studies.corner import CornerSettings, corner_study
+    from feeddrive.studies.corner import corner_study
+    from feeddrive.studies.corner_settings import CornerSettings
 
     st = corner_study(mazak, CornerSettings(kp=KP_15000, kd=0.0, kff=0.0, corner="outer"))
     sw = {r["label"]: r for r in st.summary["sweep"]["exact_stop"]}

@@ -4,7 +4,8 @@ Independent references: circles made by time-domain simulation of two position l
 (``scipy.signal.lsim`` of ``Kv / (s + Kv)``, or ``Kv / (tau s^2 + s + Kv)``) with known
 Kvx, Kvy; the closed-form steady response (gain ``1 / sqrt(1 + (w/Kv)^2)``, phase lag
 ``atan(w/Kv)``); feeddrive's own loop formula; the bundled sample's stated parameters
-(:class:`metro.samples.HoleSample`); the feeddrive circle study for the verification.
+(:class:`metro.samples.HoleSample`); the feeddrive circle study for the verification. The
+"model" tests check the loop model it inverts (:mod:`metro.evaluate.loop`).
 """
 
 import math
@@ -16,8 +17,9 @@ from hypothesis import strategies as st
 from scipy import signal
 
 from metro.errors import ComputationError, InputError
+from metro.evaluate.loop import loop_response, model_two_lobe, steady_circle
 from metro.evaluate.roundness import radial_profile
-from metro.evaluate.servo import loop_response, model_two_lobe, servo_mismatch, steady_circle
+from metro.evaluate.servo import servo_mismatch
 from metro.fit.lsq import fit_lsci
 
 R_MM, FEED = 22.0, 2000.0

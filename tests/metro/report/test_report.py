@@ -6,9 +6,10 @@ import json
 import numpy as np
 import pytest
 
-from metro.clikit import json_document
 from metro.errors import InputError
 from metro.evaluate.roundness import parse_nominal
+from metro.output import json_document
+from metro.report.document import markdown_report, report_document
 from metro.report.plots import (
     auto_magnification,
     plot_harmonics,
@@ -16,7 +17,7 @@ from metro.report.plots import (
     plot_quadrant,
     reference_circle_deviation_mm,
 )
-from metro.report.report import evaluate_circle, markdown_report, report_document
+from metro.report.report import evaluate_circle
 
 
 def hole(n=720, *, radius=22.004, center=(10.0, 5.0), a2=0.003, noise=0.0, seed=1234):

@@ -1,0 +1,33 @@
+"""Points of the path geometry: checked (x, y) tuples in mm and their rotation.
+
+Shared by :mod:`feeddrive.cnc.path` (lines) and :mod:`feeddrive.cnc.arc` (arcs): a point is a
+tuple ``(x, y)`` of finite floats, so that the elements stay hashable and immutable.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from feeddrive.errors import InputError
+
+
+def _point(value: object, name: str) -> tuple[float, float]:
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name}: expected 2 numbers (x, y) in mm, got {value!r}") from exc
+    if arr.shape != (2,):
+        raise InputError(f"{name}: expected 2 numbers (x, y) in mm, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name}: coordinates must be finite, got {arr.tolist()}")
+    return (float(arr[0]), float(arr[1]))
+
+
+def _rotate(p: tuple[float, float], angle_rad: float, origin: ArrayLike) -> tuple[float, float]:
+    ox, oy = _point(origin, "origin_mm")
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    dx, dy = p[0] - ox, p[1] - oy
+    return (ox + c * dx - s * dy, oy + s * dx + c * dy)
