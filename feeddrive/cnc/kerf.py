@@ -22,7 +22,10 @@ Rules
   radius (toward the centre when the tool is inside the arc); LinuxCNC then puts the
   centre on that radius line where the circle passes through the start point and the new
   end point. The chord must be longer than the tool radius ("Radius of cutter
-  compensation entry arc is not greater than the tool radius").
+  compensation entry arc is not greater than the tool radius"). The entry is always the
+  first move, also when it is one of several G0s (rs274 offsets the first; the manual's
+  "only the last one will move the tool to the compensated position" describes where the
+  tool ends up).
 * **Following moves** (``*_comp2``) are offset by the tool radius; what happens at the
   corner between the previous move and this one depends on the turning angle ``beta``
   measured between the tangents, with the tolerance ``TOLERANCE_CONCAVE_CORNER`` = 0.05
@@ -392,7 +395,7 @@ class _Compensator:
             start = c
         main = Queued.arc(start, new_end, move.line, centre=centre, turn=turn,
                           original_turns=find_turn(op, centre, turn, e),
-                          full=isinstance(seg, Arc) and seg.is_full_circle)
+                          full=seg.is_full_circle)
         self.enqueue(group, main, endpoint_valid=True)
         self.current, self.programmed = new_end, e
 

@@ -33,6 +33,8 @@ class Problem:
         1-based column of the word concerned, when there is one.
     source : str
         File name.
+    count : int
+        How many times it happened (one record per code; ``line`` is the first).
     """
 
     code: str
@@ -40,6 +42,7 @@ class Problem:
     line: int | None = None
     column: int | None = None
     source: str = "<string>"
+    count: int = 1
 
     def __str__(self) -> str:
         where = self.source
@@ -47,12 +50,15 @@ class Problem:
             where += f" line {self.line}"
         if self.column is not None:
             where += f" column {self.column}"
+        if self.count > 1:
+            return (f"{self.source}: {self.count} x {self.message} (first at line "
+                    f"{self.line}) [{self.code}]")
         return f"{where}: {self.message} [{self.code}]"
 
     def to_dict(self) -> dict:
         """JSON-safe form."""
         return {"code": self.code, "message": self.message, "line": self.line,
-                "column": self.column, "source": self.source}
+                "column": self.column, "source": self.source, "count": self.count}
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -83,6 +89,12 @@ class Move:
         The block's N number, if any.
     z_mm : float or None
         Z after the move (program units converted to mm; None when never given).
+    offset_mm : (x, y)
+        Work-coordinate offset in effect (G54-G59.3 origin + G92 + G52): the programmed
+        (work) coordinates are ``segment`` minus this; ``segment`` is continuous.
+    comp_radius_mm : float
+        Cutter (kerf) compensation radius applied to this move (0: none); ``segment`` is
+        then the tool-centre path, offset from the programmed contour.
     """
 
     segment: Line | Arc
@@ -95,6 +107,8 @@ class Move:
     line: int
     n_number: int | None = None
     z_mm: float | None = None
+    offset_mm: tuple[float, float] = (0.0, 0.0)
+    comp_radius_mm: float = 0.0
 
     @property
     def length_mm(self) -> float:
@@ -111,7 +125,8 @@ class Move:
         return {"segment": self.segment.to_dict(), "feed_mm_min": self.feed_mm_min,
                 "rapid": self.rapid, "beam_on": self.beam_on, "exact_stop": self.exact_stop,
                 "tolerance_mm": self.tolerance_mm, "power": self.power, "line": self.line,
-                "n_number": self.n_number, "z_mm": self.z_mm}
+                "n_number": self.n_number, "z_mm": self.z_mm,
+                "offset_mm": list(self.offset_mm), "comp_radius_mm": self.comp_radius_mm}
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -161,6 +176,16 @@ class Program:
         Number of source lines read.
     start_mm : (x, y)
         Assumed position before the first move [mm].
+    dialect : str
+        The dialect the program was read in (:mod:`feeddrive.cnc.dialect`).
+    dialect_reason : str
+        ``"option"`` or why auto-detection chose it.
+    beam : dict
+        The beam rule (``kind``, ``text`` ...) and ``reason``: how cut moves were told.
+    ignored : tuple of (str, int, int)
+        Words accepted that do not move XY: (kind, count, first line), in first-seen order.
+    end : str
+        What ended the program (``M2``, ``M30``, ``%``, ``end of file``).
     """
 
     items: tuple[Move | Dwell, ...]
@@ -170,6 +195,11 @@ class Program:
     program_number: int | None
     n_lines: int
     start_mm: tuple[float, float] = (0.0, 0.0)
+    dialect: str = "linuxcnc"
+    dialect_reason: str = "option"
+    beam: dict = dataclasses.field(default_factory=dict)
+    ignored: tuple[tuple[str, int, int], ...] = ()
+    end: str = "end of file"
 
     @property
     def moves(self) -> tuple[Move, ...]:
@@ -220,7 +250,15 @@ class Program:
         """JSON-safe form (summary, problems; not every move)."""
         return {"source": self.source, "units": self.units,
                 "program_number": self.program_number, "n_lines": self.n_lines,
-                **self.summary(), "problems": [p.to_dict() for p in self.problems]}
+                "dialect": self.dialect, "dialect_reason": self.dialect_reason,
+                "beam": self.beam, "end": self.end, **self.summary(),
+                "ignored": [{"word": k, "count": n, "first_line": ln}
+                            for k, n, ln in self.ignored],
+                "problems": [p.to_dict() for p in self.problems]}
+
+    def ignored_text(self) -> str:
+        """``"M52 x6 (line 12), M6 x1 (line 3)"``: each ignored kind once, with its count."""
+        return ", ".join(f"{k} x{n} (line {ln})" for k, n, ln in self.ignored)
 
 
 # ----------------------------------------------------------------------------- geometry

@@ -1,20 +1,19 @@
-"""Tokenizer for G-code blocks (RS274/NGC and Fanuc spelling).
+"""Tokenizer for G-code blocks: RS274/NGC (LinuxCNC), grbl, Marlin and Fanuc spelling.
 
-One source line becomes one :class:`Block`: its words (letter + number) in order, with the
-1-based column of each word's letter, and the comments it carried. What the tokenizer
-accepts, following RS274/NGC (Kramer et al., NIST 2000, section 3.3):
+One source line becomes one :class:`Block`: its words (a letter and a value, which may be an
+expression: :mod:`feeddrive.cnc.expr`), its parameter settings (``#1=..``, ``#<name>=..``),
+an o-word statement (LinuxCNC ``o100 sub`` ...) or a Fanuc macro statement (``IF [..] GOTO
+n``, ``WHILE [..] DO m``, ``END m``, ``GOTO n``), its comments, and markers (``%``, block
+delete ``/``, a controller line such as grbl's ``$H``/``?``). Following RS274/NGC (Kramer et
+al., NIST 2000, sec. 3.3) and the LinuxCNC manual:
 
-* letters in either case (``g1`` is ``G1``);
-* spaces and tabs anywhere outside comments, also inside a word (``G 0 1``, ``X1 0.5``);
-* numbers ``1``, ``1.``, ``.5``, ``-.5``, ``+3``, ``007`` (no exponent, no decimal comma);
-* comments ``( ... )`` (several per line, not nested) and ``; ...`` to the end of the line;
-* ``%`` lines (tape start/end), a leading ``/`` (block delete, reported to the caller);
-* ``N`` line numbers and ``O`` program numbers as ordinary words.
+* letters in either case; spaces and tabs anywhere outside comments, also inside words;
+* comments ``( ... )`` (several per line) and ``; ...`` to the end of the line;
+* the ``$`` word (LinuxCNC spindle selector, ``M3 $0``);
+* Marlin: ``*nn`` checksums at the end, ``M117``/``M118`` message text.
 
-What it refuses, with an :class:`~feeddrive.errors.InputError` naming file, line and column
-(never silently misread): parameters ``#1``, expressions ``[...]``, o-word control flow
-(``o100 sub``, ``o<name> call``, ``while`` ...), a letter without a number, a number
-without a letter, an unclosed or nested comment, any other character.
+Columns are 1-based columns of the source line; they are computed only for messages.
+Errors raise :class:`~feeddrive.errors.InputError` naming file, line and column.
 """
 
 from __future__ import annotations
@@ -22,130 +21,124 @@ from __future__ import annotations
 import dataclasses
 import re
 
+from feeddrive.cnc.expr import Const, ExprError, Node, Param, parse_expression, parse_value
 from feeddrive.errors import InputError
 
-__all__ = ["Block", "Word", "tokenize_line"]
+__all__ = ["Block", "FanucStatement", "OWord", "Word", "tokenize_line"]
 
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)")
-_OWORD_KEYWORDS = (
-    "sub", "endsub", "call", "do", "while", "endwhile", "if", "elseif", "else", "endif",
-    "repeat", "endrepeat", "break", "continue", "return",
-)
+OWORD_KEYWORDS = ("sub", "endsub", "call", "do", "while", "endwhile", "if", "elseif", "else",
+                  "endif", "repeat", "endrepeat", "break", "continue", "return")
+_OWORD = re.compile(r"O(<[^>]*>|\d+)(" + "|".join(sorted((k.upper() for k in OWORD_KEYWORDS),
+                                                         key=len, reverse=True)) + ")")
+_CONTROLLER = re.compile(r"\$(?:\$|[A-Z#]|\d+=|$)|[?!~]$")
+_CHECKSUM = re.compile(r"\*\d+$")
+_MESSAGE_M = re.compile(r"(?:N\d+)?M11[78](?!\d)")
+_LETTERS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZ$")
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True)
+@dataclasses.dataclass(frozen=True, slots=True)
 class Word:
-    """One G-code word: a letter and its number.
-
-    Attributes
-    ----------
-    letter : str
-        Upper-case letter (``"G"``, ``"X"`` ...).
-    value : float
-        The number as written (units are the program's; the interpreter converts).
-    text : str
-        The number's digits as written, without spaces (``"90.1"``, ``"-.5"``); lets the
-        interpreter tell ``G90.1`` from ``G90.10`` and read code numbers exactly.
-    column : int
-        1-based column of the letter in the source line.
-    """
+    """One word: a letter (``"G"``, ``"X"``, ``"$"`` ...) and its value (a constant or an
+    expression), at index ``pos`` of the block's stripped text."""
 
     letter: str
-    value: float
-    text: str
-    column: int
+    value: Node
+    pos: int
 
     @property
-    def code(self) -> str:
-        """The word as a code name: ``G1``, ``G90.1``, ``M3`` (leading zeros dropped)."""
-        return f"{self.letter}{_code_number(self.text)}"
+    def constant(self) -> float | None:
+        """The value if it is a plain number, else None."""
+        return self.value.value if isinstance(self.value, Const) else None
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True)
+@dataclasses.dataclass(frozen=True, slots=True)
+class OWord:
+    """A LinuxCNC o-word statement: ``o<label> keyword [arg] ...``."""
+
+    label: str
+    keyword: str
+    args: tuple[Node, ...]
+    pos: int
+
+
+@dataclasses.dataclass(frozen=True, slots=True)
+class FanucStatement:
+    """A Fanuc Custom Macro B statement: ``IF [c] GOTO n`` (kind ``"if-goto"``), ``IF [c]
+    THEN #i=..`` (``"if-then"``), ``GOTO n``, ``WHILE [c] DO m`` (``"while"``), ``END m``."""
+
+    kind: str
+    condition: Node | None
+    target: Node | None
+    pos: int
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
 class Block:
-    """One tokenized source line.
+    """One tokenized source line (see the module docstring).
 
-    Attributes
-    ----------
-    line : int
-        1-based line number in the file.
-    words : tuple of Word
-        The words in the order written.
-    comments : tuple of str
-        Comment texts (without the parentheses or the ``;``), stripped.
-    percent : bool
-        The line is a ``%`` tape marker.
-    block_delete : bool
-        The line starts with ``/`` (optional block skip).
+    ``code`` is the line without comments and blanks, upper case: the text the ``pos``
+    indices of words refer to; :meth:`column` maps them back to the source line.
     """
 
     line: int
-    words: tuple[Word, ...]
+    raw: str
+    code: str = ""
+    words: tuple[Word, ...] = ()
+    assignments: tuple[tuple[Param, Node, int], ...] = ()
+    oword: OWord | None = None
+    fanuc: FanucStatement | None = None
     comments: tuple[str, ...] = ()
     percent: bool = False
     block_delete: bool = False
+    controller: str | None = None
+    program_number: int | None = None
+
+    @property
+    def empty(self) -> bool:
+        return not (self.words or self.assignments or self.oword or self.fanuc)
+
+    def column(self, pos: int | None) -> int | None:
+        """1-based source column of index ``pos`` of :attr:`code`."""
+        if pos is None:
+            return None
+        k = -1
+        i, n = 0, len(self.raw)
+        while i < n:
+            c = self.raw[i]
+            if c == "(":
+                close = self.raw.find(")", i + 1)
+                i = n if close < 0 else close + 1
+                continue
+            if c == ";":
+                break
+            if c not in " \t":
+                k += 1
+                if k == pos:
+                    return i + 1
+            i += 1
+        return max(1, n)
 
 
-def _code_number(text: str) -> str:
-    """Normalise a code number: ``"01"`` -> ``"1"``, ``"90.1"`` stays, ``"1."`` -> ``"1"``."""
-    sign = ""
-    if text[:1] in "+-":
-        sign, text = ("-" if text[0] == "-" else ""), text[1:]
-    whole, _, frac = text.partition(".")
-    whole = whole.lstrip("0") or "0"
-    frac = frac.rstrip("0")
-    return f"{sign}{whole}.{frac}" if frac else f"{sign}{whole}"
+def _where(source: str, line: int, column: int | None) -> str:
+    return f"{source} line {line}" + (f" column {column}" if column else "")
 
 
-def _where(source: str, line: int, column: int) -> str:
-    return f"{source} line {line} column {column}"
-
-
-def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Block:
-    """Split one line of G-code into words and comments.
-
-    Parameters
-    ----------
-    text : str
-        The line, without its line ending (a trailing ``\\r`` is accepted).
-    line : int
-        1-based line number, for messages and the result.
-    source : str
-        File name, for messages.
-
-    Returns
-    -------
-    Block
-        The line's words (upper-case letters, numbers), comments and markers.
-
-    Raises
-    ------
-    InputError
-        For parameters, expressions, o-word control flow, unclosed comments, a letter
-        without a number, a stray number or character; the message names ``source``,
-        ``line`` and the 1-based column.
-
-    Examples
-    --------
-    >>> b = tokenize_line("n10 g 01 x-.5 Y1. (cut) ; rest")
-    >>> [w.code for w in b.words[:2]], b.words[2].value, b.words[3].value, b.comments
-    (['N10', 'G1'], -0.5, 1.0, ('cut', 'rest'))
-    """
-    text = text.rstrip("\r\n")
+def _strip(text: str, source: str, line: int) -> tuple[str, list[str]]:
+    """The code without comments and blanks, and the comments."""
+    if "(" not in text and ";" not in text and ")" not in text:
+        return text.replace(" ", "").replace("\t", ""), []
     comments: list[str] = []
-    # 1. strip comments, keep (character, column) pairs of the code text
-    chars: list[tuple[str, int]] = []
-    i = 0
-    n = len(text)
+    parts: list[str] = []
+    i, n = 0, len(text)
     while i < n:
         c = text[i]
         if c == "(":
             close = text.find(")", i + 1)
-            nested = text.find("(", i + 1)
             if close < 0:
                 raise InputError(f"{_where(source, line, i + 1)}: comment '(' is not closed "
                                  "by ')' on the same line")
-            if 0 <= nested < close:
+            nested = text.find("(", i + 1, close)
+            if nested >= 0:
                 raise InputError(f"{_where(source, line, nested + 1)}: nested '(' inside a "
                                  "comment is not allowed")
             comments.append(text[i + 1:close].strip())
@@ -157,63 +150,161 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
         if c == ")":
             raise InputError(f"{_where(source, line, i + 1)}: ')' without an opening '('")
         if c not in " \t":
-            chars.append((c, i + 1))
+            parts.append(c)
         i += 1
+    return "".join(parts), comments
 
-    code = "".join(c for c, _ in chars)
-    cols = [col for _, col in chars]
+
+def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Block:
+    """Split one line of G-code into words, parameter settings, statements and comments.
+
+    Raises
+    ------
+    InputError
+        A malformed line (unclosed comment, letter without a value, bad expression, stray
+        character); the message names ``source``, ``line`` and the 1-based column.
+
+    Examples
+    --------
+    >>> b = tokenize_line("n10 g 01 x-.5 Y[1+#1] (cut) ; rest")
+    >>> [w.letter for w in b.words], b.words[2].constant, b.comments
+    (['N', 'G', 'X', 'Y'], -0.5, ('cut', 'rest'))
+    """
+    raw = text.rstrip("\r\n")
+    stripped, comments = _strip(raw, source, line)
+    code = stripped.upper()
     if not code:
-        return Block(line=line, words=(), comments=tuple(comments))
-    if code == "%":
-        return Block(line=line, words=(), comments=tuple(comments), percent=True)
-    if code.startswith("%"):
-        raise InputError(f"{_where(source, line, cols[1])}: text after '%' on a tape-marker "
-                         "line; put the program on the next line")
+        return Block(line=line, raw=raw, comments=tuple(comments))
+    if code[0] == "%":
+        if len(code) > 1:
+            b = Block(line=line, raw=raw, code=code)
+            raise InputError(f"{_where(source, line, b.column(1))}: text after '%' on a "
+                             "tape-marker line; put the program on the next line")
+        return Block(line=line, raw=raw, code=code, comments=tuple(comments), percent=True)
+    if _CONTROLLER.match(code):
+        return Block(line=line, raw=raw, code=code, comments=tuple(comments),
+                     controller=stripped)
+    block_delete = code[0] == "/"
+    start = 1 if block_delete else 0
+    m = _MESSAGE_M.match(code, start)
+    if m:  # Marlin M117/M118 <text>: the text is not G-code
+        comments.append(raw[raw.upper().find("M11") + 4:].strip())
+        code = code[:m.end()]
+    if _CHECKSUM.search(code):
+        code = _CHECKSUM.sub("", code)
+    block = Block(line=line, raw=raw, code=code)
+    try:
+        return _parse(block, code, start, comments, block_delete, source)
+    except ExprError as exc:
+        raise InputError(f"{_where(source, line, block.column(exc.pos))}: {exc}") from None
 
-    block_delete = False
-    pos = 0
-    if code[0] == "/":
-        block_delete = True
-        pos = 1
 
+def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete: bool,
+           source: str) -> Block:
     words: list[Word] = []
-    upper = code.upper()
-    while pos < len(code):
-        c = upper[pos]
-        col = cols[pos]
-        if c == "#":
-            raise InputError(f"{_where(source, line, col)}: parameters (#...) are not "
-                             "supported; expand them in the CAM post-processor")
-        if c == "[":
-            raise InputError(f"{_where(source, line, col)}: expressions ([...]) are not "
-                             "supported; write plain numbers")
-        if c == "O" and pos + 1 < len(code) and code[pos + 1] == "<":
-            raise InputError(f"{_where(source, line, col)}: o-word subroutines and loops "
-                             "(o<name> ...) are not supported; expand them in the CAM "
-                             "post-processor")
-        if not ("A" <= c <= "Z"):
-            if _NUMBER.match(code, pos):
-                raise InputError(f"{_where(source, line, col)}: number without a letter "
-                                 f"({code[pos:pos + 12]!r}); every number needs an address "
-                                 "letter such as X or F")
-            raise InputError(f"{_where(source, line, col)}: unexpected character {code[pos]!r}")
-        m = _NUMBER.match(code, pos + 1)
-        if m is None:
-            nxt = code[pos + 1:pos + 2]
-            if nxt in ("#", "["):
-                what = "parameters (#...)" if nxt == "#" else "expressions ([...])"
-                raise InputError(f"{_where(source, line, cols[pos + 1])}: {what} are not "
-                                 "supported; write plain numbers")
-            raise InputError(f"{_where(source, line, col)}: letter {c} without a number")
-        number = m.group(0)
-        if c == "O":
-            rest = upper[m.end():].lower()
-            for kw in _OWORD_KEYWORDS:
-                if rest.startswith(kw):
-                    raise InputError(f"{_where(source, line, col)}: o-word subroutines and "
-                                     f"loops (O{number} {kw}) are not supported; expand them "
-                                     "in the CAM post-processor")
-        words.append(Word(letter=c, value=float(number), text=number.lstrip("+"), column=col))
+    assignments: list[tuple[Param, Node, int]] = []
+    oword: OWord | None = None
+    fanuc: FanucStatement | None = None
+    program_number: int | None = None
+    n = len(code)
+    if code.startswith("N", pos):  # N number first: it may precede a statement
+        i = pos + 1
+        while i < n and (code[i].isdigit() or code[i] == "."):
+            i += 1
+        if i > pos + 1:
+            words.append(Word("N", Const(float(code[pos + 1:i])), pos))
+            pos = i
+    m = _OWORD.match(code, pos)
+    if m:
+        keyword = m.group(2).lower()
+        label = m.group(1).lower()
         pos = m.end()
-    return Block(line=line, words=tuple(words), comments=tuple(comments),
-                 block_delete=block_delete)
+        args: list[Node] = []
+        while pos < n and code[pos] == "[":
+            node, pos = parse_value(code, pos)
+            args.append(node)
+        if pos < n:
+            raise ExprError(f"unexpected {code[pos:pos + 10]!r} after 'o{label} {keyword}'",
+                            pos)
+        oword = OWord(label=label, keyword=keyword, args=tuple(args), pos=m.start())
+        return dataclasses.replace(block, words=tuple(words), oword=oword,
+                                   comments=tuple(comments), block_delete=block_delete)
+    fanuc, pos = _fanuc_statement(code, pos)
+    if fanuc is not None and fanuc.kind != "if-then":
+        return dataclasses.replace(block, words=tuple(words), fanuc=fanuc,
+                                   comments=tuple(comments), block_delete=block_delete)
+    if code.startswith("O", pos) and pos + 1 < n and code[pos + 1].isdigit():
+        i = pos + 1
+        while i < n and code[i].isdigit():
+            i += 1
+        program_number = int(code[pos + 1:i])
+        pos = i
+    while pos < n:
+        c = code[pos]
+        if c == "#":
+            param, end = parse_value(code, pos)
+            if end >= n or code[end] != "=":
+                raise ExprError("a parameter on its own needs '=' and a value (#1=2)", end)
+            value, end = parse_expression(code, end + 1) if fanuc is not None or _bare(
+                code, end + 1) else parse_value(code, end + 1)
+            assignments.append((param, value, pos))  # type: ignore[arg-type]
+            pos = end
+            continue
+        if c not in _LETTERS:
+            if c.isdigit() or c in "+-.":
+                raise ExprError(f"number without a letter ({code[pos:pos + 12]!r}); every "
+                                "number needs an address letter such as X or F", pos)
+            raise ExprError(f"unexpected character {code[pos]!r}", pos)
+        if pos + 1 >= n:
+            raise ExprError(f"letter {c} without a value", pos)
+        try:
+            value, end = parse_value(code, pos + 1)
+        except ExprError as exc:
+            if exc.pos == pos + 1 and str(exc).startswith("a value is expected"):
+                raise ExprError(f"letter {c} without a value", pos) from None
+            raise
+        words.append(Word(c, value, pos))
+        pos = end
+    return dataclasses.replace(block, words=tuple(words), assignments=tuple(assignments),
+                               fanuc=fanuc, comments=tuple(comments),
+                               block_delete=block_delete, program_number=program_number)
+
+
+def _bare(code: str, pos: int) -> bool:
+    """A parameter's value written as a bare expression (``#3=#1*2``, Fanuc style)."""
+    try:
+        _, end = parse_value(code, pos)
+    except ExprError:
+        return False
+    return end < len(code) and code.startswith(("+", "-", "*", "/", "MOD", "EQ", "NE", "GT",
+                                                "GE", "LT", "LE", "AND", "OR", "XOR"), end)
+
+
+def _fanuc_statement(code: str, pos: int) -> tuple[FanucStatement | None, int]:
+    n = len(code)
+    if code.startswith("IF[", pos):
+        cond, end = parse_value(code, pos + 2)
+        if code.startswith("GOTO", end):
+            target, end = parse_value(code, end + 4)
+            if end < n:
+                raise ExprError(f"unexpected {code[end:end + 10]!r} after GOTO", end)
+            return FanucStatement("if-goto", cond, target, pos), end
+        if code.startswith("THEN", end):
+            return FanucStatement("if-then", cond, None, pos), end + 4
+        raise ExprError("IF [..] needs GOTO n or THEN", end)
+    if code.startswith("WHILE[", pos):
+        cond, end = parse_value(code, pos + 5)
+        if not code.startswith("DO", end):
+            raise ExprError("WHILE [..] needs DO m", end)
+        target, end = parse_value(code, end + 2)
+        if end < n:
+            raise ExprError(f"unexpected {code[end:end + 10]!r} after DO", end)
+        return FanucStatement("while", cond, target, pos), end
+    for kw, kind in (("GOTO", "goto"), ("END", "end"), ("DO", "do")):
+        if code.startswith(kw, pos) and pos + len(kw) < n and (
+                code[pos + len(kw)].isdigit() or code[pos + len(kw)] in "#["):
+            target, end = parse_value(code, pos + len(kw))
+            if end < n:
+                raise ExprError(f"unexpected {code[end:end + 10]!r} after {kw}", end)
+            return FanucStatement(kind, None, target, pos), end
+    return None, pos

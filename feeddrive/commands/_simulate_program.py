@@ -15,7 +15,7 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from feeddrive.commands.program import dwell_option, in_position_option, read_program
+from feeddrive.commands.program import gcode_options, in_position_option, read_program
 from metro.atomic import check_new_output
 from metro.clikit import json_option, out_options, progress_wanted
 from metro.output import emit
@@ -112,6 +112,9 @@ def _material_lines(fs: dict[str, Any]) -> list[str]:
 def _verdict_lines(v: dict[str, Any] | None) -> list[str]:
     if v is None:
         return []
+    if v.get("nothing_cut"):
+        return [f"  verdict: NOTHING CUT - no move has the beam on under the rule "
+                f"'{v['beam']['text']}' ({v['beam']['reason']}); check --beam"]
     if v["pass"]:
         return [f"  verdict: PASS, max |e| {v['max_abs_um']:.2f} µm <= {v['tolerance_um']:g} µm"]
     where = ", ".join(f"{o['feature']} line {o['line']} ({o['deviation_um']:.1f} µm)"
@@ -164,7 +167,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
 @click.option("--tolerance-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
               help="Verdict: exit 1 when the contour error of the cut exceeds this [µm] "
                    "anywhere (the features out of tolerance are listed).")
-@dwell_option
+@gcode_options
 @in_position_option
 @click.option("--in-position-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
               help="In-position check after each rapid move before a feed move: wait until "
@@ -177,7 +180,8 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
             split: str, substeps: int, magnification: float | None,
             tolerance_um: float | None,
-            dwell_p_units: str, in_position_s: float, in_position_um: float | None,
+            dialect: str, beam: Any, params: dict, kerf_mm: float | None,
+            dwell_p_units: str | None, in_position_s: float, in_position_um: float | None,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.cnc.plan import plan_program
     from feeddrive.cnc.reference import sample_plan
@@ -185,7 +189,8 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
 
     check_new_output(out_dir, overwrite)  # fail before the simulation runs
     machine = load(preset, overrides)
-    program = read_program(program_file, machine, dwell_p_units)
+    program = read_program(program_file, machine, dialect=dialect, beam=beam, params=params,
+                           kerf_mm=kerf_mm, dwell_p_units=dwell_p_units)
     sx = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                         ff_percent=ff_percent)
     if kpy is not None:
@@ -228,10 +233,13 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
         doc["in_position"] = in_position
     if tolerance_um is not None:
         doc["verdict"] = verdict(features, doc["simulation"], tolerance_um)
+    if not doc["program"]["beam_on_length_mm"]:  # never a PASS for a program that cuts nothing
+        doc["verdict"] = {"tolerance_um": tolerance_um, "pass": False, "nothing_cut": True,
+                          "beam": doc["program"]["beam"], "out_of_tolerance": []}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite,
          write=lambda rep: _write_report(rep, sim, doc, magnification))
-    if tolerance_um is not None and not doc["verdict"]["pass"]:
+    if "verdict" in doc and not doc["verdict"]["pass"]:
         ctx.exit(1)
 
 

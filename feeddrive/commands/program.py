@@ -17,14 +17,58 @@ from metro.output import emit
 SCHEMA = "feeddrive.program.info/1"
 UNITS = {"length": "mm", "time": "s", "feed": "mm/min", "extent": "mm"}
 DWELL_P_UNITS = ("s", "ms")  # = feeddrive.cnc.gcode.DWELL_P_UNITS (kept light)
+DIALECTS = ("auto", "linuxcnc", "grbl", "fanuc", "marlin")  # = gcode.DIALECT_CHOICES
 
 
-def dwell_option(func: Any) -> Any:
-    """``--dwell-p-units s|ms``: the unit of ``G4 P``."""
-    return click.option(
-        "--dwell-p-units", type=click.Choice(DWELL_P_UNITS), default="s", show_default=True,
-        help="Unit of G4 P: seconds (RS274/NGC, GRBL, LinuxCNC) or milliseconds "
-             "(Fanuc).")(func)
+def _param(ctx: click.Context, param: click.Parameter, values: tuple[str, ...]) -> dict:
+    out = {}
+    for text in values:
+        name, sep, value = text.rpartition("=")
+        try:
+            if not sep or not name.strip():
+                raise ValueError
+            out[name.strip().lower().strip("#<>")] = float(value)
+        except ValueError:
+            raise click.BadParameter(f"{text!r}: expected NAME=NUMBER, e.g. "
+                                     "'_hal[plasmac.cut-feed-rate]=1000'") from None
+    return out
+
+
+def _beam(ctx: click.Context, param: click.Parameter, value: str) -> Any:
+    from feeddrive.cnc.dialect import parse_beam_rule
+
+    try:
+        return parse_beam_rule(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc).removeprefix(f"--beam {value!r}: ")) from None
+
+
+def gcode_options(func: Any) -> Any:
+    """How to read the program: ``--dialect``, ``--beam``, ``--param``, ``--kerf-mm``,
+    ``--dwell-p-units`` (passed on as one ``gcode`` dict)."""
+    options = [
+        click.option("--dialect", type=click.Choice(DIALECTS), default="auto", show_default=True,
+                     help="The controller the program is written for; auto: read from its "
+                          "words (reported)."),
+        click.option("--beam", "beam", default="auto", show_default=True, callback=_beam,
+                     help="When the beam is on: auto, spindle (M3/M4..M5), output:N "
+                          "(M62-M65 P N), analog:N (M67/M68 E N), mcode:ON,OFF (e.g. "
+                          "mcode:M61,M62), z:LEVEL (below Z), feed (every feed move)."),
+        click.option("--param", "params", multiple=True, callback=_param,
+                     metavar="NAME=VALUE",
+                     help="A value the program reads from the machine, e.g. "
+                          "'_hal[plasmac.cut-feed-rate]=1000' (repeatable; the preset's "
+                          "[cnc.params] otherwise)."),
+        click.option("--kerf-mm", type=click.FloatRange(min=0.0), default=None,
+                     help="Kerf width [mm] for cutter compensation G41/G42 (the preset's "
+                          "[cnc.kerf] table or the program's G10 L1 otherwise)."),
+        click.option("--dwell-p-units", type=click.Choice(DWELL_P_UNITS), default=None,
+                     help="Unit of G4 P [default: the dialect's: s for LinuxCNC and grbl, "
+                          "ms for Fanuc and Marlin]."),
+    ]
+    for option in reversed(options):
+        func = option(func)
+    return func
 
 
 def in_position_option(func: Any) -> Any:
@@ -45,16 +89,26 @@ def travel_of(machine: Any) -> tuple[float, float] | None:
     return (float(tx), float(ty)) if tx and ty else None
 
 
-def read_program(path: str, machine: Any, dwell_p_units: str) -> Any:
-    """Read ``path`` with the preset's travel; print the reader's warnings on stderr."""
+def read_program(path: str, machine: Any, *, dialect: str = "auto", beam: Any = None,
+                 params: dict | None = None, kerf_mm: float | None = None,
+                 dwell_p_units: str | None = None) -> Any:
+    """Read ``path`` with the preset's travel, parameters and kerf table; print the reader's
+    warnings on stderr."""
     from feeddrive.cnc.gcode import read_gcode
 
-    program = read_gcode(path, travel_mm=travel_of(machine), dwell_p_units=dwell_p_units)
+    program = read_gcode(path, travel_mm=travel_of(machine), dialect=dialect, beam=beam,
+                         params={**machine.gcode_params, **(params or {})},
+                         kerf_mm=kerf_mm, kerf_table=machine.kerf_table_mm,
+                         home_mm=machine.home_mm, dwell_p_units=dwell_p_units)
     ctx = click.get_current_context()
     prog = getattr(ctx.find_root().obj, "prog", "feeddrive")
     for problem in program.problems:
         click.echo(f"{prog}: warning: {problem}", err=True)
     return program
+
+
+def _ignored(items: list[dict[str, Any]]) -> str:
+    return ", ".join(f"{i['word']} x{i['count']} (line {i['first_line']})" for i in items)
 
 
 def info_lines(doc: dict[str, Any]) -> list[str]:
@@ -74,6 +128,11 @@ def info_lines(doc: dict[str, Any]) -> list[str]:
         f"{t['cutting_s']:.2f} s, other feed {t['feed_beam_off_s']:.2f} s, rapid "
         f"{t['rapid_s']:.2f} s, dwell {t['dwell_s']:.2f} s"
         + (f", in-position waits {t['settle_s']:.2f} s" if t["settle_s"] else "") + ")",
+        f"  dialect {p['dialect']} ({p['dialect_reason']}); beam {p['beam']['text']} "
+        f"({p['beam']['reason']})",
+        *([f"  ignored: {_ignored(p['ignored'])}"] if p["ignored"] else []),
+        *(["  nothing is cut: no move has the beam on (see --beam)"]
+          if not p["beam_on_length_mm"] else []),
         f"  {len(p['problems'])} warning(s)",
     ]
 
@@ -90,15 +149,17 @@ def command() -> None:
     "stderr). Unsupported G-code is refused with its line and column (exit 3)."))
 @click.argument("program_file", metavar="PART.nc")
 @preset_options
-@dwell_option
+@gcode_options
 @in_position_option
 @json_option
-def info(program_file: str, preset: str, overrides: tuple[str, ...], dwell_p_units: str,
+def info(program_file: str, preset: str, overrides: tuple[str, ...], dialect: str, beam: Any,
+         params: dict, kerf_mm: float | None, dwell_p_units: str | None,
          in_position_s: float, as_json: bool) -> None:
     from feeddrive.cnc.plan import plan_program
 
     machine = load(preset, overrides)
-    program = read_program(program_file, machine, dwell_p_units)
+    program = read_program(program_file, machine, dialect=dialect, beam=beam, params=params,
+                           kerf_mm=kerf_mm, dwell_p_units=dwell_p_units)
     plan = plan_program(program, machine, in_position_s=in_position_s)
     doc = {"machine": machine.name, "program": program.to_dict(), "time": plan.to_dict()}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=info_lines)

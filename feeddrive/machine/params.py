@@ -84,6 +84,12 @@ class Machine:
     cnc: Cnc
     dac: Dac
     axes: Mapping[str, Axis]
+    #: values G-code programs read from the machine (``[cnc.params]``: ``#<_hal[..]>`` ...)
+    gcode_params: Mapping[str, float] = dataclasses.field(default_factory=dict)
+    #: kerf width [mm] by tool/D number (``[cnc.kerf]``) for G41/G42
+    kerf_table_mm: Mapping[int, float] = dataclasses.field(default_factory=dict)
+    #: the stored G28/G30 position, machine coordinates [mm] (``[cnc] home_mm``)
+    home_mm: tuple[float, float] = (0.0, 0.0)
 
     def __post_init__(self) -> None:
         if not self.axes:
@@ -302,7 +308,9 @@ def _machine_from_doc(doc: dict[str, Any], source: str) -> Machine:
     for key in ("cnc", "dac", "axes"):
         if key not in doc:
             raise InputError(f"{source}: missing table [{key}]")
-    cnc = _build(Cnc, doc["cnc"], "cnc", source)
+    cnc_doc = dict(doc["cnc"]) if isinstance(doc["cnc"], dict) else doc["cnc"]
+    program_setup = _program_setup(cnc_doc, source) if isinstance(cnc_doc, dict) else {}
+    cnc = _build(Cnc, cnc_doc, "cnc", source)
     dac = _build(Dac, doc["dac"], "dac", source)
     axes_doc = doc["axes"]
     if not isinstance(axes_doc, dict) or not axes_doc:
@@ -328,7 +336,43 @@ def _machine_from_doc(doc: dict[str, Any], source: str) -> Machine:
         axes[ax_name.lower()] = Axis(name=ax_name.lower(), **parts)
     return Machine(name=str(meta.get("name", Path(source).stem)),
                    description=str(meta.get("description", "")),
-                   source=source, cnc=cnc, dac=dac, axes=axes)
+                   source=source, cnc=cnc, dac=dac, axes=axes, **program_setup)
+
+
+def _program_setup(cnc_doc: dict[str, Any], source: str) -> dict[str, Any]:
+    """``[cnc.params]``, ``[cnc.kerf]`` and ``home_mm``, taken out of the [cnc] table."""
+    out: dict[str, Any] = {}
+
+    def number(value: Any, where: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
+            raise InputError(f"{source}: [{where}] expected a number, got {value!r}")
+        return float(value)
+
+    params = cnc_doc.pop("params", {})
+    if not isinstance(params, dict):
+        raise InputError(f"{source}: [cnc.params] must be a table of NAME = value")
+    out["gcode_params"] = {str(k).lower(): number(v, f"cnc.params] {k}")
+                           for k, v in params.items()}
+    kerf = cnc_doc.pop("kerf", {})
+    if not isinstance(kerf, dict):
+        raise InputError(f"{source}: [cnc.kerf] must be a table of tool number = kerf [mm]")
+    table = {}
+    for k, v in kerf.items():
+        key = str(k).upper().lstrip("TD")
+        if not key.isdigit():
+            raise InputError(f"{source}: [cnc.kerf] key {k!r}: expected a tool number "
+                             "(1, \"T1\" or \"D1\")")
+        width = number(v, f"cnc.kerf] {k}")
+        if width < 0:
+            raise InputError(f"{source}: [cnc.kerf] {k}: kerf width must be >= 0 mm")
+        table[int(key)] = width
+    out["kerf_table_mm"] = table
+    if "home_mm" in cnc_doc:
+        home = cnc_doc.pop("home_mm")
+        if not (isinstance(home, list) and len(home) == 2):
+            raise InputError(f"{source}: [cnc] home_mm: expected [x, y] in mm, got {home!r}")
+        out["home_mm"] = (number(home[0], "cnc] home_mm"), number(home[1], "cnc] home_mm"))
+    return out
 
 
 def load_machine(preset_or_path: str | Path, *, overrides: Iterable[str] = ()) -> Machine:

@@ -55,32 +55,37 @@ def test_info_text_and_warnings_on_stderr(tmp_path):
     result = run("program", "info", str(f))
     assert result.exit_code == 0
     assert "w.nc: 1 moves (0 rapid, 1 line, 0 arc)" in result.stdout
-    assert "time estimate" in result.stdout and "2 warning(s)" in result.stdout
+    assert "time estimate" in result.stdout and "1 warning(s)" in result.stdout
+    assert "dialect linuxcnc (auto: no dialect-specific words (RS274/NGC))" in result.stdout
     assert "feeddrive: warning: w.nc line 1: no G20/G21 before the first dimension" in \
         result.stderr
-    assert "[tool-ignored]" in result.stderr
+    assert "ignored: T x1 (line 2)" in result.stdout
 
 
 def test_info_refuses_unsupported_gcode_with_line_and_column(tmp_path):
     f = tmp_path / "bad.nc"
-    f.write_bytes(b"G21 G90\r\nG1 X1 F100\r\nG41 X2\r\n")
+    f.write_bytes(b"G21 G90\r\nG1 X1 F100\r\nG81 X2 R1 Z-1\r\n")
     result = run("program", "info", str(f))
     assert result.exit_code == 3
-    assert result.stderr.startswith("feeddrive: error: bad.nc line 3 column 1: G41: cutter "
-                                    "compensation is not supported")
+    assert result.stderr.startswith("feeddrive: error: bad.nc line 3 column 1: G81: canned "
+                                    "drilling cycles are not 2-D cutting")
     assert result.stderr.count("\n") == 1
 
 
 def test_missing_file_is_an_input_error(tmp_path):
     result = run("program", "info", str(tmp_path / "none.nc"))
     assert result.exit_code == 3
-    assert "none.nc: cannot read (No such file or directory)" in result.stderr
+    assert "none.nc: no such file" in result.stderr
 
 
 def test_dwell_units_option(small):
-    s = json.loads(run("program", "info", small, "--json").stdout)
+    s = json.loads(run("program", "info", small, "--json", "--dialect", "linuxcnc").stdout)
     ms = json.loads(run("program", "info", small, "--json", "--dwell-p-units", "ms").stdout)
     assert s["program"]["dwell_s"] == 0.2 and ms["program"]["dwell_s"] == pytest.approx(2e-4)
+    # the O7 line makes auto read Fanuc (G4 P in ms): said loudly on stderr
+    auto = run("program", "info", small)
+    assert "G4 P read in ms: the fanuc dialect (auto: program number O7 at line 2)" in \
+        auto.stderr
     bad = run("program", "info", small, "--dwell-p-units", "min")
     assert bad.exit_code == 2 and "'min' is not one of 's', 'ms'" in bad.stderr
 

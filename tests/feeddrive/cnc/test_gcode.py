@@ -66,7 +66,7 @@ def test_inch_program_converts_everything_to_mm():
 
 def test_incremental_distance_and_spelling_variants():
     text = "%\r\nO0042\r\nn5 g21 g91\r\ng 0 0 x1 0 y 5\r\ng01 X-.5 f1.e3\r\n%\r\n"
-    with pytest.raises(InputError):  # 1.e3: an exponent is not G-code
+    with pytest.raises(InputError, match="E word has no use"):  # 1.e3 is F1. E3
         parse_gcode(text)
     p = parse_gcode(text.replace("f1.e3", "F1000."))
     assert p.program_number == 42
@@ -99,26 +99,36 @@ def test_exact_stop_modes_and_tolerance():
 
 
 def test_dwell_units_and_z_moves():
-    p = parse_gcode("G21\nG0 Z5\nG4 P0.5\nG1 X1 Z-1 F100\nG4 X1.5\nG1 Z2\n")
+    p = parse_gcode("G21\nG0 Z5\nG4 P500\nG1 X1 Z-1 F100\nG4 X1.5\nG1 Z2\n", dialect="fanuc")
     dw = p.dwells
     assert [d.seconds for d in dw] == [0.5, 1.5]
     assert isinstance(p.items[0], Dwell) and dw[1].position_mm == (1.0, 0.0)
     assert len(p.moves) == 1 and p.moves[0].z_mm == -1.0
     fanuc = parse_gcode("G21\nG4 P500\nG1 X1 F10", dwell_p_units="ms")
     assert fanuc.dwells[0].seconds == 0.5
+    # LinuxCNC and grbl: P in seconds; Marlin: P in ms, S in s (module feeddrive.cnc.dialect)
+    assert parse_gcode("G4 P0.5", dialect="linuxcnc").dwells[0].seconds == 0.5
+    assert parse_gcode("G4 P0.5", dialect="grbl").dwells[0].seconds == 0.5
+    assert parse_gcode("G4 P250\nG4 S2", dialect="marlin").dwells[1].seconds == 2.0
+    assert parse_gcode("G4 P250", dialect="marlin").dwells[0].seconds == 0.25
+    with pytest.raises(InputError, match="G4 X: a dwell in X is Fanuc's"):
+        parse_gcode("G4 X1", dialect="linuxcnc")
     with pytest.raises(InputError, match="dwell_p_units: expected one of s, ms, got 'min'"):
         parse_gcode("G4 P1", dwell_p_units="min")
 
 
 def test_warnings_are_coded_with_lines():
-    text = ("G1 X1 F100\n/G1 X2\nT3\nG55\nG1 X2\nG0 X-5 Y5000\nM0\nM30\nG1 X9\n")
+    text = ("G1 X1 F100\n/G1 X2\nT3\nG1 X2\nG0 X-5 Y5000\nG1 X2\nG1 X2\nM0\nM30\n"
+            "G1 X9\n")
     p = parse_gcode(text, travel_mm=(2685.0, 1270.0), source="w.nc")
-    got = [(q.code, q.line) for q in p.problems]
-    assert got == [("units-assumed", 1), ("block-delete", 2), ("tool-ignored", 3),
-                   ("work-offset", 4), ("zero-length", 5), ("beyond-travel", 6),
-                   ("program-stop", 7), ("after-end", 9)]
-    assert str(p.problems[5]).startswith("w.nc line 6: move reaches X -5.000..2.000")
-    assert len(p.moves) == 3  # the block after M30 is not read
+    got = [(q.code, q.line, q.count) for q in p.problems]
+    assert got == [("units-assumed", 1, 1), ("block-delete", 2, 1), ("zero-length", 4, 2),
+                   ("beyond-travel", 5, 2), ("program-stop", 8, 1), ("after-end", 10, 1)]
+    assert str(p.problems[3]).startswith("w.nc: 2 x move reaches X -5.000..2.000")
+    assert str(p.problems[2]) == ("w.nc: 2 x zero-length XY moves dropped (first at line 4) "
+                                  "[zero-length]")
+    assert p.ignored == (("T", 1, 3),) and p.ignored_text() == "T x1 (line 3)"
+    assert len(p.moves) == 4  # the block after M30 is not read
 
 
 def test_arc_radius_slightly_off_moves_centre_onto_bisector():
@@ -132,18 +142,19 @@ def test_arc_radius_slightly_off_moves_centre_onto_bisector():
 
 
 @pytest.mark.parametrize(("text", "where", "fragment"), [
-    ("G18\n", "line 1 column 1", "G18: only the XY plane (G17) is supported"),
-    ("G21 G19 G1 X1\n", "line 1 column 5", "G19: only the XY plane"),
-    ("G41 D1\n", "line 1 column 1", "G41: cutter compensation is not supported"),
-    ("G21\nG81 X1 Y1 Z-1 R1\n", "line 2 column 1", "G81: canned cycles are not supported"),
-    ("G5 X1\n", "line 1 column 1", "G5 is not supported (supported G codes: G0 G1"),
-    ("M6\n", "line 1 column 1", "M6 is not supported (supported M codes: M0 M1 M2 M3"),
-    ("G1 A5 F10\n", "line 1 column 4", "unknown word A5 (letter A is not supported"),
+    ("G21 G18 G2 X1 I1 F10\n", "line 1 column 9", "G2 in the G18 plane: only XY arcs"),
+    ("G21 G19 G41 D1\n", "line 1 column 9", "G41: cutter compensation only in the XY plane"),
+    ("G41 D1\n", "line 1 column 1", "G41: no kerf width for D1/T1; give --kerf-mm"),
+    ("G21\nG81 X1 Y1 Z-1 R1\n", "line 2 column 1", "G81: canned drilling cycles are not"),
+    ("G38.2 X1\n", "line 1 column 1", "G38.2: probing is not 2-D cutting"),
+    ("G95\n", "line 1 column 1", "G95: feed per revolution has no meaning for a beam"),
+    ("G12 X1\n", "line 1 column 1", "G12 is not a G code of the linuxcnc dialect"),
+    ("G1 A5 F10\n", "line 1 column 4", "A5: motion of the A axis - a rotary or extra axis"),
     ("G0 G1 X1\n", "line 1 column 4", "G0 and G1 are both in the motion group"),
     ("M3 M5\n", "line 1 column 4", "M3 and M5 are both in the spindle group"),
     ("G21\nG1 X1\n", "line 2 column 1", "G1 with no feed rate: give F"),
     ("G80\nX1\n", "line 2 column 1", "axis words but no motion mode"),
-    ("G1 X1 X2 F1\n", "line 1 column 7", "X given twice in one block"),
+    ("G1 X1 X2 F1\n", "line 1 column 7", "X word given twice in one block"),
     ("G1 X1 N10 F1\n", "line 1 column 7", "N line number must be the first word"),
     ("G21 G0 X0\nG2 X10 Y0 I4 F1\n", "line 2 column 11", "arc end point is 6 mm from"),
     ("G21 G0 X0\nG2 X0 Y0 R5 F1\n", "line 2 column 10", "R-form arc with end point = start"),
@@ -151,17 +162,35 @@ def test_arc_radius_slightly_off_moves_centre_onto_bisector():
     ("G21 G0 X0\nG2 X10 R5 I5 F1\n", "line 2 column 8", "R together with I/J"),
     ("G21 F10\nG1 X1 R5\n", "line 2 column 7", "R word with G1; arc words need G2/G3"),
     ("G21 G0 X0\nG2 X10 F1\n", "line 2", "G2 without I/J or R"),
-    ("G21\nG4 G1 X1 P1\n", "line 2 column 4", "G4 and a motion code in one block"),
-    ("G21\nG4\n", "line 2", "G4 without P (dwell time)"),
-    ("G1 X1 P2 F10\n", "line 1 column 7", "P2: P word is only used with G4 or G64"),
+    ("G21\nG4\n", "line 2 column 1", "G4 without its dwell time (P)"),
     ("G21\nG1 X1 F-5\n", "line 2 column 7", "F-5: feed must be >= 0"),
-    ("G93\n", "line 1 column 1", "G93: inverse-time feed is not supported"),
-    ("G28 X0\n", "line 1 column 1", "G28: return to home is not supported"),
-    ("G92 X0\n", "line 1 column 1", "G92: coordinate offsets are not supported"),
+    ("G21\nG1 X1 E2 F5\n", "line 2 column 7", "E2: the E word has no use in this block"),
+    ("G21 G2 X1 I.5 P1.5 F1\n", "line 1 column 15", "P1.5: the number of turns must be"),
+    ("G21 G93 G1 X1\n", "line 1 column 9", "G93 inverse-time mode needs F in every"),
+    ("G21 G41.1 D1\nG42 D1\n", "line 2 column 1", "G42: cutter compensation is already on"),
+    ("#1=[1/0]\n", "line 1 column 1", "division by zero"),
+    ("G1 X#<nope> F1\n", "line 1", "named parameter #<nope> is not defined"),
+    ("F#<_hal[plasmac.cut-feed-rate]>\n", "line 1", "give its value with --param "
+     "'_hal[plasmac.cut-feed-rate]=VALUE'"),
+    ("o1 while [1]\no1 endwhile\n", "line 1", "blocks executed - an endless loop?"),
+    ("o1 if [1]\n", "line 1", "o1 if is never closed (no o1 endif)"),
+    ("o<x> call\n", "line 1", "o<x> call: no 'o<x> sub' in this file"),
+    ("G52 X1\n", "line 1", "G52 (local coordinate system) is Fanuc's; use --dialect fanuc"),
+    ("#1=2\n", "line 1", "parameters and expressions is not part of the grbl dialect"),
 ])
 def test_refused_programs_name_file_line_column(text, where, fragment):
+    dialect = "grbl" if "grbl" in fragment else "linuxcnc" if "Fanuc's" in fragment else "auto"
     with pytest.raises(InputError) as exc:
-        parse_gcode(text, source="bad.nc")
+        if "endless" in fragment:
+            from feeddrive.cnc import interpreter
+
+            old, interpreter.MAX_EXECUTED_BLOCKS = interpreter.MAX_EXECUTED_BLOCKS, 1000
+            try:
+                parse_gcode(text, source="bad.nc", dialect=dialect)
+            finally:
+                interpreter.MAX_EXECUTED_BLOCKS = old
+        else:
+            parse_gcode(text, source="bad.nc", dialect=dialect)
     msg = str(exc.value)
     assert msg.startswith(f"bad.nc {where}")
     assert fragment in msg

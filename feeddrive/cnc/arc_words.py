@@ -1,0 +1,101 @@
+"""Arcs from a block's words: I/J (G90.1/G91.1), R, full circles and P turns.
+
+RS274/NGC and LinuxCNC rules (LinuxCNC manual, "G2, G3 Arc Move"): the centre is given by
+I/J, incremental from the start point (G91.1, the default) or absolute (G90.1, a missing
+word meaning the start's coordinate), or by the radius R (R > 0: at most 180 degrees, R < 0:
+more); an I/J arc whose end point is its start point is a full circle; ``P`` turns add full
+circles. An end point off the circle by more than ``arc_tolerance_mm`` is refused (LinuxCNC:
+"Radius to end of arc differs from radius to start"); within it the centre is moved onto
+the chord's bisector, and the move is reported.
+"""
+
+from __future__ import annotations
+
+import math
+
+from feeddrive.cnc.path import Arc
+from feeddrive.cnc.tokens import Block
+
+__all__ = ["arc_from_words"]
+
+
+def _centre_on_bisector(p0: tuple[float, float], p1: tuple[float, float],
+                        c: tuple[float, float]) -> tuple[float, float]:
+    mx, my = (p0[0] + p1[0]) / 2, (p0[1] + p1[1]) / 2
+    dx, dy = p1[0] - p0[0], p1[1] - p0[1]
+    n = math.hypot(dx, dy)
+    nx, ny = -dy / n, dx / n
+    t = (c[0] - mx) * nx + (c[1] - my) * ny
+    return mx + t * nx, my + t * ny
+
+
+def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa: ANN001
+                   p1: tuple[float, float], programmed, arcw: dict, turns: int,  # noqa: ANN001
+                   tol: float, motion) -> list[Arc]:  # noqa: ANN001
+    """The arc elements of one G2/G3 block (``turns - 1`` full circles, then the arc)."""
+    direction = "cw" if code == "G2" else "ccw"
+    if "K" in arcw:
+        arcw.pop("K")
+        motion.ignored("K (G17 arc)", b.line)
+    if "R" in arcw and ("I" in arcw or "J" in arcw):
+        raise modal.err(b, arcw["R"][1].pos, "R together with I/J; give one arc form")
+    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 5e-4  # half a 1 um increment
+    if "R" in arcw:
+        v, w = arcw["R"]
+        r = modal.mm(v)
+        if full:
+            raise modal.err(b, w.pos, "R-form arc with end point = start point (a full "
+                            "circle) is undefined; use I/J")
+        if r == 0:
+            raise modal.err(b, w.pos, "R0 is not a radius")
+        half = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) / 2
+        if abs(r) < half:
+            if half - abs(r) > tol:
+                raise modal.err(b, w.pos, f"R{v:g}: |R| = {abs(r):.6g} mm is smaller than "
+                                f"half the chord ({half:.6g} mm)")
+            motion.warn("arc-radius", f"R is {half - abs(r):.3g} mm short of half the chord: "
+                        "taken as a half circle", b.line)
+            r = math.copysign(half, r)
+        arc = Arc.from_radius(start_mm=p0, end_mm=p1, radius_mm=r, direction=direction,
+                              source_line=b.line)
+        return _with_turns(arc, turns, b.line)
+    if "I" not in arcw and "J" not in arcw:
+        raise modal.err(b, None, f"{code} without I/J or R")
+    i = modal.mm(arcw["I"][0]) if "I" in arcw else None
+    j = modal.mm(arcw["J"][0]) if "J" in arcw else None
+    base = (programmed[0], programmed[1])
+    if modal.arc_incremental:
+        c = (base[0] + (i or 0.0), base[1] + (j or 0.0))
+    else:  # G90.1: absolute centre in program coordinates
+        off = modal.offset()
+        c = (base[0] if i is None else i + off[0], base[1] if j is None else j + off[1])
+    pos = (arcw.get("I") or arcw.get("J"))[1].pos
+    r0 = math.hypot(p0[0] - c[0], p0[1] - c[1])
+    if r0 <= 1e-9:
+        raise modal.err(b, pos, "arc centre at the start point (radius 0)")
+    if full:
+        a0 = math.atan2(p0[1] - c[1], p0[0] - c[0])
+        circle = Arc(centre_mm=c, radius_mm=r0, start_angle_rad=a0, end_angle_rad=a0,
+                     direction=direction, source_line=b.line)
+        return [circle] * turns
+    r1 = math.hypot(p1[0] - c[0], p1[1] - c[1])
+    if abs(r1 - r0) > tol:
+        raise modal.err(b, pos, f"arc end point is {r1:.6g} mm from the centre, the start "
+                        f"point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm > {tol:g} mm); "
+                        "check I/J and G90.1/G91.1")
+    if abs(r1 - r0) > 1e-6:
+        c = _centre_on_bisector(p0, p1, c)
+        motion.warn("arc-radius", "arc end radius differs from the start radius: centre "
+                    "moved onto the bisector", b.line)
+    arc = Arc.from_centre(start_mm=p0, end_mm=p1, centre_mm=c, direction=direction,
+                          radius_tol_mm=max(1e-6, 1e-9 * r0), source_line=b.line)
+    return _with_turns(arc, turns, b.line)
+
+
+def _with_turns(arc: Arc, turns: int, line: int) -> list[Arc]:
+    if turns == 1:
+        return [arc]
+    a0 = arc.start_angle_rad
+    circle = Arc(centre_mm=arc.centre_mm, radius_mm=arc.radius_mm, start_angle_rad=a0,
+                 end_angle_rad=a0, direction=arc.direction, source_line=line)
+    return [circle] * (turns - 1) + [arc]
