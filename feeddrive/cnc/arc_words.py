@@ -5,28 +5,21 @@ I/J, incremental from the start point (G91.1, the default) or absolute (G90.1, a
 word meaning the start's coordinate), or by the radius R (R > 0: at most 180 degrees, R < 0:
 more); an I/J arc whose end point is its start point is a full circle; ``P`` turns add full
 circles. An end point off the circle by more than ``arc_tolerance_mm`` is refused (LinuxCNC:
-"Radius to end of arc differs from radius to start"); within it the centre is moved onto
-the chord's bisector, and the move is reported.
+"Radius to end of arc differs from radius to start"). Within it LinuxCNC (and Fanuc) cut a
+spiral about the programmed centre; here the arc keeps the programmed centre and radius and
+is closed by a chord to the programmed end point (as long as the radius difference, at most
+the tolerance), so that centre and end point are the controller's; reported as
+``arc-radius``.
 """
 
 from __future__ import annotations
 
 import math
 
-from feeddrive.cnc.path import Arc
+from feeddrive.cnc.path import Arc, Line
 from feeddrive.cnc.tokens import Block
 
 __all__ = ["arc_from_words"]
-
-
-def _centre_on_bisector(p0: tuple[float, float], p1: tuple[float, float],
-                        c: tuple[float, float]) -> tuple[float, float]:
-    mx, my = (p0[0] + p1[0]) / 2, (p0[1] + p1[1]) / 2
-    dx, dy = p1[0] - p0[0], p1[1] - p0[1]
-    n = math.hypot(dx, dy)
-    nx, ny = -dy / n, dx / n
-    t = (c[0] - mx) * nx + (c[1] - my) * ny
-    return mx + t * nx, my + t * ny
 
 
 def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa: ANN001
@@ -39,7 +32,7 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         motion.ignored("K (G17 arc)", b.line)
     if "R" in arcw and ("I" in arcw or "J" in arcw):
         raise modal.err(b, arcw["R"][1].pos, "R together with I/J; give one arc form")
-    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 5e-4  # half a 1 um increment
+    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
     if "R" in arcw:
         v, w = arcw["R"]
         r = modal.mm(v)
@@ -83,13 +76,16 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         raise modal.err(b, pos, f"arc end point is {r1:.6g} mm from the centre, the start "
                         f"point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm > {tol:g} mm); "
                         "check I/J and G90.1/G91.1")
-    if abs(r1 - r0) > 1e-6:
-        c = _centre_on_bisector(p0, p1, c)
-        motion.warn("arc-radius", "arc end radius differs from the start radius: centre "
-                    "moved onto the bisector", b.line)
     arc = Arc.from_centre(start_mm=p0, end_mm=p1, centre_mm=c, direction=direction,
-                          radius_tol_mm=max(1e-6, 1e-9 * r0), source_line=b.line)
-    return _with_turns(arc, turns, b.line)
+                          radius_tol_mm=tol + 1e-9, source_line=b.line)
+    segs = _with_turns(arc, turns, b.line)
+    gap = math.dist(arc.end_mm, p1)
+    if gap > 1e-9:
+        motion.warn("arc-radius", "arc end point off its circle (up to "
+                    f"{abs(r1 - r0) * 1e3:.3g} um): closed by a chord to the programmed end "
+                    "(the controller cuts a spiral)", b.line)
+        segs.append(Line(start_mm=arc.end_mm, end_mm=p1, source_line=b.line))
+    return segs
 
 
 def _with_turns(arc: Arc, turns: int, line: int) -> list[Arc]:

@@ -74,7 +74,7 @@ from feeddrive.cnc.kerf_geometry import (
     Queued,
     find_turn,
     polar,
-    to_element,
+    to_elements,
     tool_inside_arc,
 )
 from feeddrive.cnc.path import Arc, Line
@@ -107,6 +107,14 @@ class Programmed:
     segment: Line | Arc
     rapid: bool
     line: int
+    #: the programmed end point when it is off the arc's circle (``segment`` then ends on
+    #: the circle and a chord closes it); LinuxCNC compensates the programmed end
+    end_mm: tuple[float, float] | None = None
+
+    @property
+    def end(self) -> tuple[float, float]:
+        """The programmed end point."""
+        return self.end_mm if self.end_mm is not None else self.segment.end_mm
 
 
 def compensate(
@@ -157,7 +165,7 @@ def compensate(
         else:
             comp.straight(move)
     comp.finish(moves[-1].line)
-    return [[e for e in map(to_element, group) if e is not None] for group in comp.out]
+    return [[e for q in group for e in to_elements(q)] for group in comp.out]
 
 
 class _Compensator:
@@ -236,7 +244,7 @@ class _Compensator:
     # ------------------------------------------------------------------ entry moves
     def entry_line(self, move: Programmed) -> None:
         """``convert_straight_comp1``."""
-        c, p = self.current, move.segment.end_mm
+        c, p = self.current, move.end
         distance = math.hypot(p[0] - c[0], p[1] - c[1])
         if distance <= self.r:
             raise self.fail(move.line, "Length of cutter compensation entry move is not "
@@ -251,7 +259,7 @@ class _Compensator:
     def entry_arc(self, move: Programmed) -> None:
         """``convert_arc_comp1`` (with ``arc_data_comp_ijk``'s checks)."""
         seg = move.segment
-        c, e, centre = self.current, seg.end_mm, seg.centre_mm
+        c, e, centre = self.current, move.end, seg.centre_mm
         turn = 1 if seg.direction == "ccw" else -1
         chord = math.hypot(e[0] - c[0], e[1] - c[1])
         if chord <= self.r:
@@ -288,7 +296,7 @@ class _Compensator:
         """``convert_straight_comp2``."""
         small, r = TOLERANCE_CONCAVE_CORNER, self.r
         (opx, opy), (cx, cy) = self.programmed, self.current
-        p = move.segment.end_mm
+        p = move.end
         theta = math.atan2(cy - opy, cx - opx)
         alpha = math.atan2(p[1] - opy, p[0] - opx)
         if self.left:
@@ -355,7 +363,7 @@ class _Compensator:
     def arc(self, move: Programmed) -> None:
         """``convert_arc_comp2``."""
         seg, small, r = move.segment, TOLERANCE_CONCAVE_CORNER, self.r
-        op, c, e, centre = self.programmed, self.current, seg.end_mm, seg.centre_mm
+        op, c, e, centre = self.programmed, self.current, move.end, seg.centre_mm
         turn = 1 if seg.direction == "ccw" else -1
         arc_radius = math.hypot(centre[0] - e[0], centre[1] - e[1])
         theta = math.atan2(c[1] - op[1], c[0] - op[0])

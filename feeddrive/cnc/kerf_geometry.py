@@ -115,23 +115,32 @@ class Queued:
         return math.hypot(self.end[0] - self.centre[0], self.end[1] - self.centre[1])
 
 
-def to_element(q: Queued) -> Line | Arc | None:
-    """The path element of a finished queued move, or None when it has no length."""
+def to_elements(q: Queued) -> list[Line | Arc]:
+    """The path elements of a finished queued move (none when it has no length).
+
+    An arc whose end is off the circle through its start (a programmed end point off its
+    circle: the controller cuts a spiral) keeps the start radius and is closed by a chord to
+    its end, as :mod:`feeddrive.cnc.arc_words` does for uncompensated arcs.
+    """
     if math.hypot(q.end[0] - q.start[0], q.end[1] - q.start[1]) <= COINCIDENT_MM:
         if q.kind == "line" or not q.full:
-            return None
+            return []
     if q.kind == "line":
-        return Line(start_mm=q.start, end_mm=q.end, source_line=q.line)
+        return [Line(start_mm=q.start, end_mm=q.end, source_line=q.line)]
     a0 = math.atan2(q.start[1] - q.centre[1], q.start[0] - q.centre[0])
     coincident = math.hypot(q.end[0] - q.start[0], q.end[1] - q.start[1]) <= COINCIDENT_MM
     sweep = math.copysign(_TWO_PI, q.turn) if coincident else find_turn(
         q.start, q.centre, q.turn, q.end
     )
-    return Arc(
+    r0 = math.hypot(q.start[0] - q.centre[0], q.start[1] - q.centre[1])
+    arc = Arc(
         centre_mm=q.centre,
-        radius_mm=q.radius,
+        radius_mm=r0,
         start_angle_rad=a0,
         end_angle_rad=a0 + sweep,
         direction="ccw" if q.turn > 0 else "cw",
         source_line=q.line,
     )
+    if math.dist(arc.end_mm, q.end) <= 1e-9:
+        return [arc]
+    return [arc, Line(start_mm=arc.end_mm, end_mm=q.end, source_line=q.line)]

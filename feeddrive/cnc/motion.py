@@ -85,7 +85,7 @@ class Motion:
 
     # ---------------------------------------------------------------- records
     def _emit(self, modal, seg, *, rapid: bool, line: int, n_number: int | None,  # noqa: ANN001
-              feed: float, exact_once: bool) -> None:
+              feed: float, exact_once: bool, end_mm: tuple[float, float] | None = None) -> None:
         beam = self.beam_on(modal, rapid, line)
         if rapid and beam:
             self.warn("rapid-beam-on", "G0 with the beam on: the rapid move cuts (grbl and "
@@ -98,7 +98,7 @@ class Motion:
                       z_mm=self.position[2] if self.z_given else None,
                       offset_mm=(off[0], off[1]), comp_radius_mm=self.comp_radius)
         if self.comp_side is not None and self.comp_radius > 0:
-            self.span.append(("move", seg, fields))
+            self.span.append(("move", seg, fields, end_mm))
             return
         self.items.append(Move(segment=seg, **fields))
         self._check_travel(seg, line)
@@ -138,8 +138,9 @@ class Motion:
 
         moves = [e for e in self.span if e[0] == "move"]
         if moves:
-            out = compensate([Programmed(segment=seg, rapid=f["rapid"], line=f["line"])
-                              for _, seg, f in moves], side=self.comp_side or "left",
+            out = compensate([Programmed(segment=seg, rapid=f["rapid"], line=f["line"],
+                                         end_mm=end) for _, seg, f, end in moves],
+                             side=self.comp_side or "left",
                              radius_mm=self.comp_radius, start_mm=self.span_start,
                              source=self.source)
         k = 0
@@ -149,7 +150,7 @@ class Motion:
                 self.items.append(Dwell(seconds=seconds, position_mm=self.tool,
                                         beam_on=beam, line=ln))
                 continue
-            _, _, fields = entry
+            fields = entry[2]
             for seg in out[k]:
                 self.items.append(Move(segment=seg, **fields))
                 self._check_travel(seg, fields["line"])
@@ -230,12 +231,15 @@ class Motion:
                 return
             segs = [Line(start_mm=start, end_mm=end, source_line=b.line)]
         self.position = target
-        for seg in segs:
-            f = feed or 0.0
-            if modal.inverse_time and not rapid:
-                f = (feed or 0.0) * sum(s.length_mm for s in segs)
+        f = feed or 0.0
+        if modal.inverse_time and not rapid:
+            f = (feed or 0.0) * sum(s.length_mm for s in segs)
+        end_mm = None
+        if self.comp_side is not None and len(segs) > 1 and isinstance(segs[-1], Line):
+            end_mm = segs.pop().end_mm  # the chord closing an arc: compensated as its end
+        for k, seg in enumerate(segs):
             self._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=f,
-                       exact_once=exact_once)
+                       exact_once=exact_once, end_mm=end_mm if k == len(segs) - 1 else None)
 
     def _home(self, modal, b: Block, code: str, axes: dict, n_number: int | None) -> None:  # noqa: ANN001
         if self.comp_side is not None:

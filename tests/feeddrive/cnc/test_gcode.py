@@ -131,14 +131,17 @@ def test_warnings_are_coded_with_lines():
     assert len(p.moves) == 4  # the block after M30 is not read
 
 
-def test_arc_radius_slightly_off_moves_centre_onto_bisector():
-    # end radius 5.004 vs 5: within the 0.01 mm tolerance -> warning, both ends on the arc
+def test_arc_end_slightly_off_its_circle_keeps_the_centre_and_closes_by_a_chord():
+    # end radius 5.004 vs 5: within the 0.01 mm tolerance -> warning; the centre and the end
+    # point are the programmed ones (LinuxCNC cuts a spiral): arc of radius 5, then a chord
     p = parse_gcode("G21\nG2 X10.004 Y0 I5 F100")  # from the start point (0, 0)
-    arc = p.moves[0].segment
+    arc, chord = (m.segment for m in p.moves)
     assert codes(p) == ["arc-radius"]
     assert arc.start_mm == pytest.approx((0.0, 0.0), abs=1e-9)
-    assert arc.end_mm == pytest.approx((10.004, 0.0), abs=1e-9)
-    assert arc.centre_mm == pytest.approx((5.002, 0.0), abs=1e-12)
+    assert arc.centre_mm == (5.0, 0.0) and arc.radius_mm == 5.0
+    assert arc.end_mm == pytest.approx((10.0, 0.0), abs=1e-9)
+    assert chord.kind == "line" and chord.end_mm == (10.004, 0.0)
+    assert chord.length_mm == pytest.approx(0.004, abs=1e-9)
 
 
 @pytest.mark.parametrize(("text", "where", "fragment"), [
@@ -224,16 +227,20 @@ def test_ij_arc_geometry_matches_the_programmed_circle(cx, cy, r, a0, a1, ccw):
     x0, y0 = cx + r * math.cos(a0), cy + r * math.sin(a0)
     x1, y1 = cx + r * math.cos(a1), cy + r * math.sin(a1)
     chord = math.hypot(x1 - x0, y1 - y0)
-    assume(not 4e-4 < chord < 6e-4)  # the reader's full-circle snap is 5e-4 mm
+    same = f"{x0:.9f} {y0:.9f}" == f"{x1:.9f} {y1:.9f}"  # as LinuxCNC: a full circle
+    assume(same or chord > 1e-6)
 
     def program(g):
         return (f"G21 G90 G0 X{x0:.9f} Y{y0:.9f}\n"
                 f"{g} X{x1:.9f} Y{y1:.9f} I{cx - x0:.9f} J{cy - y0:.9f} F100\n")
 
-    arc = parse_gcode(program("G3" if ccw else "G2")).moves[-1].segment
-    assert isinstance(arc, Arc)
+    def the_arc(g):
+        return [m.segment for m in parse_gcode(program(g)).moves
+                if isinstance(m.segment, Arc)][-1]
+
+    arc = the_arc("G3" if ccw else "G2")
     assert arc.radius_mm == pytest.approx(r, abs=1e-6)
-    if chord <= 5e-4:  # end point = start point: a full circle
+    if same:  # end point = start point: a full circle
         assert arc.is_full_circle
         assert arc.end_mm == pytest.approx((x0, y0), abs=1e-6)
         return
@@ -241,7 +248,7 @@ def test_ij_arc_geometry_matches_the_programmed_circle(cx, cy, r, a0, a1, ccw):
     sweep = (a1 - a0) % (2 * math.pi) if ccw else -((a0 - a1) % (2 * math.pi))
     assert arc.sweep_rad == pytest.approx(sweep, abs=1e-6 / r + 1e-9)
     # the opposite direction covers the rest of the same circle
-    other = parse_gcode(program("G2" if ccw else "G3")).moves[-1].segment
+    other = the_arc("G2" if ccw else "G3")
     assert other.radius_mm == arc.radius_mm
     assert arc.length_mm + other.length_mm == pytest.approx(2 * math.pi * arc.radius_mm,
                                                             rel=1e-12)
