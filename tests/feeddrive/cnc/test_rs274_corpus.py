@@ -27,7 +27,7 @@ from feeddrive.cnc.path import Arc
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "gcode"
 MANIFEST = tomllib.loads((DATA / "MANIFEST.toml").read_text(encoding="utf-8"))
-CANON = sorted((DATA / "rs274").glob("*.canon"))
+CANON = sorted((DATA / "rs274").glob("*.canon")) + sorted((DATA / "features").glob("*.canon"))
 LINE = re.compile(r"^\s*\d+ N\S*\s+([A-Z_0-9]+)\((.*)\)\s*$")
 #: rs274/tool.tbl: tool number -> diameter [inch] (LinuxCNC reads it in inches)
 TOOL_TABLE_IN = {int(m[1]): float(m[2]) for m in re.finditer(
@@ -37,9 +37,14 @@ SUBST = {"mm": 1000.0, "inch": 40.0}
 
 
 def canonical_moves(path: Path):
-    """(kind, x, y, centre, rotation, feed) per XY move and ("dwell", s) in program order."""
+    """(kind, x, y, centre, rotation, feed, unit) per XY move and ("dwell", s) in order.
+
+    Positions in machine coordinates: rs274 prints work coordinates and announces the
+    offsets (SET_G5X_OFFSET(n, x, y, ..), SET_G92_OFFSET(x, y, ..)); their sum is added.
+    """
     unit, feed = 1.0, 0.0
     pos = (0.0, 0.0)
+    g5x = g92 = (0.0, 0.0)
     out = []
     for line in path.read_text().splitlines():
         m = LINE.match(line)
@@ -49,15 +54,25 @@ def canonical_moves(path: Path):
         if name == "USE_LENGTH_UNITS":
             unit = 25.4 if "INCHES" in args else 1.0
             continue
+        if name == "SET_G5X_OFFSET":
+            v = [float(a) for a in args.split(",")]
+            g5x = (v[1] * unit, v[2] * unit)
+            continue
+        if name == "SET_G92_OFFSET":
+            v = [float(a) for a in args.split(",")]
+            g92 = (v[0] * unit, v[1] * unit)
+            continue
+        ox, oy = g5x[0] + g92[0], g5x[1] + g92[1]
         if name == "SET_FEED_RATE":
             feed = float(args) * unit
         elif name == "DWELL":
             out.append(("dwell", float(args)))
         elif name in ("STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED"):
             v = [float(a) for a in args.split(",")]
-            end = (v[0] * unit, v[1] * unit)
+            end = (v[0] * unit + ox, v[1] * unit + oy)
             if name == "ARC_FEED":
-                out.append(("arc", *end, (v[2] * unit, v[3] * unit), int(v[4]), feed, unit))
+                out.append(("arc", *end, (v[2] * unit + ox, v[3] * unit + oy), int(v[4]), feed,
+                            unit))
             elif math.dist(end, pos) > 0:
                 kind = "traverse" if name == "STRAIGHT_TRAVERSE" else "feed"
                 out.append((kind, *end, None, 0, feed, unit))
@@ -66,7 +81,7 @@ def canonical_moves(path: Path):
 
 
 def our_moves(program):
-    """The reader's records in the same form (work coordinates; full turns merged; lines
+    """The reader's records in the same form (machine coordinates; full turns merged; lines
     that do not change the printed position, below rs274's %.4f, left out as there)."""
     out = []
     unit = 25.4 if program.units == "inch" else 1.0
@@ -75,11 +90,11 @@ def our_moves(program):
         if not hasattr(item, "segment"):
             out.append(("dwell", item.seconds))
             continue
-        seg, (ox, oy) = item.segment, item.offset_mm
-        end = (seg.end_mm[0] - ox, seg.end_mm[1] - oy)
+        seg = item.segment
+        end = seg.end_mm
         if isinstance(seg, Arc):
             sign = 1 if seg.direction == "ccw" else -1
-            centre = (seg.centre_mm[0] - ox, seg.centre_mm[1] - oy)
+            centre = seg.centre_mm
             out.append(("arc", *end, centre, sign, item.feed_mm_min, item.line, seg))
         else:
             shown = tuple(round(v / unit, 4) for v in end)
@@ -104,8 +119,8 @@ def _merge_turns(moves):
             continue
         if (m[0] == "arc" and prev and prev[0] == "arc" and prev[-1].is_full_circle
                 and prev[3] == m[3] and prev[-1].radius_mm == m[-1].radius_mm
-                and prev[5] == m[5] and prev[6] == m[6] and not m[-1].is_full_circle):
-            merged[-1] = (*m[:4], m[4] + int(math.copysign(1, m[4])), *m[5:])
+                and prev[5] == m[5] and prev[6] == m[6]):
+            merged[-1] = (*m[:4], prev[4] + m[4], *m[5:])
         else:
             merged.append(m)
     return merged
@@ -120,8 +135,10 @@ def _entry(short):
 
 def _read(canon: Path):
     short = canon.name.split(".")[0]
-    entry = _entry(short)
-    program = DATA / entry["file"]
+    if canon.parent.name == "features":
+        program = canon.with_suffix(".ngc")
+    else:
+        program = DATA / _entry(short)["file"]
     params = {}
     if canon.name.endswith(".subst.canon"):
         units = "inch" if "G20" in program.read_text(encoding="utf-8", errors="replace") \
@@ -154,4 +171,5 @@ def test_moves_equal_the_canonical_moves_of_rs274(canon):
             assert math.dist(r[3], g[3]) <= tol * math.sqrt(2), (where, r[3], g[3])
             assert r[4] == g[4], (where, "rotation", r[4], g[4])
         if r[0] != "traverse":
-            assert g[5] == pytest.approx(r[5], rel=1e-9, abs=1e-6), (where, "feed")
+            # SET_FEED_RATE is printed %.4f in program units per minute
+            assert g[5] == pytest.approx(r[5], abs=tol), (where, "feed", r[5], g[5])
