@@ -23,6 +23,7 @@ columns by the caller.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 
 __all__ = ["Const", "ExprError", "Node", "Param", "parse_value", "parse_expression"]
@@ -52,6 +53,9 @@ class Const(Node):
 
     def __init__(self, value: float) -> None:
         self.value = value
+
+    def __repr__(self) -> str:
+        return f"Const({self.value!r})"
 
     def evaluate(self, lookup: Callable[[int | str], float]) -> float:
         return self.value
@@ -192,21 +196,14 @@ def _atan2(y: float, x: float) -> float:
     return math.degrees(math.atan2(y, x))
 
 
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)")
+
+
 def _number(text: str, pos: int) -> tuple[Const, int] | None:
-    i, n = pos, len(text)
-    if i < n and text[i] in "+-":
-        i += 1
-    start_digits = i
-    while i < n and text[i].isdigit():
-        i += 1
-    if i < n and text[i] == ".":
-        i += 1
-        while i < n and text[i].isdigit():
-            i += 1
-    digits = text[start_digits:i]
-    if not digits or digits == ".":
+    m = _NUMBER.match(text, pos)
+    if m is None:
         return None
-    return Const(float(text[pos:i])), i
+    return Const(float(m.group())), m.end()
 
 
 def parse_value(text: str, pos: int) -> tuple[Node, int]:

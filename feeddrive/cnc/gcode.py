@@ -25,6 +25,7 @@ supported words are listed in ``docs/guide/feeddrive-gcode.md``.
 
 from __future__ import annotations
 
+import gc
 import os
 from collections.abc import Mapping
 from pathlib import Path as FilePath
@@ -116,6 +117,24 @@ def parse_gcode(
     if kerf_mm is not None and not (kerf_mm >= 0):
         raise InputError(f"kerf_mm: must be >= 0, got {kerf_mm}")
     lines = text.splitlines()
+    # millions of small acyclic objects: the cyclic collector would only slow this down
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _run(lines, source=source, start_mm=start_mm, travel_mm=travel_mm,
+                    dialect=dialect, dwell_p_units=dwell_p_units,
+                    arc_tolerance_mm=arc_tolerance_mm, beam=beam, params=params,
+                    kerf_mm=kerf_mm, kerf_table=kerf_table, home_mm=home_mm)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _run(lines: list[str], *, source: str, start_mm: tuple[float, float],
+         travel_mm: tuple[float, float] | None, dialect: str, dwell_p_units: str | None,
+         arc_tolerance_mm: float, beam: BeamRule | None, params: Mapping[str, float] | None,
+         kerf_mm: float | None, kerf_table: Mapping[int, float] | None,
+         home_mm: tuple[float, float]) -> Program:
     blocks = [tokenize_line(raw, line=k, source=source) for k, raw in enumerate(lines, 1)]
     if dialect == "auto":
         name, reason = detect_dialect(blocks)

@@ -19,6 +19,9 @@ from feeddrive.cnc.tokens import Block
 
 __all__ = ["Motion"]
 
+_ROTARY = frozenset("ABCUVW")
+_MOTION_LETTERS = frozenset("XYZIJKRABCUVW")
+
 
 class Motion:
     """Position, records, warnings and the compensated span (see the module docstring)."""
@@ -160,12 +163,13 @@ class Motion:
 
     # ---------------------------------------------------------------- one block's motion
     def move(self, modal, b: Block, values: dict, gs: dict, nonmodal: str | None) -> None:  # noqa: ANN001
-        for k in "ABCUVW":
-            if k in values:
-                v, w = values.pop(k)
-                if abs(v - modal.rotary[k]) > 1e-9:
-                    raise modal.err(b, w.pos, f"{k}{v:g}: motion of the {k} axis - a rotary "
-                                    "or extra axis is not a 2-D XY cutting program")
+        if not (_MOTION_LETTERS.intersection(values) or nonmodal in ("G28", "G30")):
+            return
+        for k in _ROTARY.intersection(values):
+            v, w = values.pop(k)
+            if abs(v - modal.rotary[k]) > 1e-9:
+                raise modal.err(b, w.pos, f"{k}{v:g}: motion of the {k} axis - a rotary "
+                                "or extra axis is not a 2-D XY cutting program")
         axes = {k: values.pop(k) for k in ("X", "Y", "Z") if k in values}
         arcw = {k: values.pop(k) for k in ("I", "J", "K", "R") if k in values}
         n_number = int(b.words[0].constant) if b.words and b.words[0].letter == "N" else None

@@ -15,6 +15,10 @@ from feeddrive.errors import InputError
 
 
 def _point(value: object, name: str) -> tuple[float, float]:
+    if type(value) is tuple and len(value) == 2:  # the common case, without numpy: fast
+        x, y = value
+        if type(x) is float and type(y) is float and math.isfinite(x) and math.isfinite(y):
+            return value  # type: ignore[return-value]
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:

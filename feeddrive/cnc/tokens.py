@@ -34,16 +34,23 @@ _CONTROLLER = re.compile(r"\$(?:\$|[A-Z#]|\d+=|$)|[?!~]$")
 _CHECKSUM = re.compile(r"\*\d+$")
 _MESSAGE_M = re.compile(r"(?:N\d+)?M11[78](?!\d)")
 _LETTERS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZ$")
+#: a block of plain words (no parameters, expressions, statements): read by one regex
+_SIMPLE = re.compile(r"(?:[A-NP-Z$][+-]?(?:\d+\.?\d*|\.\d+))+")
+_SIMPLE_WORD = re.compile(r"([A-NP-Z$])([+-]?(?:\d+\.?\d*|\.\d+))")
 
 
-@dataclasses.dataclass(frozen=True, slots=True)
 class Word:
     """One word: a letter (``"G"``, ``"X"``, ``"$"`` ...) and its value (a constant or an
-    expression), at index ``pos`` of the block's stripped text."""
+    expression), at index ``pos`` of the block's stripped text. (A plain slotted class:
+    programs have millions of words.)"""
 
-    letter: str
-    value: Node
-    pos: int
+    __slots__ = ("letter", "value", "pos")
+
+    def __init__(self, letter: str, value: Node, pos: int) -> None:
+        self.letter, self.value, self.pos = letter, value, pos
+
+    def __repr__(self) -> str:
+        return f"Word({self.letter!r}, {self.value!r}, {self.pos})"
 
     @property
     def constant(self) -> float | None:
@@ -72,7 +79,7 @@ class FanucStatement:
     pos: int
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
+@dataclasses.dataclass(kw_only=True, slots=True)
 class Block:
     """One tokenized source line (see the module docstring).
 
@@ -170,7 +177,17 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
     >>> [w.letter for w in b.words], b.words[2].constant, b.comments
     (['N', 'G', 'X', 'Y'], -0.5, ('cut', 'rest'))
     """
-    raw = text.rstrip("\r\n")
+    raw = text.rstrip("\r\n") if text.endswith(("\r", "\n")) else text
+    if "(" not in raw and ";" not in raw and ")" not in raw:  # the common case: fast path
+        code = raw.replace(" ", "").replace("\t", "").upper()
+        if code and _SIMPLE.fullmatch(code) and not code.startswith(
+                ("NIF", "NWHILE", "NGOTO", "NEND")):
+            words = []
+            at = 0  # the code is exactly its words: each starts where the last one ended
+            for letter, number in _SIMPLE_WORD.findall(code):
+                words.append(Word(letter, Const(float(number)), at))
+                at += 1 + len(number)
+            return Block(line=line, raw=raw, code=code, words=tuple(words))
     stripped, comments = _strip(raw, source, line)
     code = stripped.upper()
     if not code:
@@ -190,7 +207,7 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
     if m:  # Marlin M117/M118 <text>: the text is not G-code
         comments.append(raw[raw.upper().find("M11") + 4:].strip())
         code = code[:m.end()]
-    if _CHECKSUM.search(code):
+    if "*" in code and _CHECKSUM.search(code):
         code = _CHECKSUM.sub("", code)
     block = Block(line=line, raw=raw, code=code)
     try:
@@ -227,12 +244,12 @@ def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete:
             raise ExprError(f"unexpected {code[pos:pos + 10]!r} after 'o{label} {keyword}'",
                             pos)
         oword = OWord(label=label, keyword=keyword, args=tuple(args), pos=m.start())
-        return dataclasses.replace(block, words=tuple(words), oword=oword,
-                                   comments=tuple(comments), block_delete=block_delete)
+        return Block(line=block.line, raw=block.raw, code=code, words=tuple(words),
+                     oword=oword, comments=tuple(comments), block_delete=block_delete)
     fanuc, pos = _fanuc_statement(code, pos)
     if fanuc is not None and fanuc.kind != "if-then":
-        return dataclasses.replace(block, words=tuple(words), fanuc=fanuc,
-                                   comments=tuple(comments), block_delete=block_delete)
+        return Block(line=block.line, raw=block.raw, code=code, words=tuple(words),
+                     fanuc=fanuc, comments=tuple(comments), block_delete=block_delete)
     if code.startswith("O", pos) and pos + 1 < n and code[pos + 1].isdigit():
         i = pos + 1
         while i < n and code[i].isdigit():
@@ -265,9 +282,9 @@ def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete:
             raise
         words.append(Word(c, value, pos))
         pos = end
-    return dataclasses.replace(block, words=tuple(words), assignments=tuple(assignments),
-                               fanuc=fanuc, comments=tuple(comments),
-                               block_delete=block_delete, program_number=program_number)
+    return Block(line=block.line, raw=block.raw, code=code, words=tuple(words),
+                 assignments=tuple(assignments), fanuc=fanuc, comments=tuple(comments),
+                 block_delete=block_delete, program_number=program_number)
 
 
 def _bare(code: str, pos: int) -> bool:
