@@ -45,8 +45,8 @@ def main() -> None:
         for n in sizes:
             text = program(n, name)
             repeat = 3 if n <= 100_000 else 1
-            base = best(lambda: text.splitlines(), repeat)
-            t = best(lambda: parse_gcode(text, dialect="linuxcnc"), repeat)
+            base = best(text.splitlines, repeat)
+            t = best(lambda text=text: parse_gcode(text, dialect="linuxcnc"), repeat)
             per_line.append(t / n)
             print(f"{name:32s} {n:>9d} lines: {t:7.2f} s  {t / n * 1e6:6.2f} us/line  "
                   f"{t / base:8.0f}x splitlines (baseline {base * 1e3:.1f} ms)")

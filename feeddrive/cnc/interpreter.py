@@ -74,7 +74,7 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
             if not dialect.owords:
                 raise _dialect_err(source, b, f"o-word 'o{b.oword.label} {b.oword.keyword}'",
                                    dialect, "linuxcnc")
-            pc = _oword(b.oword, b, pc, flow, frames, repeat_left, params, lookup, source)
+            pc = _oword(b.oword, b, pc, blocks, flow, frames, repeat_left, params, source)
             continue
         if b.fanuc is not None and b.fanuc.kind != "if-then":
             if not dialect.fanuc_macros:
@@ -87,7 +87,7 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
             if _evaluate(b.fanuc.condition, lookup, b, source) == 0:
                 pc += 1
                 continue
-        if (b.assignments or _has_expressions(b)) and not dialect.parameters:
+        if (b.assignments or _has_expressions(b) or "[" in b.code) and not dialect.parameters:
             raise _dialect_err(source, b, "parameters and expressions", dialect, "linuxcnc")
         jump = modal.block(b)
         if modal.ended:
@@ -136,13 +136,17 @@ def _dialect_err(source: str, b: Block, what: str, dialect: Dialect, other: str)
 def _evaluate(node, lookup, b: Block, source: str) -> float:  # noqa: ANN001
     try:
         return node.evaluate(lookup)
+    except InputError:
+        raise  # already names the file and line (an undefined parameter)
     except ValueError as exc:
         raise InputError(f"{source} line {b.line}: {exc}") from None
 
 
-def _oword(o: OWord, b: Block, pc: int, flow: FlowIndex, frames: list[_Frame],
-           repeat_left: list[dict[int, int]], params: Parameters, lookup, source: str) -> int:  # noqa: ANN001
+def _oword(o: OWord, b: Block, pc: int, blocks: Sequence[Block], flow: FlowIndex,
+           frames: list[_Frame], repeat_left: list[dict[int, int]], params: Parameters,
+           source: str) -> int:
     kw = o.keyword
+    lookup = params.read
 
     def arg(k: int = 0) -> float:
         if len(o.args) <= k:
@@ -184,12 +188,10 @@ def _oword(o: OWord, b: Block, pc: int, flow: FlowIndex, frames: list[_Frame],
         return flow.start[pc]
     if kw == "do":
         return pc + 1
-    if kw in ("if", "elseif"):
-        if kw == "elseif" and pc in flow.end and _came_from_branch(pc):
-            pass
-        return pc + 1 if arg() != 0 else _next_true_branch(flow, flow.next_branch[pc])
-    if kw == "else":
-        return flow.end[pc] + 1  # reached by falling out of the branch above
+    if kw == "if":
+        return pc + 1 if arg() != 0 else _next_branch(blocks, flow, pc, params, source)
+    if kw in ("elseif", "else"):
+        return flow.end[pc] + 1  # reached by falling out of the branch above: to the endif
     if kw == "endif":
         return pc + 1
     if kw == "repeat":
@@ -206,24 +208,33 @@ def _oword(o: OWord, b: Block, pc: int, flow: FlowIndex, frames: list[_Frame],
     if kw in ("break", "continue"):
         loop = flow.start[pc]
         if kw == "continue":
-            return loop if b.oword and _is_loop_head(flow, loop) else loop + 1
+            # while: re-evaluate its condition; repeat: its next iteration (the repeat line
+            # counts down); do: the closing while's test
+            head = blocks[loop].oword
+            return flow.end[loop] if head is not None and head.keyword == "do" else loop
         repeat_left[-1].pop(loop, None)
         return flow.end[loop] + 1
     raise InputError(f"{source} line {b.line}: o-word keyword {kw!r} is not supported")
 
 
-def _came_from_branch(pc: int) -> bool:
-    return False
-
-
-def _is_loop_head(flow: FlowIndex, loop: int) -> bool:
-    return True
-
-
-def _next_true_branch(flow: FlowIndex, pc: int) -> int:
-    """Index to continue at when a branch's condition is false: the next elseif is evaluated
-    by the driver itself (it is an o-word line), an else's body or the endif follow."""
-    return pc if pc in flow.next_branch else pc + 1
+def _next_branch(blocks: Sequence[Block], flow: FlowIndex, pc: int, params: Parameters,
+                 source: str) -> int:
+    """Index to continue at when the condition of the ``if`` at ``pc`` is false: the body of
+    the first following ``elseif`` whose condition is true, else the body of the ``else``,
+    else the line after the ``endif``. (An ``elseif``/``else`` reached by falling out of a
+    branch body jumps to its ``endif`` instead.)"""
+    k = flow.next_branch[pc]
+    while True:
+        o = blocks[k].oword
+        if o is None or o.keyword != "elseif":
+            return k + 1  # the else's body, or after the endif
+        if not o.args:
+            raise InputError(f"{source} line {blocks[k].line}: o{o.label} elseif needs "
+                             "[condition]")
+        params.line = blocks[k].line
+        if _evaluate(o.args[0], params.read, blocks[k], source) != 0:
+            return k + 1
+        k = flow.next_branch[k]
 
 
 def _fanuc(st: FanucStatement, b: Block, pc: int, flow: FlowIndex, lookup, source: str) -> int:  # noqa: ANN001

@@ -124,6 +124,10 @@ class Modal(Words):
         where = f"{self.source} line {b.line}" + (f" column {col}" if col else "")
         return InputError(f"{where}: {msg}")
 
+    def _bare(self, exc: InputError, b: Block) -> str:
+        """The message of a parameter error without its "file line n: " (added again)."""
+        return str(exc).removeprefix(f"{self.source} line {b.line}: ")
+
     def mm(self, value: float) -> float:
         return value * MM_PER_INCH if self.inch else value
 
@@ -191,6 +195,8 @@ class Modal(Words):
         for w in b.words:
             try:
                 v = w.value.evaluate(lookup)
+            except InputError as exc:  # from the parameters: add the column
+                raise self.err(b, w.pos, self._bare(exc, b)) from None
             except ValueError as exc:
                 raise self.err(b, w.pos, f"{w.letter}: {exc}") from None
             if v != v or v in (float("inf"), float("-inf")):
@@ -227,6 +233,8 @@ class Modal(Words):
             try:
                 key = param.resolve(lookup)
                 self.params.set(key, node.evaluate(lookup))
+            except InputError as exc:
+                raise self.err(b, pos, self._bare(exc, b)) from None
             except ValueError as exc:
                 raise self.err(b, pos, str(exc)) from None
         return self._execute(b, values, gs, ms, mlist)

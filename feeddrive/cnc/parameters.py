@@ -20,11 +20,19 @@ from collections.abc import Mapping
 
 from feeddrive.errors import InputError
 
-__all__ = ["Parameters", "external_name"]
+__all__ = ["Parameters", "UndefinedParameter", "external_name"]
 
 G28_X, G30_X, G92_ON, G92_X, CS_NUMBER, CS_BASE = 5161, 5181, 5210, 5211, 5220, 5221
 TOOL, POS_X = 5400, 5420
 MAX_NUMBERED = 5602
+
+
+class UndefinedParameter(InputError, KeyError):
+    """Reading a named parameter that is not set: an :class:`InputError` for the program, a
+    :class:`KeyError` for ``EXISTS[#<name>]`` (which then reads 0)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
 
 
 def external_name(name: str) -> str:
@@ -77,11 +85,11 @@ class Parameters:
             return self.get(key)
         except KeyError:
             if isinstance(key, str) and key.startswith(("_hal[", "_ini[")):
-                raise InputError(
+                raise UndefinedParameter(
                     f"{self.source} line {self.line}: #<{key}> is read from the machine; "
                     f"give its value with --param '{key}=VALUE' or in the preset's "
                     "[cnc.params] table") from None
-            raise InputError(f"{self.source} line {self.line}: named parameter #<{key}> is "
+            raise UndefinedParameter(f"{self.source} line {self.line}: named parameter #<{key}> is "
                              "not defined (set it with #<name>=value first)") from None
 
     def set(self, key: int | str, value: float) -> None:

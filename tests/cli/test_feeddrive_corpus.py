@@ -33,7 +33,8 @@ def info(name, *extra):
 def test_qtplasmac_circles_with_parameters_loops_and_a_hal_feed():
     # #1 = 50, #2 = 3 iterations, radius #4 * #1 for #4 = 0.5, 1.0, 1.5: 25, 50, 75 mm
     p = info("qtplasmac_metric_circles.ngc", "--param", HAL)
-    assert p["dialect"] == "linuxcnc" and p["dialect_reason"] == "auto: G64 P (RS274/NGC) at line 10"
+    assert p["dialect"] == "linuxcnc"
+    assert p["dialect_reason"] == "auto: G64 P (RS274/NGC) at line 10"
     assert p["beam"]["kind"] == "spindle"
     assert p["beam_on_length_mm"] == pytest.approx(2 * math.pi * (25 + 50 + 75), abs=1e-9)
     assert p["n_arc"] == 3
