@@ -25,21 +25,32 @@ def _axes(ax: Any) -> Any:
 
 
 def _left_normals(sim: Any, sel: NDArray[np.intp]) -> NDArray[np.float64]:
-    """Left normal of the nearest element's direction of travel at each selected sample."""
+    """Left normal of the nearest element's direction of travel at each selected sample.
+
+    Vectorised over the samples through per-element tables (linear in samples + elements).
+    """
     moves = sim.plan.moves
-    el = sim.contour_element[sel]
-    out = np.empty((sel.size, 2))
-    for k in np.unique(el):
-        m = el == k
-        seg = moves[int(k)].move.segment
+    n = len(moves)
+    is_arc = np.zeros(n, dtype=bool)
+    centre = np.zeros((n, 2))
+    sign = np.ones(n)
+    left = np.zeros((n, 2))
+    for k, mv in enumerate(moves):
+        seg = mv.move.segment
         if isinstance(seg, Arc):
-            a = np.arctan2(sim.y_mm[sel][m] - seg.centre_mm[1], sim.x_mm[sel][m]
-                           - seg.centre_mm[0])
-            # tangent sign*(-sin, cos); left of it: sign*(-cos, -sin)
-            out[m] = seg.sign * np.column_stack([-np.cos(a), -np.sin(a)])
+            is_arc[k], centre[k], sign[k] = True, seg.centre_mm, seg.sign
         else:
             u = seg.direction_vector
-            out[m] = (-u[1], u[0])
+            left[k] = (-u[1], u[0])
+    el = sim.contour_element[sel]
+    out = left[el]
+    arc = is_arc[el]
+    if arc.any():
+        i = np.flatnonzero(arc)
+        e = el[i]
+        a = np.arctan2(sim.y_mm[sel][i] - centre[e, 1], sim.x_mm[sel][i] - centre[e, 0])
+        # tangent sign*(-sin, cos); left of it: sign*(-cos, -sin)
+        out[i] = sign[e][:, None] * np.column_stack([-np.cos(a), -np.sin(a)])
     return out
 
 
