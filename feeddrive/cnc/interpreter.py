@@ -13,7 +13,6 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from feeddrive.cnc.dialect import Dialect
-from feeddrive.cnc.expr import Const
 from feeddrive.cnc.flow import FlowIndex
 from feeddrive.cnc.modal import Modal
 from feeddrive.cnc.parameters import Parameters
@@ -87,7 +86,7 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
             if _evaluate(b.fanuc.condition, lookup, b, source) == 0:
                 pc += 1
                 continue
-        if (b.assignments or _has_expressions(b) or "[" in b.code) and not dialect.parameters:
+        if not dialect.parameters and (b.assignments or "[" in b.code or _has_expressions(b)):
             raise _dialect_err(source, b, "parameters and expressions", dialect, "linuxcnc")
         jump = modal.block(b)
         if modal.ended:
@@ -125,7 +124,7 @@ def _first_is_percent(blocks: Sequence[Block]) -> bool:
 
 
 def _has_expressions(b: Block) -> bool:
-    return any(not isinstance(w.value, Const) for w in b.words)
+    return any(type(w.value) is not float for w in b.words)
 
 
 def _dialect_err(source: str, b: Block, what: str, dialect: Dialect, other: str) -> InputError:

@@ -115,6 +115,7 @@ class Modal(Words):
         self.ended = False
         self.end_reason = ""
         self.laser_mode = True
+        self._offset: tuple[float, float, float] | None = None
         params.computed = self._computed
         self._sync_params()
 
@@ -132,9 +133,14 @@ class Modal(Words):
         return value * MM_PER_INCH if self.inch else value
 
     def offset(self) -> tuple[float, float, float]:
-        o = self.origins[self.cs]
-        g = self.g92 if self.g92_on else (0.0, 0.0, 0.0)
-        return (o[0] + g[0] + self.g52[0], o[1] + g[1] + self.g52[1], o[2] + g[2] + self.g52[2])
+        """Work -> machine offset: the G54-G59.3 origin + G92 (when on) + G52 [mm]."""
+        off = self._offset
+        if off is None:  # recomputed after a change of offsets (_sync_params)
+            o = self.origins[self.cs]
+            g = self.g92 if self.g92_on else (0.0, 0.0, 0.0)
+            off = self._offset = (o[0] + g[0] + self.g52[0], o[1] + g[1] + self.g52[1],
+                                  o[2] + g[2] + self.g52[2])
+        return off
 
     def _computed(self, name: str) -> float | None:
         off = self.offset()
@@ -152,6 +158,7 @@ class Modal(Words):
         return values.get(name)
 
     def _sync_params(self) -> None:
+        self._offset = None
         p = self.params.numbered
         for k, v in enumerate(self.stored["G28"]):
             p[P.G28_X + k] = v
@@ -193,14 +200,16 @@ class Modal(Words):
         ms: dict[str, tuple[str, Word]] = {}
         mlist: list[tuple[str, Word]] = []
         for w in b.words:
-            try:
-                v = w.value.evaluate(lookup)
-            except InputError as exc:  # from the parameters: add the column
-                raise self.err(b, w.pos, self._bare(exc, b)) from None
-            except ValueError as exc:
-                raise self.err(b, w.pos, f"{w.letter}: {exc}") from None
-            if v != v or v in (float("inf"), float("-inf")):
-                raise self.err(b, w.pos, f"{w.letter} value is not a finite number")
+            v = w.value
+            if type(v) is not float:
+                try:
+                    v = v.evaluate(lookup)
+                except InputError as exc:  # from the parameters: add the column
+                    raise self.err(b, w.pos, self._bare(exc, b)) from None
+                except ValueError as exc:
+                    raise self.err(b, w.pos, f"{w.letter}: {exc}") from None
+                if v != v or v in (float("inf"), float("-inf")):
+                    raise self.err(b, w.pos, f"{w.letter} value is not a finite number")
             if w.letter == "G":
                 code = code_of("G", v)
                 if code in _G_REFUSED:

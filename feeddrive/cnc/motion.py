@@ -94,17 +94,24 @@ class Motion:
             self.warn("rapid-beam-on", "G0 with the beam on: the rapid move cuts (grbl and "
                       "Marlin laser modes switch the beam off for G0)", line)
         off = modal.offset()
-        fields = dict(feed_mm_min=feed, rapid=rapid, beam_on=beam,
-                      exact_stop=modal.exact_stop or exact_once,
-                      tolerance_mm=None if modal.exact_stop else modal.tolerance_mm,
-                      power=modal.power, line=line, n_number=n_number,
-                      z_mm=self.position[2] if self.z_given else None,
-                      offset_mm=(off[0], off[1]), comp_radius_mm=self.comp_radius)
+        exact = modal.exact_stop
         if self.comp_side is not None and self.comp_radius > 0:
+            fields = dict(feed_mm_min=feed, rapid=rapid, beam_on=beam,
+                          exact_stop=exact or exact_once,
+                          tolerance_mm=None if exact else modal.tolerance_mm,
+                          power=modal.power, line=line, n_number=n_number,
+                          z_mm=self.position[2] if self.z_given else None,
+                          offset_mm=(off[0], off[1]), comp_radius_mm=self.comp_radius)
             self.span.append(("move", seg, fields, end_mm))
             return
-        self.items.append(Move(segment=seg, **fields))
-        self._check_travel(seg, line)
+        self.items.append(Move(segment=seg, feed_mm_min=feed, rapid=rapid, beam_on=beam,
+                               exact_stop=exact or exact_once,
+                               tolerance_mm=None if exact else modal.tolerance_mm,
+                               power=modal.power, line=line, n_number=n_number,
+                               z_mm=self.position[2] if self.z_given else None,
+                               offset_mm=(off[0], off[1]), comp_radius_mm=0.0))
+        if self.travel is not None:
+            self._check_travel(seg, line)
         self.tool = seg.end_mm
 
     def dwell(self, modal, seconds: float, line: int) -> None:  # noqa: ANN001

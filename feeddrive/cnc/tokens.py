@@ -46,7 +46,7 @@ class Word:
 
     __slots__ = ("letter", "value", "pos")
 
-    def __init__(self, letter: str, value: Node, pos: int) -> None:
+    def __init__(self, letter: str, value: float | Node, pos: int) -> None:
         self.letter, self.value, self.pos = letter, value, pos
 
     def __repr__(self) -> str:
@@ -55,7 +55,8 @@ class Word:
     @property
     def constant(self) -> float | None:
         """The value if it is a plain number, else None."""
-        return self.value.value if isinstance(self.value, Const) else None
+        v = self.value
+        return v if type(v) is float else None
 
 
 @dataclasses.dataclass(frozen=True, slots=True)
@@ -185,7 +186,7 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
             words = []
             at = 0  # the code is exactly its words: each starts where the last one ended
             for letter, number in _SIMPLE_WORD.findall(code):
-                words.append(Word(letter, Const(float(number)), at))
+                words.append(Word(letter, float(number), at))
                 at += 1 + len(number)
             return Block(line=line, raw=raw, code=code, words=tuple(words))
     stripped, comments = _strip(raw, source, line)
@@ -229,7 +230,7 @@ def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete:
         while i < n and (code[i].isdigit() or code[i] == "."):
             i += 1
         if i > pos + 1:
-            words.append(Word("N", Const(float(code[pos + 1:i])), pos))
+            words.append(Word("N", float(code[pos + 1:i]), pos))
             pos = i
     m = _OWORD.match(code, pos)
     if m:
@@ -280,7 +281,7 @@ def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete:
             if exc.pos == pos + 1 and str(exc).startswith("a value is expected"):
                 raise ExprError(f"letter {c} without a value", pos) from None
             raise
-        words.append(Word(c, value, pos))
+        words.append(Word(c, value.value if type(value) is Const else value, pos))
         pos = end
     return Block(line=block.line, raw=block.raw, code=code, words=tuple(words),
                  assignments=tuple(assignments), fanuc=fanuc, comments=tuple(comments),

@@ -138,7 +138,8 @@ def test_owords_and_controller_lines():
 def _value(text, params=None):
     params = params or {}
     b = tokenize_line(f"X{text}")
-    return b.words[0].value.evaluate(lambda k: params[k])
+    w = b.words[0]
+    return w.constant if w.constant is not None else w.value.evaluate(lambda k: params[k])
 
 
 def test_functions_and_precedence_follow_the_linuxcnc_manual():
