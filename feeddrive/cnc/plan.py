@@ -24,14 +24,16 @@ Junction speed between two moves (their end and start speeds are equal):
 
 * 0 after a move with exact stop (G61 or G9), before and after a rapid move, where the
   beam switches, around a dwell, at the start and the end of the program;
-* G64 without P (the default, Fanuc cutting mode): ``min(v_max)`` of the two moves -
-  the feed is kept through the corner, the servo lag rounds it (the thesis's
-  continuous mode, figs. 4.35-4.39);
-* G64 P tol: the speed of a circle of radius ``r`` blending the corner at distance ``tol``
-  from its vertex, ``v^2 = a r``, ``r = tol sin(phi/2) / (1 - sin(phi/2))`` (phi: the
-  inner angle, pi - turning angle; ``a``: the smaller acceleration of the two moves) -
-  the junction-deviation rule of GRBL. The reference path itself keeps the sharp corner.
-  Tangent junctions (turn under 1e-6 rad) are never slowed.
+* otherwise the corner model of the machine (``Limits.corners``,
+  :mod:`feeddrive.cnc.corners`): by default (``keep``) ``min(v_max)`` of the two moves
+  under G64 without P - the feed is kept through the corner, the servo lag rounds it (the
+  thesis's continuous mode, figs. 4.35-4.39) - and under G64 P tol the speed of a circle
+  of radius ``r`` blending the corner at distance ``tol`` from its vertex, ``v^2 = a r``,
+  ``r = tol sin(phi/2) / (1 - sin(phi/2))`` (phi: the inner angle, pi - turning angle;
+  ``a``: the smaller acceleration of the two moves); or LinuxCNC's blends, grbl's
+  junction deviation, a Fanuc-type speed-step rule, with a look-ahead window. The
+  reference path itself keeps the sharp corner. Tangent junctions (turn under 1e-6 rad)
+  are never slowed.
 
 The profile: backward and forward passes make every move's exit speed reachable from
 its entry speed with its acceleration over its length; each move is then a trapezoid
@@ -49,6 +51,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from feeddrive.cnc.arc import Arc
+from feeddrive.cnc.corners import CornerModel
 from feeddrive.cnc.gcode import Dwell, Move, Program
 from feeddrive.cnc.path import Line
 from feeddrive.errors import InputError
@@ -68,6 +71,8 @@ class Limits:
         Rapid traverse and maximum cutting feed of each axis.
     rapid_accel_mm_s2, cutting_accel_mm_s2 : (x, y) mm/s^2
         Acceleration in rapid and in cutting moves.
+    corners : CornerModel
+        The controller's corner rule and look-ahead window (:mod:`feeddrive.cnc.corners`).
     source : str
         Where they came from (preset name).
     """
@@ -76,6 +81,7 @@ class Limits:
     cutting_mm_min: tuple[float, float]
     rapid_accel_mm_s2: tuple[float, float]
     cutting_accel_mm_s2: tuple[float, float]
+    corners: CornerModel = CornerModel()
     source: str = ""
 
     def __post_init__(self) -> None:
@@ -98,13 +104,15 @@ class Limits:
             cutting_mm_min=tuple(ld.cutting_feed_mm_min for ld in loads),
             rapid_accel_mm_s2=tuple(ld.rapid_accel_m_s2 * 1000.0 for ld in loads),
             cutting_accel_mm_s2=tuple(ld.cutting_accel_m_s2 * 1000.0 for ld in loads),
+            corners=getattr(machine, "lookahead", None) or CornerModel(),
             source=getattr(machine, "name", ""),
         )
 
     def to_dict(self) -> dict:
         """JSON-safe form."""
-        return {f.name: (list(getattr(self, f.name)) if f.name != "source"
-                         else self.source) for f in dataclasses.fields(self)}
+        out = {f.name: list(getattr(self, f.name)) for f in dataclasses.fields(self)
+               if f.name not in ("source", "corners")}
+        return {**out, "corners": self.corners.to_dict(), "source": self.source}
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -245,36 +253,6 @@ def _limits_of(move: Move, lim: Limits) -> tuple[float, str, float]:
     return v, by, a
 
 
-def corner_speed_mm_s(turn_rad: float, *, tolerance_mm: float, accel_mm_s2: float) -> float:
-    """Largest speed through a corner that a blend within ``tolerance_mm`` allows [mm/s].
-
-    Parameters
-    ----------
-    turn_rad : float
-        Change of direction at the corner [rad] (0: straight on, pi: reversal).
-    tolerance_mm : float
-        Allowed distance of the blend from the corner's vertex [mm].
-    accel_mm_s2 : float
-        Centripetal acceleration allowed [mm/s^2].
-
-    Returns
-    -------
-    float
-        ``sqrt(a r)`` with ``r = tol sin(phi/2) / (1 - sin(phi/2))``, ``phi = pi - turn``.
-
-    Examples
-    --------
-    >>> round(corner_speed_mm_s(math.pi / 2, tolerance_mm=0.01, accel_mm_s2=250.0), 4)
-    2.4567
-    """
-    s = math.cos(turn_rad / 2.0)  # sin(phi/2)
-    if s >= 1.0:
-        return math.inf
-    if s <= 0.0:
-        return 0.0
-    return math.sqrt(accel_mm_s2 * tolerance_mm * s / (1.0 - s))
-
-
 def plan_program(program: Program, limits: Limits | Any, *,
                  in_position_s: float = 0.0,
                  waits_s: dict[int, float] | None = None) -> Plan:
@@ -330,6 +308,7 @@ def plan_program(program: Program, limits: Limits | Any, *,
     moves = program.moves
     if not moves:
         raise InputError(f"{program.source}: the program has no XY moves to plan")
+    corners = limits.corners
     n = len(moves)
     vmax = np.empty(n)
     acc = np.empty(n)
@@ -356,14 +335,20 @@ def plan_program(program: Program, limits: Limits | Any, *,
         if (stop_after[i - 1] or a_m.exact_stop or a_m.rapid or b_m.rapid
                 or a_m.beam_on != b_m.beam_on):
             continue
-        v = min(vmax[i - 1], vmax[i])
         _, t_out = _tangents(a_m.segment)
         t_in, _ = _tangents(b_m.segment)
-        turn = math.acos(max(-1.0, min(1.0, float(np.dot(t_out, t_in)))))
-        if turn > _TANGENT_RAD and a_m.tolerance_mm is not None:
-            v = min(v, corner_speed_mm_s(turn, tolerance_mm=a_m.tolerance_mm,
-                                         accel_mm_s2=min(acc[i - 1], acc[i])))
-        junction[i] = v
+        junction[i] = corners.speed((float(t_out[0]), float(t_out[1])),
+                                    (float(t_in[0]), float(t_in[1])),
+                                    v_limit=min(vmax[i - 1], vmax[i]),
+                                    accel_mm_s2=min(acc[i - 1], acc[i]),
+                                    tolerance_mm=a_m.tolerance_mm,
+                                    lengths_mm=(length[i - 1], length[i]))
+    if corners.window_blocks:  # a move's entry must stop the axes within the window
+        ahead = np.concatenate([[0.0], np.cumsum(length)])
+        w = corners.window_blocks
+        for i in range(n):
+            dist = ahead[min(i + w, n)] - ahead[i]
+            junction[i] = min(junction[i], math.sqrt(2 * acc[i] * dist))
 
     # backward pass: entry of each move reachable down to its exit
     for i in range(n - 1, -1, -1):

@@ -15,7 +15,13 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from feeddrive.commands.program import gcode_options, in_position_option, read_program
+from feeddrive.commands.program import (
+    gcode_options,
+    in_position_option,
+    lookahead_option,
+    read_program,
+    with_lookahead,
+)
 from metro.atomic import check_new_output
 from metro.clikit import json_option, out_options, progress_wanted
 from metro.output import emit
@@ -168,6 +174,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
               help="Verdict: exit 1 when the contour error of the cut exceeds this [µm] "
                    "anywhere (the features out of tolerance are listed).")
 @gcode_options
+@lookahead_option
 @in_position_option
 @click.option("--in-position-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
               help="In-position check after each rapid move before a feed move: wait until "
@@ -181,14 +188,15 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             split: str, substeps: int, magnification: float | None,
             tolerance_um: float | None,
             dialect: str, beam: Any, params: dict, kerf_mm: float | None,
-            dwell_p_units: str | None, in_position_s: float, in_position_um: float | None,
+            dwell_p_units: str | None, lookahead: str, in_position_s: float,
+            in_position_um: float | None,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.cnc.plan import plan_program
     from feeddrive.cnc.reference import sample_plan
     from feeddrive.studies.program import feature_table, simulate_program
 
     check_new_output(out_dir, overwrite)  # fail before the simulation runs
-    machine = load(preset, overrides)
+    machine = with_lookahead(load(preset, overrides), lookahead)
     program = read_program(program_file, machine, dialect=dialect, beam=beam, params=params,
                            kerf_mm=kerf_mm, dwell_p_units=dwell_p_units)
     sx = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,

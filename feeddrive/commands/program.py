@@ -71,6 +71,31 @@ def gcode_options(func: Any) -> Any:
     return func
 
 
+LOOKAHEAD = ("preset", "keep", "linuxcnc", "junction-deviation", "angle")  # = corners.MODELS
+
+
+def lookahead_option(func: Any) -> Any:
+    """``--lookahead MODEL``: the corner rule of the feed planning (else the preset's)."""
+    return click.option(
+        "--lookahead", type=click.Choice(LOOKAHEAD), default="preset", show_default=True,
+        help="Corner rule of the feed planning: keep (feed kept through corners, G64 P "
+             "blends), linuxcnc (blend arcs within G64 P), junction-deviation (grbl $11), "
+             "angle (Fanuc-type speed step per axis); preset: the preset's [cnc.lookahead]."
+    )(func)
+
+
+def with_lookahead(machine: Any, model: str) -> Any:
+    """The machine with its corner model's ``model`` replaced (``preset``: unchanged)."""
+    if model == "preset":
+        return machine
+    import dataclasses
+
+    from feeddrive.cnc.corners import CornerModel
+
+    base = machine.lookahead or CornerModel()
+    return dataclasses.replace(machine, lookahead=dataclasses.replace(base, model=model))
+
+
 def in_position_option(func: Any) -> Any:
     """``--in-position-s S``: wait after each rapid move before a feed move."""
     return click.option(
@@ -150,14 +175,15 @@ def command() -> None:
 @click.argument("program_file", metavar="PART.nc")
 @preset_options
 @gcode_options
+@lookahead_option
 @in_position_option
 @json_option
 def info(program_file: str, preset: str, overrides: tuple[str, ...], dialect: str, beam: Any,
-         params: dict, kerf_mm: float | None, dwell_p_units: str | None,
+         params: dict, kerf_mm: float | None, dwell_p_units: str | None, lookahead: str,
          in_position_s: float, as_json: bool) -> None:
     from feeddrive.cnc.plan import plan_program
 
-    machine = load(preset, overrides)
+    machine = with_lookahead(load(preset, overrides), lookahead)
     program = read_program(program_file, machine, dialect=dialect, beam=beam, params=params,
                            kerf_mm=kerf_mm, dwell_p_units=dwell_p_units)
     plan = plan_program(program, machine, in_position_s=in_position_s)

@@ -90,6 +90,8 @@ class Machine:
     kerf_table_mm: Mapping[int, float] = dataclasses.field(default_factory=dict)
     #: the stored G28/G30 position, machine coordinates [mm] (``[cnc] home_mm``)
     home_mm: tuple[float, float] = (0.0, 0.0)
+    #: the CNC's corner rule and look-ahead (``[cnc.lookahead]``, feeddrive.cnc.corners)
+    lookahead: Any = None
 
     def __post_init__(self) -> None:
         if not self.axes:
@@ -367,6 +369,21 @@ def _program_setup(cnc_doc: dict[str, Any], source: str) -> dict[str, Any]:
             raise InputError(f"{source}: [cnc.kerf] {k}: kerf width must be >= 0 mm")
         table[int(key)] = width
     out["kerf_table_mm"] = table
+    lookahead = cnc_doc.pop("lookahead", None)
+    if lookahead is not None:
+        if not isinstance(lookahead, dict):
+            raise InputError(f"{source}: [cnc.lookahead] must be a table (model = ...)")
+        from feeddrive.cnc.corners import CornerModel
+
+        fields = {f.name for f in dataclasses.fields(CornerModel)}
+        unknown = sorted(set(lookahead) - fields)
+        if unknown:
+            raise InputError(f"{source}: [cnc.lookahead] unknown key {unknown[0]!r} (valid: "
+                             f"{', '.join(sorted(fields))})")
+        try:
+            out["lookahead"] = CornerModel(**lookahead)
+        except InputError as exc:
+            raise InputError(f"{source}: [cnc.lookahead] {exc}") from None
     if "home_mm" in cnc_doc:
         home = cnc_doc.pop("home_mm")
         if not (isinstance(home, list) and len(home) == 2):

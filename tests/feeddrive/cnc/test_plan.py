@@ -7,8 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from feeddrive.cnc.corners import corner_speed_mm_s
 from feeddrive.cnc.gcode import parse_gcode
-from feeddrive.cnc.plan import Limits, corner_speed_mm_s, plan_program
+from feeddrive.cnc.plan import Limits, plan_program
 from feeddrive.cnc.reference import sample_plan
 from feeddrive.errors import InputError
 from feeddrive.machine.params import load_machine
