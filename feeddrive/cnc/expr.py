@@ -203,7 +203,10 @@ def _number(text: str, pos: int) -> tuple[Const, int] | None:
     m = _NUMBER.match(text, pos)
     if m is None:
         return None
-    return Const(float(m.group())), m.end()
+    value = float(m.group())
+    if not math.isfinite(value):
+        raise ExprError("a number with more digits than a float can hold", pos)
+    return Const(value), m.end()
 
 
 def parse_value(text: str, pos: int) -> tuple[Node, int]:

@@ -102,6 +102,9 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
     if frames:
         raise InputError(f"{source}: the program ended inside a subroutine called at line "
                          f"{blocks[frames[-1].return_pc - 1].line}")
+    if not any(b.percent for b in blocks):
+        modal.mo.warn("no-program-end", "the program ends without M2, M30 or '%': a "
+                      "truncated file? (grbl and Marlin programs often end so)", None)
     modal.end(None, "end of file")
 
 

@@ -25,6 +25,10 @@ from feeddrive.errors import InputError
 __all__ = ["Modal", "MM_PER_INCH"]
 
 MM_PER_INCH = 25.4
+#: smallest feed taken as a feed (program units/min); limits of a coordinate and a dwell
+MIN_FEED = 1e-3
+MAX_COORDINATE_MM = 1e6
+MAX_DWELL_S = 86400.0
 
 # G codes by modal group (LinuxCNC manual, "Modal groups"); Fanuc's G9 and G52 added.
 _G_GROUP = {
@@ -258,6 +262,9 @@ class Modal(Words):
             f, w = values.pop("F")
             if f < 0:
                 raise self.err(b, w.pos, f"F{f:g}: feed must be >= 0")
+            if 0 < f < MIN_FEED:
+                raise self.err(b, w.pos, f"F{f:g}: a feed below {MIN_FEED:g} per minute never "
+                               "ends a move; check the number")
             self._need_units(b)
             self.feed = f if self.inverse_time else self.mm(f)
         elif self.inverse_time and "motion" in gs and gs["motion"][0] in ("G1", "G2", "G3"):

@@ -83,6 +83,9 @@ class Words:
         if v < 0:
             raise self.err(b, w.pos, f"G4 {k}{v:g}: dwell must be >= 0")
         seconds = v / 1000.0 if (k == "P" and self.dwell_p_units == "ms") else v
+        if seconds > 86400.0:
+            raise self.err(b, w.pos, f"G4 {k}{v:g}: a dwell of {seconds:.6g} s is longer "
+                           "than a day; check the number and its unit (--dwell-p-units)")
         if k == "P" and self.dwell_p_note:
             self.mo.warn("dwell-p-units", f"G4 P read in {self.dwell_p_units}: the "
                          f"{self.dialect.name} dialect ({self.dwell_p_note}); give --dialect "

@@ -208,6 +208,10 @@ class Motion:
                 target[i] = modal.mm(v) + off[i]
         if "Z" in axes:
             self.z_given = True
+        if max(abs(target[0]), abs(target[1]), abs(target[2])) > 1e6:
+            k, (v, w) = next(iter(axes.items()))
+            raise modal.err(b, w.pos, f"{k}{v:g}: a position beyond 1000 m is not a machine "
+                            "coordinate; check the number and the units (G20/G21)")
         rapid = code == "G0"
         if code in ("G0", "G1") and arcw:
             w = next(iter(arcw.values()))[1]

@@ -19,6 +19,7 @@ Errors raise :class:`~feeddrive.errors.InputError` naming file, line and column.
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 
 from feeddrive.cnc.expr import Const, ExprError, Node, Param, parse_expression, parse_value
@@ -188,6 +189,11 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
             for letter, number in _SIMPLE_WORD.findall(code):
                 words.append(Word(letter, float(number), at))
                 at += 1 + len(number)
+            if len(code) > 300 and not all(math.isfinite(w.value) for w in words):
+                b = Block(line=line, raw=raw, code=code)
+                w = next(w for w in words if not math.isfinite(w.value))
+                raise InputError(f"{_where(source, line, b.column(w.pos))}: {w.letter} has more "
+                                 "digits than a float can hold")
             return Block(line=line, raw=raw, code=code, words=tuple(words))
     stripped, comments = _strip(raw, source, line)
     code = stripped.upper()

@@ -55,7 +55,7 @@ def test_info_text_and_warnings_on_stderr(tmp_path):
     result = run("program", "info", str(f))
     assert result.exit_code == 0
     assert "w.nc: 1 moves (0 rapid, 1 line, 0 arc)" in result.stdout
-    assert "time estimate" in result.stdout and "1 warning(s)" in result.stdout
+    assert "time estimate" in result.stdout and "2 warning(s)" in result.stdout
     assert "dialect linuxcnc (auto: no dialect-specific words (RS274/NGC))" in result.stdout
     assert "feeddrive: warning: w.nc line 1: no G20/G21 before the first dimension" in \
         result.stderr

@@ -17,7 +17,18 @@ TOL = 1e-9  # mm: exact arithmetic up to float rounding of a few operations
 
 
 def codes(program):
-    return [p.code for p in program.problems]
+    """Problem codes; the short snippets here end without M2 (tested on its own below)."""
+    return [p.code for p in program.problems if p.code != "no-program-end"]
+
+
+def test_a_program_without_its_end_is_said_to_be_truncated():
+    # rs274 refuses such a file ("File ended with no percent sign or program end"); a
+    # truncated download looks just like it: read, with a warning
+    cut = parse_gcode("G21 G1 X1 F100\nG1 X2\n")
+    assert [p.code for p in cut.problems] == ["no-program-end"]
+    for ending in ("M2\n", "M30\n"):
+        assert parse_gcode("G21 G1 X1 F100\n" + ending).problems == ()
+    assert parse_gcode("%\nG21 G1 X1 F100\n%\n").problems == ()
 
 
 def test_lines_arcs_and_full_circle_lengths():
@@ -180,6 +191,12 @@ def test_arc_end_slightly_off_its_circle_keeps_the_centre_and_closes_by_a_chord(
     ("o<x> call\n", "line 1", "o<x> call: no 'o<x> sub' in this file"),
     ("G52 X1\n", "line 1", "G52 (local coordinate system) is Fanuc's; use --dialect fanuc"),
     ("#1=2\n", "line 1", "parameters and expressions is not part of the grbl dialect"),
+    # hardening: numbers no machine can run (issue: dwell 1e308, feed 1e-321, moves of 1e308)
+    ("G21 G4 P90000\n", "line 1 column 8", "a dwell of 90000 s is longer than a day"),
+    ("G21 G1 X1 F0.0000001\n", "line 1 column 11", "F1e-07: a feed below 0.001 per minute"),
+    ("G21 G0 X" + "9" * 400 + "\n", "line 1 column 8", "X has more digits than a float"),
+    ("G21 G0 X[" + "9" * 400 + "]\n", "line 1 column 10", "more digits than a float can"),
+    ("G21 G0 X2000000\n", "line 1 column 8", "X2e+06: a position beyond 1000 m is not"),
 ])
 def test_refused_programs_name_file_line_column(text, where, fragment):
     dialect = "grbl" if "grbl" in fragment else "linuxcnc" if "Fanuc's" in fragment else "auto"

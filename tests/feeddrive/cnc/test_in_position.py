@@ -19,7 +19,7 @@ from feeddrive.studies.program import feature_table, simulate_program
 
 KP = 2730.7
 # a rapid of 100 mm along X, then the cut starts at once (no pierce dwell)
-PROGRAM = "G21 G90 G0 X100\nM3 S1\nG1 X110 F2000\nM5\nG0 X0 Y50\nG4 P0.3\nG1 Y60\nM5\n"
+PROGRAM = "G21 G90 G0 X100\nM3 S1\nG1 X110 F2000\nM5\nG0 X0 Y50\nG4 P0.3\nG1 Y60\nM5\nM2\n"
 
 
 @pytest.fixture(scope="module")
