@@ -20,7 +20,8 @@ from metro.output import emit
 
 SCHEMA = "feeddrive.analyze/1"
 UNITS = {"damping_ratio": "1", "loop_damping_ratio": "1", "gain_margin": "1",
-         "poles": "rad/s [re, im]", "kp": "bit/mm", "kd": "Kd*Kc V per (1 mm / 10 ms)",
+         "poles": "rad/s [re, im]", "poles_z": "1 [re, im]", "kp": "bit/mm",
+         "kd": "Kd*Kc V per (1 mm / 10 ms)",
          "kff": "bit/V"}
 
 
@@ -56,7 +57,17 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"  step: overshoot {_num(a['overshoot_percent'], '.2f')} %, rise "
         f"{_num(a['rise_time_s'] * 1e3)} ms, settling (2 %) {_num(a['settling_time_s'] * 1e3)}"
         " ms",
-    ]
+        f"  loop: {a['loop']}",
+    ] + _approximation_lines(a.get("continuous_approximation"))
+
+
+def _approximation_lines(c: dict[str, Any] | None) -> list[str]:
+    if not c:
+        return []
+    return [f"  continuous approximation (no sampling): phase margin "
+            f"{_num(c['phase_margin_deg'])} deg, gain margin {_num(c['gain_margin_db'])} dB, "
+            f"overshoot {_num(c['overshoot_percent'], '.2f')} %, damping "
+            f"{_num(c['damping_ratio'], '.4f')}"]
 
 
 @click.command(name="analyze", help=(
@@ -67,8 +78,12 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @preset_options
 @axis_option
 @controller_options
+@click.option("--continuous", is_flag=True, default=False,
+              help="Analyse the continuous approximation instead of the sampled loop the "
+                   "simulator runs (the CNC law every Ts behind a zero-order hold).")
 @click.option("--delay/--no-delay", default=False, show_default=True,
-              help="Add a pure delay of one CNC period Ts (Pade approximation).")
+              help="Continuous approximation only: add a pure delay of one CNC period Ts "
+                   "(Pade approximation).")
 @click.option("--pade-order", type=click.IntRange(1, 10), default=3, show_default=True,
               help="Order of the Pade approximation of the delay.")
 @inertia_option("motor")
@@ -76,8 +91,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @out_options
 def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
             kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
-            ff_percent: float | None, delay: bool, pade_order: int, inertia: str,
-            as_json: bool, out_dir: Any, overwrite: bool) -> None:
+            ff_percent: float | None, continuous: bool, delay: bool, pade_order: int,
+            inertia: str, as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.drive import model
     from feeddrive.machine import derived, units
 
@@ -85,7 +100,7 @@ def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None
     ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                          ff_percent=ff_percent)
     drive = model.drive_model(machine, axis, delay=delay, pade_order=pade_order,
-                              inertia=inertia, **ctl)
+                              inertia=inertia, sampled=not continuous, **ctl)
     result = model.analyze(drive)
     panel = units.gains_to_panel(drive.gains, kc_v_per_bit=derived.kc_v_per_bit(machine.dac),
                                  umax_v=machine.dac.umax_v,

@@ -54,6 +54,10 @@ class DriveModel:
     delay_s: float = 0.0
     pade_order: int = 3
     inertia: str = "motor"
+    #: sampling period of the digital position loop [s]; 0: the continuous approximation
+    ts_s: float = 0.0
+    #: computation delay of the controller in whole periods (the simulator's L)
+    delay_periods: int = 0
 
     def __post_init__(self) -> None:
         for name in ("k1_rad_per_v_s", "tau_s", "kg_m_per_rad"):
@@ -62,6 +66,11 @@ class DriveModel:
                 raise InputError(f"{name}: expected a positive number, got {v!r}")
         if not (math.isfinite(self.delay_s) and self.delay_s >= 0):
             raise InputError(f"delay_s: expected a number >= 0, got {self.delay_s!r}")
+        if not (math.isfinite(self.ts_s) and self.ts_s >= 0):
+            raise InputError(f"ts_s: expected a period >= 0, got {self.ts_s!r}")
+        if not (isinstance(self.delay_periods, int) and 0 <= self.delay_periods <= 100):
+            raise InputError(f"delay_periods: expected an integer 0..100, "
+                             f"got {self.delay_periods!r}")
         if not (isinstance(self.pade_order, int) and 1 <= self.pade_order <= 10):
             raise InputError(f"pade_order: expected an integer from 1 to 10, "
                              f"got {self.pade_order!r}")
@@ -79,15 +88,20 @@ class DriveModel:
         return {"axis": self.axis, "k1_rad_per_v_s": self.k1_rad_per_v_s, "tau_s": self.tau_s,
                 "kg_m_per_rad": self.kg_m_per_rad, **self.gains.to_dict(),
                 "kv_per_s": self.kv_per_s, "delay_s": self.delay_s,
-                "pade_order": self.pade_order, "inertia": self.inertia}
+                "pade_order": self.pade_order, "inertia": self.inertia, "ts_s": self.ts_s,
+                "delay_periods": self.delay_periods}
 
 
 def drive_model(machine: Machine, axis: str, *, kp: float | None = None,
                 kd: float | None = None, kff: float | None = None, delay: bool = False,
-                pade_order: int = 3, inertia: str = "motor") -> DriveModel:
+                pade_order: int = 3, inertia: str = "motor", sampled: bool = False,
+                delay_periods: int = 0) -> DriveModel:
     """Build the :class:`DriveModel` of ``axis`` (panel kp/kd/kff override the preset).
 
-    ``delay=True`` adds a pure delay of one CNC period Ts (Pade approximation).
+    ``sampled=True``: the digital loop as the simulator runs it (the CNC law every Ts on the
+    sampled position, a zero-order hold, ``delay_periods`` of computation delay);
+    otherwise the continuous approximation, where ``delay=True`` adds a pure delay of one
+    CNC period Ts (Pade approximation).
     """
     if inertia not in INERTIA_CHOICES:
         raise InputError(f"inertia: expected one of {', '.join(INERTIA_CHOICES)}, "
@@ -100,7 +114,9 @@ def drive_model(machine: Machine, axis: str, *, kp: float | None = None,
         tau_s=derived.tau_s(ax.motor, ax.speed_loop, machine.dac, j_kgm2=j),
         kg_m_per_rad=derived.kg_m_per_rad(ax.transmission),
         gains=derived.loop_gains(machine, axis, kp=kp, kd=kd, kff=kff),
-        delay_s=machine.cnc.ts_s if delay else 0.0, pade_order=pade_order, inertia=inertia,
+        delay_s=machine.cnc.ts_s if delay and not sampled else 0.0, pade_order=pade_order,
+        inertia=inertia, ts_s=machine.cnc.ts_s if sampled else 0.0,
+        delay_periods=delay_periods if sampled else 0,
     )
 
 
@@ -146,6 +162,45 @@ def closed_loop(model: DriveModel):  # noqa: ANN201
     return control.minreal(forward / (1 + loop), verbose=False)
 
 
+def discrete_plant(model: DriveModel):  # noqa: ANN201 - control.TransferFunction (dt = Ts)
+    """The analog part K1 Kg / (s (1 + tau s)) behind a zero-order hold, sampled at Ts, with
+    the controller's delay of ``delay_periods`` periods [m per V]."""
+    import control
+
+    plant = speed_loop(model) * control.tf([model.kg_m_per_rad], [1.0, 0.0])
+    gz = control.sample_system(plant, model.ts_s, method="zoh")
+    if model.delay_periods:
+        gz = gz * control.tf([1.0], [1.0] + [0.0] * model.delay_periods, model.ts_s)
+    return gz
+
+
+def _controller_z(model: DriveModel):  # noqa: ANN202
+    """u_k = kp e_k + (kd/Ts) (e_k - e_{k-1}): kp + kd/Ts (1 - z^-1)."""
+    import control
+
+    g = model.gains
+    kd_ts = g.kd_v_per_m_s / model.ts_s
+    return control.tf([g.kp_v_per_m + kd_ts, -kd_ts], [1.0, 0.0], model.ts_s)
+
+
+def discrete_open_loop(model: DriveModel):  # noqa: ANN201
+    """Open loop of the sampled position loop, as the simulator runs it [m/m]."""
+    return _controller_z(model) * discrete_plant(model)
+
+
+def discrete_closed_loop(model: DriveModel):  # noqa: ANN201
+    """Reference -> position of the sampled loop; feed-forward on the backward difference of
+    the reference, kff (r_k - r_{k-1}) / Ts [m/m]."""
+    import control
+
+    g = model.gains
+    ts = model.ts_s
+    kff = control.tf([g.kff_v_per_m_s / ts, -g.kff_v_per_m_s / ts], [1.0, 0.0], ts)
+    gz = discrete_plant(model)
+    loop = _controller_z(model) * gz
+    return control.minreal((_controller_z(model) + kff) * gz / (1 + loop), verbose=False)
+
+
 @dataclass(frozen=True, kw_only=True, eq=False)
 class LoopAnalysis:
     """Poles, damping, margins, bandwidth and step figures of one position loop.
@@ -180,6 +235,15 @@ class LoopAnalysis:
     closed_loop_mag: NDArray[np.float64]
     step_t_s: NDArray[np.float64]
     step_y: NDArray[np.float64]
+    #: z-plane poles of the sampled loop (``poles`` are then their s equivalents ln(z)/Ts)
+    poles_z: NDArray[np.complex128] | None = None
+    #: the continuous approximation's figures, beside the sampled loop's (labelled)
+    continuous: dict[str, Any] | None = None
+
+    @property
+    def sampled(self) -> bool:
+        """Figures of the sampled loop (ZOH at Ts), as the simulator runs it."""
+        return self.model.ts_s > 0
 
     @property
     def bandwidth_hz(self) -> float:
@@ -202,6 +266,11 @@ class LoopAnalysis:
             "bandwidth_rad_s": self.bandwidth_rad_s, "bandwidth_hz": self.bandwidth_hz,
             "overshoot_percent": self.overshoot_percent, "rise_time_s": self.rise_time_s,
             "settling_time_s": self.settling_time_s,
+            "loop": ("sampled (ZOH at Ts, as simulated)" if self.sampled
+                     else "continuous approximation"),
+            "poles_z": (None if self.poles_z is None else
+                        [[float(p.real), float(p.imag)] for p in self.poles_z]),
+            "continuous_approximation": self.continuous,
         }
 
     def plot(self, *, ax=None):  # noqa: ANN001, ANN201
@@ -249,6 +318,8 @@ def analyze(model: DriveModel) -> LoopAnalysis:
     >>> round(a.damping_ratio, 2)
     0.5
     """
+    if model.ts_s > 0:
+        return _analyze_sampled(model)
     import control
 
     loop = open_loop(model)
@@ -294,6 +365,78 @@ def analyze(model: DriveModel) -> LoopAnalysis:
         phase_crossover_rad_s=float(wpc), bandwidth_rad_s=bw, overshoot_percent=overshoot,
         rise_time_s=rise, settling_time_s=settle, omega_rad_s=omega, open_loop_mag=mag,
         open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=t, step_y=y,
+    )
+
+
+def _analyze_sampled(model: DriveModel) -> LoopAnalysis:
+    """:func:`analyze` of the sampled loop: z-domain poles, margins on the unit circle, the
+    step at the sampling instants; the continuous approximation attached for comparison."""
+    import warnings
+
+    # L(z) has its pole at z = 1 (the frequency response divides by zero at DC), and
+    # python-control notes its switch to the frequency-response method for margins
+    with np.errstate(divide="ignore", invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        warnings.filterwarnings("ignore", message="stability_margins: Falling back")
+        return _sampled_figures(model)
+
+
+def _sampled_figures(model: DriveModel) -> LoopAnalysis:
+    import dataclasses
+
+    import control
+
+    ts = model.ts_s
+    loop = discrete_open_loop(model)
+    cl = discrete_closed_loop(model)
+    zp = np.asarray(cl.poles(), dtype=complex)
+    stable = bool(np.all(np.abs(zp) < 1.0))
+    with np.errstate(divide="ignore"):
+        sp = np.sort_complex(np.log(zp.astype(complex)) / ts)
+    zp = zp[np.argsort(np.abs(zp))[::-1]]
+    zeta, wn = _dominant(sp[np.isfinite(sp)])
+    try:
+        gms, pms, _sms, wpcs, wgcs, _wms = control.stability_margins(loop, returnall=True)
+    except Exception as exc:  # noqa: BLE001 - python-control raises several kinds
+        raise ComputationError(f"stability margins failed: {exc}") from exc
+    gm, wpc = _smallest(gms, wpcs)
+    pm, wgc = _smallest(pms, wgcs)
+    gm_db = 20 * math.log10(gm) if math.isfinite(gm) and gm > 0 else math.inf
+    nyquist = math.pi / ts
+    scale = max(wn if math.isfinite(wn) else 1.0, 1.0)
+    omega = np.logspace(math.log10(scale) - 3, math.log10(nyquist * 0.999), 600)
+    resp = control.frequency_response(loop, omega)
+    mag = np.asarray(resp.magnitude, dtype=float).ravel()
+    phase = np.degrees(np.unwrap(np.asarray(resp.phase, dtype=float).ravel()))
+    cl_mag = np.asarray(control.frequency_response(cl, omega).magnitude, dtype=float).ravel()
+    if stable:
+        slowest = float(np.max(np.abs(zp)))
+        n = int(min(max(12.0 / max(-math.log(slowest), 1e-9), 50), 20000))
+        t = np.arange(n) * ts
+        y = np.asarray(control.step_response(cl, t).outputs, dtype=float).ravel()
+        info = control.step_info(y, timepts=t)
+        overshoot, rise, settle = (float(info["Overshoot"]), float(info["RiseTime"]),
+                                   float(info["SettlingTime"]))
+        m = cl_mag <= cl_mag[0] / math.sqrt(2)
+        bw = float(omega[np.argmax(m)]) if m.any() else math.nan
+    else:
+        bw = overshoot = rise = settle = math.nan
+        t = np.arange(100) * ts
+        y = np.full_like(t, np.nan)
+    cont = analyze(dataclasses.replace(model, ts_s=0.0, delay_periods=0)).to_dict()
+    for key in ("model", "loop", "poles_z", "continuous_approximation"):
+        cont.pop(key, None)
+    return LoopAnalysis(
+        model=model, poles=sp, stable=stable, damping_ratio=zeta,
+        natural_frequency_rad_s=wn,
+        loop_damping_ratio=derived.damping_ratio(model.kv_per_s, model.tau_s,
+                                                 td_s=model.gains.td_s),
+        gain_margin=gm, gain_margin_db=gm_db,
+        phase_margin_deg=float(pm), gain_crossover_rad_s=float(wgc),
+        phase_crossover_rad_s=float(wpc), bandwidth_rad_s=bw, overshoot_percent=overshoot,
+        rise_time_s=rise, settling_time_s=settle, omega_rad_s=omega, open_loop_mag=mag,
+        open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=t, step_y=y,
+        poles_z=zp, continuous=cont,
     )
 
 

@@ -25,8 +25,8 @@ def _margins(machine: Any, st: TuneSettings, s: NDArray[np.float64]) -> dict[str
     out: dict[str, Any] = {"gain_margin_db": {}, "phase_margin_deg": {}, "stable": {}}
     for a in AXES:
         p = panel[a]
-        an = analyze(drive_model(machine, a, kp=p["kp"], kd=p["kd"], kff=p["kff"], delay=True,
-                                 inertia=st.inertia))
+        an = analyze(drive_model(machine, a, kp=p["kp"], kd=p["kd"], kff=p["kff"],
+                                 sampled=True, inertia=st.inertia))
         out["gain_margin_db"][a] = float(an.gain_margin_db)
         out["phase_margin_deg"][a] = float(an.phase_margin_deg)
         out["stable"][a] = bool(an.stable)

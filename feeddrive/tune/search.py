@@ -21,7 +21,7 @@ Constraints (:class:`Floors`): peak motor current <= Imax (and the current clamp
 engaged), no DAC saturation, damping ratio ``(1 + Kv Td) / (2 sqrt(Kv tau))`` >= the
 floor on each axis (1.0 by default: no oscillation of the dominant pair), table
 acceleration <= the axis's rapid acceleration of the preset, and gain and phase margins
-of :func:`feeddrive.drive.model.analyze` (open loop with one CNC period of delay, Pade) above
+of :func:`feeddrive.drive.model.analyze` (the sampled loop as simulated, ZOH at Ts) above
 their floors. The margins cost a python-control analysis (~0.3 s per axis), so they are
 checked on the candidates in the order of their objective rather than inside the search;
 the damping floor (a closed form) usually binds first.

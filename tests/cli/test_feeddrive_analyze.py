@@ -15,8 +15,9 @@ def run(*args):
     return CliRunner().invoke(cli, ["analyze", *args])
 
 
-def test_json_poles_damping_margins():
-    result = run("--preset", "mazak-stx48", "--axis", "x", "--kp", "20480", "--json")
+def test_json_poles_damping_margins_of_the_continuous_approximation():
+    result = run("--preset", "mazak-stx48", "--axis", "x", "--kp", "20480", "--json",
+                 "--continuous")
     assert result.exit_code == 0, result.stderr
     doc = json.loads(result.stdout)
     assert doc["schema"] == "feeddrive.analyze/1"
@@ -29,10 +30,25 @@ def test_json_poles_damping_margins():
     assert a["gain_margin"] is None  # infinite -> null in strict JSON
     assert 0 < a["phase_margin_deg"] < 90 and a["bandwidth_rad_s"] > 0
     assert doc["panel"] == {"kp": pytest.approx(20480.0), "kd": 0.0, "kff": 0.0}
+    assert a["loop"] == "continuous approximation"
+
+
+def test_default_is_the_sampled_loop_as_simulated():
+    # figures of the sampled loop (tests/feeddrive/drive/test_model_sampled.py checks them
+    # against a closed-form ZOH discretisation and the simulated step)
+    result = run("--kp", "20480", "--json")
+    a = json.loads(result.stdout)["analysis"]
+    assert a["loop"] == "sampled (ZOH at Ts, as simulated)"
+    assert a["phase_margin_deg"] == pytest.approx(44.8, abs=0.05)
+    assert a["gain_margin"] == pytest.approx(6.47, abs=0.005)
+    assert a["overshoot_percent"] == pytest.approx(23.3, abs=0.05)
+    assert a["continuous_approximation"]["phase_margin_deg"] == pytest.approx(52.2, abs=0.05)
+    text = run("--kp", "20480").stdout
+    assert "continuous approximation (no sampling): phase margin 52.18 deg" in text
 
 
 def test_delay_gives_finite_gain_margin():
-    doc = json.loads(run("--kp", "20480", "--delay", "--json").stdout)
+    doc = json.loads(run("--kp", "20480", "--delay", "--continuous", "--json").stdout)
     a = doc["analysis"]
     assert a["model"]["delay_s"] == 0.001 and math.isfinite(a["gain_margin_db"])
     assert len(a["poles"]) == 5  # 2 + Pade order 3
