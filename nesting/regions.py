@@ -273,6 +273,17 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
                     f"{source}: no sheet outline: {len(top)} outermost contours; give the sheet "
                     "size with --sheet WxH or its layer with --sheet-layer")
             s_loop = pool[top[0]]
+            inner = int((depth > 0).sum())
+            if inner == 0:
+                raise InputError(
+                    f"{source}: one closed outline ({s_loop.where or 'the drawing'}) and nothing "
+                    "inside it: it is a part, not a sheet; give the sheet size with --sheet WxH")
+            rect = s_loop.polygon.area >= 0.999 * shapely.oriented_envelope(s_loop.polygon).area
+            if not rect:
+                raise InputError(
+                    f"{source}: the outermost contour ({s_loop.where or 'one outline'}) is not a "
+                    f"rectangle, so it is a part with {inner} contour(s) inside, not the sheet; "
+                    "give the sheet size with --sheet WxH or its layer with --sheet-layer")
             sheet = Sheet(outline=s_loop.polygon, source="outline",
                           area_mm2_measured=s_loop.area_mm2)
             offset = 1

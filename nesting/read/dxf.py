@@ -58,10 +58,12 @@ def _units_factor(doc: Any, units: str | None, source: str) -> tuple[float, str,
     problems: list[Problem] = []
     if units is not None and units not in UNITS_MM:
         raise UnitsError(f"--units: expected one of {', '.join(UNITS_MM)}, got {units!r}")
-    code = int(doc.header.get("$INSUNITS", 0) or 0)
+    has_header = _has_header(source)
+    code = int(doc.header.get("$INSUNITS", 0) or 0) if has_header else 0
     if code == 0:
         if units is None:
-            raise UnitsError(f"{source}: the drawing has no units ($INSUNITS = 0); give them "
+            what = "$INSUNITS = 0" if has_header else "no HEADER section"
+            raise UnitsError(f"{source}: the drawing has no units ({what}); give them "
                              f"with --units ({', '.join(UNITS_MM)})")
         return UNITS_MM[units], units, problems
     name = _INSUNITS_SUPPORTED.get(code)
@@ -77,26 +79,43 @@ def _units_factor(doc: Any, units: str | None, source: str) -> tuple[float, str,
     return UNITS_MM[name], name, problems
 
 
+def _has_header(path: str) -> bool:
+    """Whether the file's first section is a HEADER (binary DXF: trust the header read)."""
+    with open(path, "rb") as fh:
+        head = fh.read(1 << 16)
+    if head.startswith(b"AutoCAD Binary DXF"):
+        return True
+    lines = [ln.strip().upper() for ln in head.splitlines()]
+    for k in range(len(lines) - 3):
+        if lines[k] == b"0" and lines[k + 1] == b"SECTION" and lines[k + 2] == b"2":
+            return lines[k + 3] == b"HEADER"
+    return False
+
+
 def _load(path: str) -> tuple[Any, list[Problem]]:
+    """The document (``ezdxf.readfile``, ``ezdxf.recover`` after any read error)."""
     import ezdxf
     from ezdxf import recover
 
     if not os.path.exists(path):
         raise InputError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise InputError(f"{path}: is a folder, not a DXF file")
     try:
         doc = ezdxf.readfile(path)
         return doc, []
     except OSError as exc:
         raise InputError(f"{path}: not a readable DXF file ({exc})") from exc
-    except ezdxf.DXFStructureError as exc:
-        log.info("%s: %s; reading again with ezdxf.recover", path, exc)
-    except UnicodeDecodeError as exc:
-        log.info("%s: %s; reading again with ezdxf.recover", path, exc)
+    except Exception as exc:  # any read error: DXFStructureError, DXFTypeError, ValueError, ...
+        first = f"{type(exc).__name__}: {exc}"
+        log.info("%s: %s; reading again with ezdxf.recover", path, first)
     try:
         doc, auditor = recover.readfile(path)
-    except ezdxf.DXFStructureError as exc:
-        raise InputError(f"{path}: not a readable DXF file ({exc})") from exc
-    problems = [Problem(code="recovered", message="the file was damaged; read with ezdxf.recover")]
+    except Exception as exc:
+        raise InputError(f"{path}: not a readable DXF file ({first}; ezdxf.recover: "
+                         f"{type(exc).__name__}: {exc})") from exc
+    problems = [Problem(code="recovered",
+                        message=f"the file was damaged ({first}); read with ezdxf.recover")]
     for fix in auditor.fixes:
         problems.append(Problem(code="recovered", message=str(fix.message)))
     for err in auditor.errors:
@@ -163,7 +182,7 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
     unsupported: dict[str, int] = {}
     ignored_layer: dict[str, int] = {}
     text_count = 0
-    for e, layer in _entities(doc.modelspace()):
+    for e, layer in _entities(doc.modelspace(), problems=problems):
         t = e.dxftype()
         if layer.upper() in ignore:
             ignored_layer[layer] = ignored_layer.get(layer, 0) + 1
@@ -186,9 +205,11 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
             continue
         try:
             res = _flatten(e, tol)
-        except (ValueError, ZeroDivisionError, IndexError) as exc:
-            problems.append(Problem(code="bad_entity", message=f"cannot use entity: {exc}",
-                                    where=_where(e)))
+        except InputError:
+            raise
+        except Exception as exc:  # any geometry error becomes a located problem
+            problems.append(Problem(code="bad_entity", where=_where(e),
+                                    message=f"cannot use entity: {type(exc).__name__}: {exc}"))
             continue
         if res is None:
             problems.append(Problem(code="degenerate", message="entity without length; left out",

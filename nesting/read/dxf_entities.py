@@ -20,9 +20,14 @@ from nesting.errors import InputError
 from nesting.read import curves
 
 
-def _entities(layout: Iterable[Any], depth: int = 0,
-              parent_layer: str | None = None) -> Iterator[tuple[Any, str]]:
-    """Yield (entity, effective layer) with INSERTs expanded recursively (virtual entities)."""
+def _entities(layout: Iterable[Any], depth: int = 0, parent_layer: str | None = None,
+              problems: list[Any] | None = None) -> Iterator[tuple[Any, str]]:
+    """Yield (entity, effective layer) with INSERTs expanded recursively (virtual entities).
+
+    A block that cannot be expanded is reported in ``problems`` (code ``bad_entity``).
+    """
+    from nesting.plan import Problem
+
     for e in layout:
         layer = e.dxf.get("layer", "0")
         if parent_layer is not None and layer == "0":
@@ -30,11 +35,18 @@ def _entities(layout: Iterable[Any], depth: int = 0,
         if e.dxftype() == "INSERT":
             if depth > 32:
                 raise InputError(f"block {e.dxf.name}: nested more than 32 levels deep")
-            if e.mcount > 1:  # MINSERT: a rows x columns array of the block
-                for single in e.multi_insert():
-                    yield from _entities(single.virtual_entities(), depth + 1, layer)
-            else:
-                yield from _entities(e.virtual_entities(), depth + 1, layer)
+            try:
+                if e.mcount > 1:  # MINSERT: a rows x columns array of the block
+                    subs = [v for single in e.multi_insert() for v in single.virtual_entities()]
+                else:
+                    subs = list(e.virtual_entities())
+            except Exception as exc:  # a broken block definition or transformation
+                if problems is not None:
+                    problems.append(Problem(code="bad_entity", where=_where(e),
+                                            message=f"cannot expand the block: "
+                                                    f"{type(exc).__name__}: {exc}"))
+                continue
+            yield from _entities(subs, depth + 1, layer, problems)
         else:
             yield e, layer
 

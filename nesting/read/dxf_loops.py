@@ -130,6 +130,12 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
         p_start = grid.points[a0]
         p_end = _xy(flats[-1].points[-1])
         closes = grid.node(p_end) == a0 if end != a0 else True
+        if closes:  # snap: the last point becomes exactly the first (within the join tolerance)
+            last = flats[-1]
+            pts = last.points.copy()
+            pts[-1] = flats[0].points[0]
+            flats[-1] = curves.Flat(points=pts, area_correction_mm2=last.area_correction_mm2,
+                                    length_mm=last.length_mm)
         if not closes:
             gap = math.hypot(p_end[0] - p_start[0], p_end[1] - p_start[1])
             msg = (f"open contour: gap of {gap:.4f} mm between x={p_end[0]:.4f} y={p_end[1]:.4f} "
@@ -181,7 +187,8 @@ def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
     if ok.any():
         sel = np.flatnonzero(ok)
         keep = ok[ring_of]
-        lr = shapely.linearrings(coords[keep], indices=ring_of[keep])
+        dense = np.cumsum(ok) - 1  # shapely wants the ring indices 0..n-1 without gaps
+        lr = shapely.linearrings(coords[keep], indices=dense[ring_of[keep]])
         polys[sel] = shapely.polygons(lr)
         convex = np.array([c for *_, c in pending], dtype=bool)
         check = sel[~convex[sel]]

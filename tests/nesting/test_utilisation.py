@@ -149,7 +149,8 @@ def _write(path, parts, *, angle=0.0, shift=(0.0, 0.0)):
 
 
 layouts = st.dictionaries(st.integers(0, 14), st.tuples(st.sampled_from(["disc", "ring"]),
-                                                       st.floats(2.0, 19.5)), max_size=15)
+                                                       st.floats(2.0, 19.5)), min_size=1,
+                          max_size=15)  # a sheet alone is refused (issue 14, problem 6)
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
