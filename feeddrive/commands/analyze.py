@@ -111,6 +111,8 @@ def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None
                            "stable": _sampled_stable(machine, axis, ctl, inertia)}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, result, doc))
+    if not (result.stable and doc["sampled_loop"]["stable"]):
+        click.get_current_context().exit(4)  # an unstable loop (exit codes: README)
 
 
 def _sampled_stable(machine: Any, axis: str, ctl: dict[str, Any], inertia: str) -> bool:

@@ -232,14 +232,17 @@ def test_polar_plot_ticks_read_as_the_deviation():
     assert ax.get_title().startswith("radial error [µm]")
 
 
-def test_analyze_reports_the_sampled_loop_beside_the_continuous_verdict():
+def test_analyze_reports_the_sampled_loop_and_exits_4_when_unstable():
     # bug: `analyze --kp 1e9` said "stable: yes" (continuous P loop: stable at any gain)
-    # although the digital loop diverges; the ZOH limit (test above) is Kv* = 2117 1/s
-    for kv, sampled in (("2000", True), ("2300", False)):
+    # although the digital loop diverges; the ZOH limit (test above) is Kv* = 2117 1/s.
+    # The analysis is of the sampled loop now; it agrees with the simulator's step probe.
+    for kv, sampled, code in (("2000", True, 0), ("2300", False, 4)):
         res = run("analyze", "--kv", kv, "--json")
-        assert res.exit_code == 0, res.output
+        assert res.exit_code == code, res.output
         doc = json.loads(res.stdout)
-        assert doc["analysis"]["stable"] is True
+        assert doc["analysis"]["stable"] is sampled
         assert doc["sampled_loop"] == {"ts_s": 0.001, "stable": sampled}
-    text = run("analyze", "--kp", "1e9").stdout
-    assert "stable: yes (sampled-data loop at Ts = 1 ms, as simulated: NO)" in text
+        assert doc["analysis"]["continuous_approximation"]["stable"] is True
+    res = run("analyze", "--kp", "1e9")
+    assert res.exit_code == 4
+    assert "stable: NO (sampled-data loop at Ts = 1 ms, as simulated: NO)" in res.stdout
