@@ -8,6 +8,17 @@ call of a module-level function (picklable) and the results come back **in the o
 of the chunks**, whichever backend ran them, so a sweep gives the same numbers either
 way (the chunk function must be deterministic, as the batch simulator is).
 
+Results stream back as they finish (``concurrent.futures.as_completed``,
+``distributed.as_completed``): ``progress`` is called once per finished item, in the
+order they finish, so a progress bar moves while slow items still run; the list is
+put back in item order at the end. A worker that dies is replaced by the Dask scheduler
+(its lost items run again on another worker; each item's result is taken once).
+
+A failed item of the process and Dask backends raises :class:`ItemError`, which names
+the item (``describe(item)``: a file name, a parameter set) and the error in one line,
+not the remote traceback (that stays in ``__cause__`` for ``--debug``); the serial
+backend raises the item's own exception in this process.
+
 Backends (:func:`make_executor`)
 --------------------------------
 ``"serial"``
@@ -43,14 +54,59 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from metro.errors import InputError
+from metro.errors import ComputationError, InputError
 
 __all__ = ["BACKENDS", "Executor", "SerialExecutor", "ProcessExecutor", "DaskExecutor",
-           "make_executor", "chunk_slices"]
+           "ItemError", "make_executor", "chunk_slices", "describe_item"]
 
 log = logging.getLogger(__name__)
 
 BACKENDS = ("auto", "serial", "process", "dask")
+
+
+class ItemError(ComputationError):
+    """One item of a sweep or batch failed on a worker (exit 4, or the item's own code).
+
+    The message names the item and the error: ``large-plan.dxf: ValueError: ...``.
+    ``index`` is the item's position, ``description`` what ``describe`` said of it.
+    """
+
+    def __init__(self, message: str, *, index: int, description: str,
+                 exit_code: int = 4) -> None:
+        super().__init__(message)
+        self.index = index
+        self.description = description
+        self.exit_code = exit_code
+
+
+def describe_item(item: Any) -> str:
+    """A short description of an item for an error message (the default ``describe``).
+
+    Strings and paths as they are, arrays with :func:`numpy.array2string` (summarised
+    beyond 24 numbers), other objects by their type; tuples element by element.
+    """
+    if isinstance(item, tuple):
+        return ", ".join(describe_item(x) for x in item)
+    if isinstance(item, str | os.PathLike | int | float | bool):
+        return str(item)
+    if isinstance(item, np.ndarray):
+        return np.array2string(item, threshold=24, separator=", ", max_line_width=10**6,
+                               formatter={"float_kind": lambda v: f"{v:.6g}"})
+    return type(item).__name__
+
+
+def _item_error(index: int, n: int, item: Any, exc: BaseException,
+                describe: Callable[[Any], str] | None) -> ItemError:
+    try:
+        desc = (describe or describe_item)(item)
+    except Exception:  # noqa: BLE001 - a failed description must not hide the error
+        desc = f"item {index + 1} of {n}"
+    text = " ".join(str(exc).split())
+    code = getattr(exc, "exit_code", None)
+    if not isinstance(code, int):
+        code = 4
+        text = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+    return ItemError(f"{desc}: {text}", index=index, description=desc, exit_code=code)
 
 
 def chunk_slices(n_items: int, chunk_size: int) -> list[NDArray[np.intp]]:
@@ -64,11 +120,14 @@ def chunk_slices(n_items: int, chunk_size: int) -> list[NDArray[np.intp]]:
 class Executor:
     """Interface: ``map(fn, items, progress=None) -> list`` in the order of ``items``.
 
-    ``progress`` is called with the number of finished items after each one (for a
-    progress bar). ``close()`` releases workers; executors are context managers.
+    ``progress`` is called with the number of finished items (1) as each one finishes,
+    in the order they finish (for a progress bar). ``describe(item) -> str`` names an
+    item in an :class:`ItemError` (default :func:`describe_item`). ``close()`` releases
+    workers; executors are context managers.
     """
 
     name = "base"
+    describe: Callable[[Any], str] | None = None
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any], *,
             progress: Callable[[int], None] | None = None) -> list[Any]:
@@ -104,10 +163,12 @@ class ProcessExecutor(Executor):
 
     name = "process"
 
-    def __init__(self, max_workers: int | None = None) -> None:
+    def __init__(self, max_workers: int | None = None, *,
+                 describe: Callable[[Any], str] | None = None) -> None:
         if max_workers is not None and (int(max_workers) != max_workers or max_workers < 1):
             raise InputError(f"max_workers: expected an integer >= 1, got {max_workers!r}")
         self.max_workers = int(max_workers or os.cpu_count() or 1)
+        self.describe = describe
         self._pool = None
 
     def _get_pool(self):  # noqa: ANN202
@@ -122,13 +183,24 @@ class ProcessExecutor(Executor):
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any], *,
             progress: Callable[[int], None] | None = None) -> list[Any]:
+        from concurrent.futures import as_completed
+
+        items = list(items)
         pool = self._get_pool()
-        futures = [pool.submit(fn, item) for item in items]
-        out = []
-        for fut in futures:  # in submission order
-            out.append(fut.result())
-            if progress is not None:
-                progress(1)
+        futures = {pool.submit(fn, item): i for i, item in enumerate(items)}
+        out: list[Any] = [None] * len(items)
+        try:
+            for fut in as_completed(futures):  # as they finish
+                i = futures[fut]
+                exc = fut.exception()
+                if exc is not None:
+                    raise _item_error(i, len(items), items[i], exc, self.describe) from exc
+                out[i] = fut.result()
+                if progress is not None:
+                    progress(1)
+        finally:
+            for fut in futures:
+                fut.cancel()
         return out
 
     def close(self) -> None:
@@ -143,7 +215,9 @@ class DaskExecutor(Executor):
     name = "dask"
 
     def __init__(self, *, scheduler: str | None = None, client: Any = None,
-                 timeout_s: float = 10.0) -> None:
+                 timeout_s: float = 10.0, describe: Callable[[Any], str] | None = None
+                 ) -> None:
+        self.describe = describe
         try:
             from distributed import Client
         except ImportError:
@@ -165,13 +239,32 @@ class DaskExecutor(Executor):
 
     def map(self, fn: Callable[[Any], Any], items: Iterable[Any], *,
             progress: Callable[[int], None] | None = None) -> list[Any]:
+        from distributed import as_completed
+
         items = list(items)
+        # pure=False: every item is its own task, even when two items are equal
         futures = [self.client.submit(fn, item, pure=False) for item in items]
-        out = []
-        for fut in futures:
-            out.append(fut.result())
-            if progress is not None:
-                progress(1)
+        index = {fut.key: i for i, fut in enumerate(futures)}
+        out: list[Any] = [None] * len(items)
+        done = [False] * len(items)
+        try:
+            # this client's loop: as_completed defaults to the default client's, and with
+            # another client in the process (a caller's, a test's) each wait then stalls
+            for fut in as_completed(futures, loop=self.client.loop):  # as they finish, once
+                i = index[fut.key]
+                if fut.status == "error":
+                    exc = fut.exception()
+                    raise _item_error(i, len(items), items[i], exc, self.describe) from exc
+                if fut.status != "finished":  # cancelled: the cluster gave the task up
+                    raise _item_error(i, len(items), items[i],
+                                      ComputationError(f"task {fut.status} on the Dask cluster"),
+                                      self.describe)
+                out[i] = fut.result()
+                done[i] = True
+                if progress is not None:
+                    progress(1)
+        finally:
+            self.client.cancel([f for f, d in zip(futures, done, strict=True) if not d])
         return out
 
     def close(self) -> None:
@@ -181,7 +274,8 @@ class DaskExecutor(Executor):
 
 def make_executor(backend: str = "auto", *, n_chunks: int | None = None,
                   max_workers: int | None = None, scheduler: str | None = None,
-                  client: Any = None, serial_max_chunks: int = 2) -> Executor:
+                  client: Any = None, serial_max_chunks: int = 2,
+                  describe: Callable[[Any], str] | None = None) -> Executor:
     """Choose an executor (see the module docstring).
 
     Parameters
@@ -197,6 +291,9 @@ def make_executor(backend: str = "auto", *, n_chunks: int | None = None,
         An existing Dask client or cluster (tests: ``LocalCluster(processes=False)``).
     serial_max_chunks : int
         ``"auto"`` runs up to this many chunks in-process.
+    describe : callable, optional
+        ``describe(item) -> str``: how an :class:`ItemError` names a failed item (a file
+        name, a parameter set); default :func:`describe_item`.
 
     Raises
     ------
@@ -218,8 +315,8 @@ def make_executor(backend: str = "auto", *, n_chunks: int | None = None,
     if backend == "serial":
         return SerialExecutor()
     if backend == "process":
-        return ProcessExecutor(max_workers)
-    return DaskExecutor(scheduler=scheduler, client=client)
+        return ProcessExecutor(max_workers, describe=describe)
+    return DaskExecutor(scheduler=scheduler, client=client, describe=describe)
 
 
 def run_chunked(fn: Callable[[Any], Any], chunks: Sequence[Any], *,

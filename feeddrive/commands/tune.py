@@ -26,6 +26,18 @@ UNITS = {
 }
 
 
+def describe_chunk(item: tuple[Any, Any]) -> str:
+    """Name a failed sweep chunk by its parameter sets (for :class:`metro.executor.ItemError`)."""
+    import numpy as np
+
+    from feeddrive.tune.objective import PARAMS
+
+    sets = np.atleast_2d(item[1])
+    return (f"parameter sets ({', '.join(PARAMS)}; 1/s, s, %) "
+            + np.array2string(sets, threshold=24, separator=", ", max_line_width=10**6,
+                              formatter={"float_kind": lambda v: f"{v:.6g}"}))
+
+
 def _axis_line(name: str, d: dict[str, Any]) -> str:
     return (f"    {name}: Kp {d['kp']:.5g} bit/mm, Kd {d['kd']:.5g}, Kff {d['kff']:.4g}  |  "
             f"Kv {d['kv_per_s']:.4g} 1/s (position gain {d['position_gain_0_01_per_s']:.0f} "
@@ -165,7 +177,8 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], test: t
         seed=seed, chunk_size=chunk_size)
     if scheduler:
         backend = "dask"
-    with make_executor(backend, max_workers=workers, scheduler=scheduler) as ex:
+    with make_executor(backend, max_workers=workers, scheduler=scheduler,
+                       describe=describe_chunk) as ex:
         result = tune(machine, settings, executor=ex, progress=progress_wanted(ctx))
     doc = result.to_dict()
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,

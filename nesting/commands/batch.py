@@ -112,7 +112,8 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
     bar = tqdm(total=len(items), unit="plan", file=sys.stderr,
                disable=quiet or not sys.stderr.isatty())
     with make_executor("dask" if scheduler else backend, n_chunks=len(items),
-                       max_workers=workers, scheduler=scheduler) as ex, bar:
+                       max_workers=workers, scheduler=scheduler,
+                       describe=lambda item: item[0]) as ex, bar:
         results = ex.map(analyse_one, items, progress=bar.update)
     rows, codes = [], []
     for (row, code), path in zip(results, files, strict=True):
