@@ -126,12 +126,36 @@ def _deepest_path(ctx: click.Context) -> str:
     return path
 
 
+_DEBUG_HELP = "Show the traceback as well as the one-line error (the exit code stays)."
+
+
+def _set_debug(ctx: click.Context, _param: click.Parameter, value: bool) -> None:
+    """Callback of a subcommand's ``--debug``: set the flag on the root's state."""
+    if value:
+        root = ctx.find_root()
+        state = root.obj if isinstance(root.obj, CliState) else root.ensure_object(CliState)
+        state.debug = True
+
+
+def _with_debug_option(cmd: click.Command) -> click.Command:
+    """Give ``cmd`` (and, for a group, every command under it) a ``--debug`` flag, so that
+    ``prog sub --debug`` works as ``prog --debug sub`` does."""
+    if not any(p.name == "debug" for p in cmd.params):
+        cmd.params.append(click.Option(["--debug"], is_flag=True, expose_value=False,
+                                       is_eager=True, callback=_set_debug, help=_DEBUG_HELP))
+    if isinstance(cmd, click.Group):
+        for sub in cmd.commands.values():
+            _with_debug_option(sub)
+    return cmd
+
+
 class ToolkitGroup(click.Group):
     """A click group that discovers its subcommands and turns exceptions into exit codes.
 
     Toolkit exceptions carry ``exit_code`` (3 for input errors, 4 for failed
     computations); they print as ``prog: error: message`` on one line. Any other
-    exception is an internal error (exit 70). ``--debug`` re-raises instead.
+    exception is an internal error (exit 70). ``--debug`` (before or after the subcommand)
+    prints the traceback first and keeps the exit code.
     """
 
     def __init__(self, *args: Any, commands_package: str, **kwargs: Any) -> None:
@@ -152,12 +176,12 @@ class ToolkitGroup(click.Group):
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
         cmd = super().get_command(ctx, cmd_name)
         if cmd is not None:
-            return cmd
+            return _with_debug_option(cmd)
         module_name = self._module_names().get(cmd_name)
         if module_name is None:
             return None
         module = importlib.import_module(f"{self._commands_package}.{module_name}")
-        return module.command
+        return _with_debug_option(module.command)
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         rest = super().parse_args(ctx, args)
@@ -182,7 +206,7 @@ class ToolkitGroup(click.Group):
         except KeyboardInterrupt:
             state = ctx.obj if isinstance(ctx.obj, CliState) else None
             if state is not None and state.debug:
-                raise
+                _echo_traceback()
             click.echo(f"{state.prog if state else ctx.info_name}: interrupted", err=True)
             ctx.exit(EXIT_INTERRUPTED)
         except BrokenPipeError:
@@ -194,7 +218,8 @@ class ToolkitGroup(click.Group):
             state = ctx.obj if isinstance(ctx.obj, CliState) else None
             prog = state.prog if state else ctx.info_name
             if state is not None and state.debug:
-                raise
+                # the traceback first, then the same one-line error and the same exit code
+                _echo_traceback()
             code = _exit_code_of(exc)
             if code is None:
                 if isinstance(exc, OSError):
@@ -210,6 +235,13 @@ class ToolkitGroup(click.Group):
                 message = str(exc)
             click.echo(f"{prog}: error: {_one_line(message)}", err=True)
             ctx.exit(code)
+
+
+def _echo_traceback() -> None:
+    """Print the exception being handled, with its traceback, on stderr (``--debug``)."""
+    import traceback
+
+    click.echo(traceback.format_exc().rstrip("\n"), err=True)
 
 
 def make_group(prog: str, help_text: str) -> click.Group:
@@ -235,12 +267,12 @@ def make_group(prog: str, help_text: str) -> click.Group:
                           message="%(prog)s %(version)s")
     @click.option("-v", "--verbose", count=True, help="More logging on stderr (repeatable).")
     @click.option("-q", "--quiet", count=True, help="Less logging on stderr (repeatable).")
-    @click.option("--debug", is_flag=True, help="Show tracebacks instead of one-line errors.")
+    @click.option("--debug", is_flag=True, help=_DEBUG_HELP + " Also after the subcommand.")
     @click.pass_context
     def group(ctx: click.Context, verbose: int, quiet: int, debug: bool) -> None:
         state = ctx.ensure_object(CliState)
         state.prog = prog
-        state.debug = debug
+        state.debug = state.debug or debug
         state.verbosity = verbose - quiet
         level = {-1: logging.ERROR, 0: logging.WARNING, 1: logging.INFO}.get(
             max(-1, min(state.verbosity, 2)), logging.DEBUG

@@ -18,7 +18,7 @@ name               formula                                                eq.
 ``kg``             p / (2 pi i) [m/rad]                                   3.18, 3.29
 ``blu``            p / (i N q) [m]
 ``kp_for_feed``    F Umax / (Fmax Kc) [bit/mm]                            3.22
-``kv_per_s``       Kp 1000 Kc K1 Kg [1/s]                                 THESIS.md
+``kv_per_s``       Kp 1000 Kc K1 Kg [1/s]                                 docs/thesis.md
 ``damping``        (1 + Kv Td) / (2 sqrt(Kv tau)),  wn = sqrt(Kv / tau)
 =================  =====================================================  ========
 

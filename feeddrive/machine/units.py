@@ -15,13 +15,13 @@ as follows (this module is the only place that knows it):
 ``kp_v_per_m = Kp * Kc * 1000``
     Kp is bit per **millimetre** of following error (3.21-3.22: Kp*Kc is the command that
     drives feed F at a 1 mm following error; the text's label "bit/m" would give a loop
-    gain of 0.044 1/s, see THESIS.md). 1000 mm/m.
+    gain of 0.044 1/s, see docs/thesis.md). 1000 mm/m.
 ``kd_v_per_m_s = Kd * Kc / (1 mm / 10 ms) = 10 * Kd * Kc``
     3.23's own reading of Kd: Kd*Kc is the voltage for a change of the following error
     of 1 mm in 10 ms, i.e. at a rate of 0.1 m/s. Equivalently the derivative time is
     ``td_s = kd_v_per_m_s / kp_v_per_m = 0.01 * Kd / Kp`` (Kd/Kp in units of 10 ms).
     (Reading the formula's ``dp / (10 t)`` literally with dp in mm and t in s would give
-    ``100 * Kd * Kc``; we follow the stated meaning, as THESIS.md decides.)
+    ``100 * Kd * Kc``; we follow the stated meaning, as docs/thesis.md decides.)
 ``kff_v_per_m_s = Kff * Kc * Umax / (100 * vmax)``,  ``vmax = Fmax / 60000`` [m/s]
     3.23's third term with the programmed feed F taken as the instantaneous reference
     velocity (F / Fmax = v_ref / vmax): Kff*Kc is the percentage of the "feed-rate

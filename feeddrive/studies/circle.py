@@ -68,6 +68,9 @@ from feeddrive.errors import InputError
 DIRECTIONS = ("ccw", "cw")
 INERTIAS = ("motor", "total")
 THESIS_KP = 2730.7
+#: docs/thesis.md: a first-order-lag P loop (Kv 43.67 1/s, tau 3.0 ms) loses about 7.2 µm of a
+#: 30 mm radius at 2000 mm/min (a closed form for orientation, not a figure of the text)
+THESIS_RADIUS_CHANGE_UM = -7.2
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -389,7 +392,13 @@ def _entry(quantity: str, ours: float, thesis: str, agree: bool | None, note: st
 
 
 def thesis_comparison(doc: dict[str, Any], st: CircleSettings) -> list[dict[str, Any]]:
-    """The text's reported figures beside ours (sec. 4.6.4), where the settings match."""
+    """The text's reported figures beside ours (sec. 4.6.4), where the settings match.
+
+    Each verdict compares ours with the figure the entry names (never with one of our own
+    closed forms). The text's circle runs the interpolator's reference words without an
+    acc/dec filter: with ``accdec`` on, the entries are listed with no verdict
+    (``agree: None``), since the filter adds its own radius reduction and lag.
+    """
     out: list[dict[str, Any]] = []
     base = (st.radius_mm == 30.0 and st.feed_mm_min == 2000.0
             and (st.kp is None or abs(st.kp - THESIS_KP) < 0.1))
@@ -401,32 +410,48 @@ def thesis_comparison(doc: dict[str, Any], st: CircleSettings) -> list[dict[str,
     ce = doc["contour_error_um"]["max_abs"]
     dev = doc["axis_deviation_um"]
     equal = kpy is None or abs(kpy - (st.kp or THESIS_KP)) < 0.1
+    filtered = st.accdec != "none"
+
+    def verdict(ok: bool) -> bool | None:
+        return None if filtered else bool(ok)
+
+    def note(text: str) -> str:
+        if not filtered:
+            return text
+        return (f"not compared: the {st.accdec} acc/dec filter (T1 = {st.t1_s * 1e3:g} ms) "
+                f"is on and the text's circle has none; {text}")
+
     if equal and kd == 0 and kff == 0:
-        out.append(_entry("path deviation max [um]", ce, "about 10", 7.0 <= ce <= 13.0,
-                          "max |contour error|; agree within +-30 %"))
+        out.append(_entry("path deviation max [um]", ce, "about 10", verdict(7.0 <= ce <= 13.0),
+                          note("max |contour error|; agree within +-30 %")))
         out.append(_entry("X deviation max [um]", dev["x_max"], "10 (following error X)",
-                          7.0 <= dev["x_max"] <= 13.0,
-                          "the text's 'following error' read as the per-axis path "
-                          "deviation; the lag v/Kv is "
-                          f"{doc['closed_form']['steady_following_error_um']['x']:.0f} um"))
+                          verdict(7.0 <= dev["x_max"] <= 13.0),
+                          note("the text's 'following error' read as the per-axis path "
+                               "deviation; the lag v/Kv is "
+                               f"{doc['closed_form']['steady_following_error_um']['x']:.0f} um")))
         out.append(_entry("Y deviation max [um]", dev["y_max"], "over 27 (following error Y)",
-                          dev["y_max"] > 27.0,
-                          "the axes differ only in their resistance moments (friction)"))
-        cl = -doc["closed_form"]["radius_loss_um"]
-        out.append(_entry("steady radius change [um]", doc["radial_error_um"]["mean"],
-                          "about -7.2 (THESIS.md closed form, continuous loop)",
-                          abs(doc["radial_error_um"]["mean"] - cl) <= 0.2 * abs(cl),
-                          "agree within 20 %: the continuous P loop loses "
-                          f"{doc['closed_form']['radius_loss_continuous_um']:.3g} um, the "
-                          f"sampled loop (as a dead time Ts/2) {-cl:.3g} um"))
+                          verdict(dev["y_max"] > 27.0),
+                          note("the axes differ only in their resistance moments (friction)")))
+        ours = doc["radial_error_um"]["mean"]
+        sampled = doc["closed_form"]["radius_loss_um"]
+        out.append(_entry("steady radius change [um]", ours,
+                          f"about {THESIS_RADIUS_CHANGE_UM:g} (docs/thesis.md closed form, "
+                          "continuous loop, no acc/dec)",
+                          verdict(abs(ours - THESIS_RADIUS_CHANGE_UM)
+                                  <= 0.2 * abs(THESIS_RADIUS_CHANGE_UM)),
+                          note(f"agree within 20 % of {THESIS_RADIUS_CHANGE_UM:g} um; closed "
+                               "forms of these settings: the continuous P loop loses "
+                               f"{doc['closed_form']['radius_loss_continuous_um']:.3g} um, "
+                               f"the sampled loop (as a dead time Ts/2) {sampled:.3g} um")))
     if kpy is not None and abs(kpy / (st.kp or THESIS_KP) - 1.5) < 0.01 and kd == 0:
         out.append(_entry("Y deviation max [um]", dev["y_max"], "below 22 (following error Y)",
-                          dev["y_max"] < 22.0, "Kpy = 1.5 Kpx"))
-        out.append(_entry("path deviation max [um]", ce, "about 7", 4.9 <= ce <= 9.1,
-                          "Kpy = 1.5 Kpx; agree within +-30 %"))
+                          verdict(dev["y_max"] < 22.0), note("Kpy = 1.5 Kpx")))
+        out.append(_entry("path deviation max [um]", ce, "about 7", verdict(4.9 <= ce <= 9.1),
+                          note("Kpy = 1.5 Kpx; agree within +-30 %")))
     if abs(kd - 1.0) < 1e-9:
         peak = max(doc["peak_current_a"].values())
         out.append(_entry("peak motor current [A]", peak, "over 132 (Imax)",
-                          peak >= doc["imax_a"] * (1 - 1e-9),
-                          "Kd = 1; with the current limit on, the peak is clamped at Imax"))
+                          verdict(peak >= doc["imax_a"] * (1 - 1e-9)),
+                          note("Kd = 1; with the current limit on, the peak is clamped at "
+                               "Imax")))
     return out

@@ -84,7 +84,7 @@ in :mod:`feeddrive.studies.corner_reference`, the comparison with the text in
 
 References
 ----------
-Thesis sec. 4.7 (figs. 4.34-4.39), sec. 5.5; THESIS.md.
+Thesis sec. 4.7 (figs. 4.34-4.39), sec. 5.5; docs/thesis.md.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The corner study beside the thesis (sec. 4.7, figs. 4.34-4.39; THESIS.md): the
+"""The corner study beside the thesis (sec. 4.7, figs. 4.34-4.39; docs/thesis.md): the
 figures the text reports, where the settings match, with our value and a verdict."""
 
 from __future__ import annotations

@@ -34,7 +34,7 @@ from feeddrive.errors import InputError
 __all__ = ["Comparison", "PositioningStudy", "run_positioning", "THESIS", "plot_positioning",
            "PLOTS"]
 
-#: what the thesis reports for 4.5 (THESIS.md; seed text lines 719-839)
+#: what the thesis reports for 4.5 (docs/thesis.md; the thesis, sec. 4.5)
 THESIS = {
     "final_positioning_error_um": 0.14314,
     "acceleration_min_m_s2": -3.9,

@@ -3,7 +3,7 @@
 :func:`validate_thesis` builds one :class:`ValidationReport` with a :class:`Row` for
 
 - every constant of ``data/thesis/chapter4-numbers.csv`` (equations 3.10-4.70 and the
-  derived speed-loop and loop-gain values of THESIS.md), computed by
+  derived speed-loop and loop-gain values of docs/thesis.md), computed by
   :mod:`feeddrive.machine.derived` and :mod:`feeddrive.machine.moments`. A constant *agrees*
   when our
   value, rounded **or** truncated to the printed decimals, shows the printed digits
@@ -24,7 +24,7 @@ we differ (or how a value agrees, e.g. only when truncated).
 References
 ----------
 Thesis chapters 3-5 (equation and table numbers in each row's ``source``);
-``THESIS.md`` for the reading of the units.
+``docs/thesis.md`` for the reading of the units.
 """
 
 from __future__ import annotations

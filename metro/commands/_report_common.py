@@ -12,6 +12,42 @@ from metro.cliparams import InputFile
 
 UNIT_CHOICES = ("mm", "inch", "um")
 PLANE_CHOICES = ("best", "xy", "yz", "zx", "xz")
+DIRECTION_CHOICES = ("ccw", "cw")
+
+# One rule for `metro report` and `metro diagnose`: the direction of travel is never assumed.
+DIRECTION_RULE = (
+    "The direction of travel is never assumed: the same ellipse means a lagging Y axis "
+    "when cut CCW and a lagging X axis when cut CW."
+)
+
+
+def direction_option(*, required: bool) -> Callable[[Callable], Callable]:
+    """``--direction ccw|cw``, the same option (and rule) in ``metro report`` and
+    ``metro diagnose``. ``required``: the command cannot run without it (checked by
+    :func:`require_direction`, for a message that says why)."""
+    why = ("required: it decides which axis lags" if required
+           else "without it the ellipse is reported but no lagging axis is named")
+    return click.option("--direction", type=click.Choice(DIRECTION_CHOICES), default=None,
+                        help=f"Direction the circle was cut in ({why}). {DIRECTION_RULE}")
+
+
+def require_direction(direction: str | None, command: str) -> str:
+    """The direction, or a usage error (exit 2) saying why ``command`` needs it."""
+    if direction is None:
+        raise click.UsageError(
+            f"--direction ccw|cw is needed: {command} names the lagging axis and the Kp "
+            "that removes the lag, and which axis lags depends on the direction the circle "
+            "was cut in (the same ellipse is a Y lag CCW and an X lag CW); it is not assumed")
+    return direction
+
+
+def warn_no_direction(feed_mm_min: float | None, direction: str | None, *,
+                      quiet: bool) -> None:
+    """``--feed`` without ``--direction``: say on stderr that no axis is named."""
+    if feed_mm_min is not None and direction is None and not quiet:
+        click.echo("metro: warning: --feed without --direction: the lag is not given to an "
+                   "axis (the direction of travel is not assumed); add --direction ccw|cw",
+                   err=True)
 
 
 def input_options(func: Callable) -> Callable:

@@ -23,11 +23,11 @@ import click
 
 from metro.clikit import EXIT_CODES_HELP, json_option, out_options
 from metro.cliparams import InputFile
+from metro.commands._report_common import direction_option
 
 SCHEMA = "metro.diagnose/1"
 UNITS = {"length": "mm", "deviation": "um", "angle": "deg", "feed": "mm/min", "time": "ms",
          "kv": "1/s", "kp": "panel (bit/mm)"}
-DIRECTION_CHOICES = ("ccw", "cw")
 UNIT_CHOICES = ("mm", "inch", "um")
 PLANE_CHOICES = ("best", "xy", "yz", "zx", "xz")
 _REVOLUTIONS = 1.25
@@ -175,14 +175,15 @@ def _markdown(doc: dict[str, Any], name: str) -> str:
          "by a feeddrive simulation of the same circle before and after. Also lists the "
          "other findings of 'metro report' (squareness, scale mismatch, reversal spikes, "
          "backlash, centre offset). One direction cannot tell servo mismatch from "
-         "squareness: the diagonal ellipse is read as servo mismatch.\n\n"
-         "Example: metro diagnose hole-d44.csv --feed 2000 --circle D44@0,0\n\n"
+         "squareness: the diagonal ellipse is read as servo mismatch. --direction is "
+         "required: the direction of travel is never assumed.\n\n"
+         "Example: metro diagnose hole-d44.csv --feed 2000 --direction ccw --circle D44@0,0"
+         "\n\n"
          + EXIT_CODES_HELP)
 @click.argument("measured_file", metavar="MEASURED", type=InputFile())
 @click.option("--feed", "feed_mm_min", type=float, required=True, metavar="MM_PER_MIN",
               help="Path feed the circle was cut at, mm/min.")
-@click.option("--direction", type=click.Choice(DIRECTION_CHOICES), default="ccw",
-              show_default=True, help="Direction the circle was cut in.")
+@direction_option(required=True)
 @click.option("--preset", default="mazak-stx48", show_default=True, metavar="NAME|TOML",
               help="feeddrive machine preset (nominal Kv, tau, Ts; the verification model).")
 @click.option("--kp", "kpx", type=float, default=None, metavar="KPX",
@@ -202,7 +203,8 @@ def _markdown(doc: dict[str, Any], name: str) -> str:
 @json_option
 @out_options
 @click.pass_context
-def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, direction: str,
+def command(ctx: click.Context, measured_file: Path, feed_mm_min: float,
+            direction: str | None,
             preset: str, kpx: float | None, kpy: float | None, circle_spec: str | None,
             kerf_compensated: bool, units: str | None, plane: str | None, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
@@ -210,8 +212,10 @@ def command(ctx: click.Context, measured_file: Path, feed_mm_min: float, directi
     import sys
 
     from metro.cliparams import check_output_target
+    from metro.commands._report_common import require_direction
     from metro.output import json_document
 
+    direction = require_direction(direction, "metro diagnose")
     check_output_target(out_dir, overwrite)
     from metro.errors import InputError
 

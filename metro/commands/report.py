@@ -9,10 +9,14 @@ import click
 
 from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, json_option, out_options
 from metro.cliparams import InputFile
-from metro.commands._report_common import input_options, read_cloud
+from metro.commands._report_common import (
+    direction_option,
+    input_options,
+    read_cloud,
+    warn_no_direction,
+)
 
 ON_CHOICES = ("points", "spline")
-DIRECTION_CHOICES = ("ccw", "cw")
 
 
 def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
@@ -37,6 +41,17 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
     return figs
 
 
+def _evaluation_line(doc: dict[str, Any], filter_text: str | None, on: str,
+                     direction: str | None, feed_mm_min: float | None) -> str:
+    """How the points were evaluated, for the PDF header."""
+    parts = [f"on the {on}", f"filter {filter_text or 'none'}",
+             f"direction {direction.upper() if direction else 'not given'}",
+             f"feed {feed_mm_min:g} mm/min" if feed_mm_min else "feed not given"]
+    tol = [f.get("tolerance_um") for f in doc["features"] if f.get("tolerance_um")]
+    parts.append(f"tolerance zone {tol[0]:g} µm" if tol else "no tolerance given")
+    return ", ".join(parts)
+
+
 @click.command(
     "report",
     help="Report on a measured part: the ISO 12181-2 reference circles with RON values, the "
@@ -45,8 +60,10 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
          "default the measured points are evaluated unfiltered; --filter 50upr applies a "
          "Gaussian filter, --on spline evaluates a resampled smoothing spline. "
          "--tolerance-um T is a zone width: MZCI RONt <= T and, with a nominal, "
-         "|deviation| <= T/2; exit 1 when exceeded.\n\n"
-         "Example: metro report hole.csv --circle D44 --tolerance-um 20 --out rep\n\n"
+         "|deviation| <= T/2; exit 1 when exceeded. The direction of travel is never "
+         "assumed: with --direction (and --feed) the diagnosis names the lagging axis.\n\n"
+         "Example: metro report hole.csv --circle D44 --direction ccw --feed 2000 "
+         "--tolerance-um 20 --out hole-report\n\n"
          + EXIT_CODES_HELP)
 @input_options
 @click.option("--circle", "circle_spec", default=None, metavar="D44[@X,Y]",
@@ -61,22 +78,30 @@ def _figures(features: list[Any]) -> list[tuple[str, str, Any]]:
               help="Evaluate the measured points or a resampled smoothing spline.")
 @click.option("--spline-step", "spline_step_mm", type=float, default=0.02, show_default=True,
               metavar="MM", help="Arc-length step of the resampled spline (--on spline).")
-@click.option("--direction", type=click.Choice(DIRECTION_CHOICES), default=None,
-              help="Direction the circle was cut in (names the lagging axis).")
+@direction_option(required=False)
 @click.option("--feed", "feed_mm_min", type=float, default=None, metavar="MM_PER_MIN",
               help="Cutting feed in mm/min (gives the servo lag difference dt = 2a/v).")
 @click.option("--reverse", "reverse_file", default=None, metavar="POINTS2",
               type=InputFile(),
               help="The same circle cut in the opposite direction (needs --direction): "
                    "tells servo mismatch from squareness.")
-@click.option("--pdf", is_flag=True, help="Also write report.pdf (needs --out).")
+@click.option("--pdf", is_flag=True,
+              help="Also write report.pdf (needs --out): the complete report to sign and file "
+                   "(header, feature table with PASS/FAIL, diagnosis, then the plots).")
+@click.option("--part", "part_name", default=None, metavar="NAME",
+              help="Part name or number for the PDF header (default: the file's name).")
+@click.option("--operator", default="", metavar="NAME",
+              help="Operator for the PDF header (default: a line to fill in).")
+@click.option("--machine", default="", metavar="NAME",
+              help="Machine for the PDF header (default: a line to fill in).")
 @json_option
 @out_options
 @click.pass_context
 def command(ctx: click.Context, points_file: Path, units: str | None, plane: str | None,
             circle_spec: str | None, corners: tuple[str, ...], tolerance_um: float | None,
             filter_text: str | None, on: str, spline_step_mm: float, direction: str | None,
-            feed_mm_min: float | None, reverse_file: Path | None, pdf: bool, as_json: bool,
+            feed_mm_min: float | None, reverse_file: Path | None, pdf: bool,
+            part_name: str | None, operator: str, machine: str, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
     """Evaluate and report."""
     from metro.cliparams import check_output_target
@@ -100,6 +125,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     filter_upr = parse_filter(filter_text)
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
+    warn_no_direction(feed_mm_min, direction, quiet=verbosity < 0)
     cloud = read_cloud(points_file, units=units, plane=plane, quiet=verbosity < 0,
                        min_points=4)
     reverse = None
@@ -132,11 +158,24 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
             for label, name, _ in figs:
                 plots.setdefault(label, {})[name.rsplit(".", 1)[0]] = name
             if pdf:
-                from matplotlib.backends.backend_pdf import PdfPages
+                import datetime as dt
+                import json
 
-                with PdfPages(tmp / "report.pdf") as pages:
-                    for _, _, fig in figs:
-                        pages.savefig(fig, bbox_inches="tight")
+                from metro.clikit import toolkit_version
+                from metro.report.pdf import write_pdf_report
+
+                header = {
+                    "part": part_name or points_file.stem,
+                    "file": f"{points_file.name} ({cloud.format}, {cloud.n_points} points, "
+                            f"{len(cloud.skipped)} skipped)",
+                    "date": dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
+                    "operator": operator, "machine": machine,
+                    "toolkit": f"laserkit {toolkit_version()} (metro report)",
+                    "evaluation": _evaluation_line(doc, filter_text, on, direction,
+                                                   feed_mm_min),
+                }
+                write_pdf_report(tmp / "report.pdf", json.loads(text), header=header,
+                                 figures=[fig for _, _, fig in figs])
             for _, name, fig in figs:
                 save_figure(fig, tmp / name, dpi=110)
             md = markdown_report(features, input_block=input_block, plots=plots,

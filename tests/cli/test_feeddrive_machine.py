@@ -35,7 +35,7 @@ def test_show_json_contract_keys():
 def test_show_json_values_match_thesis():
     doc = show_json("--preset", "mazak-stx48", "--axis", "x", "--kp", "2730.7")
     d, mo = doc["derived"], doc["moments"]
-    # THESIS.md table, to the printed digits (see tests/feeddrive/machine/test_derived.py)
+    # docs/thesis.md table, to the printed digits (see tests/feeddrive/machine/test_derived.py)
     assert round(d["kv_per_s"], 2) == 43.67
     assert round(d["alpha"], 4) == 0.7695 and round(d["tau_s"] * 1e3, 4) == 3.0009
     assert round(d["k1_rad_per_v_s"], 3) == 32.923 and d["blu_um"] == pytest.approx(4.0)

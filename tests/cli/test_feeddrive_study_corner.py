@@ -37,7 +37,7 @@ def test_json_document_both_modes():
         assert set(r) == RUN_KEYS
         assert set(r["following_error_um"]) == {"x_max", "y_max"}
         assert set(r["peak_current_a"]) == {"x", "y"}
-    assert doc["kv_per_s"]["x"] == pytest.approx(327.49, abs=0.01)  # THESIS.md: 327.5
+    assert doc["kv_per_s"]["x"] == pytest.approx(327.49, abs=0.01)  # docs/thesis.md: 327.5
     assert doc["ts_s"] == 0.001
     assert [r["label"] for r in doc["sweep"]["exact_stop"]] == [
         "kd0_kff0", "kd10_kff0", "kd10_kff0.1", "kd10_kff0.08"]

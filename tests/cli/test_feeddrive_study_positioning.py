@@ -71,7 +71,7 @@ def test_bad_input_exits_3():
 
 
 def test_conventional_gain_option():
-    # --kv 43.67 1/s is Kp = 2730.7 bit/mm on this machine (THESIS.md)
+    # --kv 43.67 1/s is Kp = 2730.7 bit/mm on this machine (docs/thesis.md)
     res = run("--kv", "43.67", "--distance", "5", "--ideal", "--json")
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["derived"]["kp"] == pytest.approx(2730.7, rel=1e-3)

@@ -178,9 +178,54 @@ def test_internal_error_is_70_and_asks_for_debug():
     assert "internal error: KeyError" in lines[0] and "--debug" in lines[0]
 
 
-def test_debug_re_raises():
-    result = CliRunner().invoke(_toy_group(), ["--debug", "input"])
-    assert isinstance(result.exception, MetroInputError)
+@pytest.mark.parametrize("args", [["--debug", "input"], ["input", "--debug"]])
+def test_debug_shows_the_traceback_and_keeps_the_exit_code(args):
+    # bug (#16 item 2): --debug re-raised, so Python exited 1 instead of 3; and it was
+    # "No such option" after the subcommand
+    result = CliRunner().invoke(_toy_group(), args)
+    assert result.exit_code == 3, result.output
+    assert "Traceback (most recent call last)" in result.stderr
+    assert "metro.errors.InputError: part.csv line 17" in result.stderr
+    assert result.stderr.rstrip().endswith(
+        "metro: error: part.csv line 17: expected 2 or 3 numbers (x, y[, z]), got 1")
+    assert result.stdout == ""
+
+
+@pytest.mark.parametrize(("args", "code"), [(["bug", "--debug"], 70),
+                                            (["--debug", "compute"], 4),
+                                            (["missing", "--debug"], 3),
+                                            (["verdict", "--debug"], 1)])
+def test_debug_keeps_every_exit_code(args, code):
+    result = CliRunner().invoke(_toy_group(), args)
+    assert result.exit_code == code, result.output
+    assert ("Traceback" in result.stderr) == (code != 1)
+
+
+@pytest.mark.parametrize(("prog", "args"), [
+    ("metro", ["report", "{sample}", "--circle", "R22"]),
+    ("nesting", ["analyze", "{bad_dxf}"]),
+    ("feeddrive", ["machine", "show", "--preset", "nope"]),
+    ("feeddrive", ["study", "circle", "--preset", "nope"]),
+])
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_debug_in_the_three_clis(tmp_path, prog, args, where):
+    from metro.resources import data_path
+
+    bad = tmp_path / "bad.dxf"
+    bad.write_bytes(b"hello\n")
+    args = [a.format(sample=data_path("samples/hole-d44.csv"), bad_dxf=bad) for a in args]
+    plain = CliRunner().invoke(_group(prog), args)
+    assert plain.exit_code == 3, plain.output
+    line = ["--debug", *args] if where == "before" else [*args, "--debug"]
+    result = CliRunner().invoke(_group(prog), line)
+    assert result.exit_code == 3, result.output
+    assert "Traceback (most recent call last)" in result.stderr
+    assert result.stderr.rstrip().splitlines()[-1] == plain.stderr.strip()
+
+
+def test_debug_is_listed_in_subcommand_help():
+    result = CliRunner().invoke(_group("metro"), ["report", "--help"])
+    assert result.exit_code == 0 and "--debug" in result.output
 
 
 def test_verdict_exit_code():

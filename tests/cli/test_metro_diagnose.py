@@ -30,7 +30,7 @@ def write_circle(path, pts):
 
 @pytest.fixture(scope="module")
 def sample_doc():
-    res = run([SAMPLE, "--feed", "2000", "--circle", "D44@0,0", "--json"])
+    res = run([SAMPLE, "--feed", "2000", "--direction", "ccw", "--circle", "D44@0,0", "--json"])
     assert res.exit_code == 0, res.output
     return json.loads(res.stdout)
 
@@ -107,7 +107,8 @@ def test_kerf_compensated_circle(tmp_path):
                                                  kpy=kp[1], ideal=True, revolutions=1.25))
     n = int(round(2 * np.pi * 22 / (2000 / 60 * machine.cnc.ts_s)))  # the last revolution
     f = write_circle(tmp_path / "k.csv", study.position_mm[-n:][::10] + [5.0, 5.0])
-    res = run([str(f), "--feed", "2000", "--circle", "D44@5,5", "--kerf-compensated",
+    res = run([str(f), "--feed", "2000", "--direction", "ccw", "--circle", "D44@5,5",
+               "--kerf-compensated",
                "--kp", "2730.7", "--kpy", "2730.7", "--json"])
     assert res.exit_code == 0, res.output
     doc = json.loads(res.stdout)
@@ -122,7 +123,8 @@ def test_kerf_compensated_circle(tmp_path):
 
 def test_text_output_and_report_folder(tmp_path, sample_doc):
     out = tmp_path / "rep"
-    res = run([SAMPLE, "--feed", "2000", "--circle", "D44@0,0", "--out", str(out)])
+    res = run([SAMPLE, "--feed", "2000", "--direction", "ccw", "--circle", "D44@0,0",
+               "--out", str(out)])
     assert res.exit_code == 0, res.output
     assert "Y axis lags" in res.stdout and "recommended Kp: X 2730.7" in res.stdout
     assert {p.name for p in out.iterdir()} == {"report.md", "report.json", "servo.png",
@@ -131,7 +133,7 @@ def test_text_output_and_report_folder(tmp_path, sample_doc):
     assert json.loads((out / "report.json").read_text()) == sample_doc
     md = (out / "report.md").read_text()
     assert "## Verification (simulation)" in md and "reversal_spike" in md
-    again = run([SAMPLE, "--feed", "2000", "--out", str(out)])
+    again = run([SAMPLE, "--feed", "2000", "--direction", "ccw", "--out", str(out)])
     assert again.exit_code == 2 and "exists; pass --overwrite" in again.output
 
 
@@ -149,6 +151,8 @@ def test_text_output_and_report_folder(tmp_path, sample_doc):
     ([], 2, "Missing option '--feed'"),
 ])
 def test_errors_on_the_sample(args, code, message):
+    if args and "--direction" not in args:
+        args = [*args, "--direction", "ccw"]
     res = run([SAMPLE, *args])
     assert res.exit_code == code, res.output
     assert message in res.output
@@ -158,14 +162,16 @@ def test_errors_on_the_sample(args, code, message):
 
 def test_error_partial_arc(tmp_path):
     pts = steady_circle(radius_mm=22, feed_mm_min=2000, kv_per_s=(KVX, KVX))[:400]
-    res = run([str(write_circle(tmp_path / "arc.csv", pts)), "--feed", "2000"])
+    res = run([str(write_circle(tmp_path / "arc.csv", pts)), "--feed", "2000",
+               "--direction", "ccw"])
     assert res.exit_code == 3 and "cover only" in res.output
 
 
 def test_error_x_lag_beyond_its_nominal_lag(tmp_path):
     # X lags by 3 ms at a claimed Kp of 10 x 2730.7, whose whole nominal lag 1/Kvx is 2.3 ms
     pts = steady_circle(radius_mm=22, feed_mm_min=2000, kv_per_s=(1 / (1 / KVX + 3e-3), KVX))
-    res = run([str(write_circle(tmp_path / "x.csv", pts)), "--feed", "2000", "--kp", "27307"])
+    res = run([str(write_circle(tmp_path / "x.csv", pts)), "--feed", "2000",
+               "--direction", "ccw", "--kp", "27307"])
     assert res.exit_code == 4 and "no positive Kvy explains it" in res.output
 
 
@@ -173,7 +179,8 @@ def test_error_verification_diverges(tmp_path):
     # Kp 10 x 2730.7 on the mazak preset (tau = 3 ms) is an unstable loop: the diagnosis
     # stands, the verification cannot run
     pts = steady_circle(radius_mm=22, feed_mm_min=2000, kv_per_s=(1 / (1 / KVX + 2e-3), KVX))
-    res = run([str(write_circle(tmp_path / "x.csv", pts)), "--feed", "2000", "--kp", "27307"])
+    res = run([str(write_circle(tmp_path / "x.csv", pts)), "--feed", "2000",
+               "--direction", "ccw", "--kp", "27307"])
     assert res.exit_code == 4, res.output
     assert "metro: error: verification (before: Kp X 27307, Y 27307" in res.output
     assert "check --kp/--kpy and --preset" in res.output
@@ -183,3 +190,20 @@ def test_help_is_fast_to_import():
     res = CliRunner().invoke(cli, ["diagnose", "--help"])
     assert res.exit_code == 0 and "--kerf-compensated" in res.output
     assert "Exit codes" in res.output
+
+
+def test_direction_is_never_assumed():
+    # bug (#16 item 1): diagnose silently assumed CCW (report assumed nothing); the same
+    # ellipse is a Y lag CCW and an X lag CW, so the command refuses to guess: exit 2
+    res = run([SAMPLE, "--feed", "2000", "--json"])
+    assert res.exit_code == 2, res.output
+    assert res.stdout == ""
+    assert res.stderr.startswith("metro diagnose: error: --direction ccw|cw is needed: ")
+    assert "it is not assumed" in res.stderr and res.stderr.count("\n") == 1
+    # and both directions give opposite axes on the same points
+    axes = {}
+    for d in ("ccw", "cw"):
+        r = run([SAMPLE, "--feed", "2000", "--direction", d, "--json"])
+        assert r.exit_code == 0, r.output
+        axes[d] = json.loads(r.stdout)["servo_mismatch"]["lagging_axis"]
+    assert axes == {"ccw": "Y", "cw": "X"}

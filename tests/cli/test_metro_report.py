@@ -217,3 +217,118 @@ def test_report_filter_on_partial_arc_refused(tmp_path):
     assert res.exit_code == 3
     assert ("metro: error: filter: the Gaussian UPR filter needs a closed profile, but the "
             "points cover only 270 degrees") in res.stderr
+
+
+# ----------------------------------------------------------------- direction of travel (#16)
+
+def _readme_headline():
+    """The README's headline ``metro report`` command line (after "evaluated by")."""
+    import re
+    import shlex
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    m = re.search(r"evaluated by `(metro report [^`]+)`", " ".join(text.split()))
+    assert m, "README.md: the headline 'evaluated by `metro report ...`' sentence is missing"
+    return shlex.split(m.group(1))[1:], " ".join(text.split())
+
+
+def test_readme_headline_prints_what_the_readme_claims():
+    # bug (#16 item 1): the README's command had no --direction, so it printed "direction of
+    # travel unknown" and one spike of +5.50 µm, while the README claimed "the Y axis lags by
+    # 0.296 ms; reversal spikes of +4.8 µm". The command as written must give those numbers.
+    from metro.resources import data_path
+
+    args, readme = _readme_headline()
+    args = [str(data_path(a[len("data/"):])) if a.startswith("data/") else a for a in args]
+    res = run([*args, "--json"])
+    assert res.exit_code == 0, res.output
+    f = json.loads(res.stdout)["features"][0]
+    kinds = {d["kind"]: d for d in f["diagnosis"]}
+    servo = kinds["servo_mismatch_or_squareness"]
+    assert servo["details"]["lagging_axis"] == "Y"
+    lag_ms = servo["details"]["lag_difference_s"] * 1e3
+    assert f"the Y axis lags by {lag_ms:.3f} ms" in readme
+    assert f"reversal spikes of {kinds['reversal_spike']['size']:+.1f} µm" in readme
+    # the table: RONt of the four reference circles, 3 decimals as printed
+    for m in ("lsci", "mzci", "mici", "mcci"):
+        assert f"| {f[m]['radius_mm']:.5f} | {f[m]['ront_um']:.3f} |" in readme, m
+
+
+def test_report_feed_without_direction_names_no_axis_and_says_so(tmp_path):
+    # one rule for report and diagnose: the direction is never assumed. report still runs,
+    # names no lagging axis, and says on stderr why (not only inside the diagnosis text)
+    f = write_hole(tmp_path / "hole.csv")
+    res = run(["report", str(f), "--circle", "D44@10,5", "--feed", "2000", "--json"])
+    assert res.exit_code == 0, res.output
+    servo = [d for d in json.loads(res.stdout)["features"][0]["diagnosis"]
+             if d["kind"] == "servo_mismatch_or_squareness"][0]
+    assert "lagging_axis" not in servo["details"]
+    assert "direction of travel unknown" in servo["evidence"]
+    assert res.stderr == ("metro: warning: --feed without --direction: the lag is not given to "
+                          "an axis (the direction of travel is not assumed); add --direction "
+                          "ccw|cw\n")
+    quiet = CliRunner().invoke(cli, ["-q", "report", str(f), "--feed", "2000", "--json"])
+    assert quiet.exit_code == 0 and quiet.stderr == ""
+
+
+def test_report_and_diagnose_share_the_direction_rule():
+    for name in ("report", "diagnose"):
+        res = run([name, "--help"])
+        assert res.exit_code == 0
+        assert "The direction of travel is never assumed" in " ".join(res.stdout.split())
+
+
+# ----------------------------------------------------------------- the complete PDF (#16 item 6)
+
+def pdf_text(path):
+    """The text of a PDF written by matplotlib with the core fonts: every string shown by
+    Tj/TJ in the (zlib-compressed) content streams, page by page. No PDF library needed;
+    a test-only reader of what metro.report.pdf writes."""
+    import re
+    import zlib
+
+    data = path.read_bytes()
+    pages = []
+    for stream in re.findall(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S):
+        try:
+            content = zlib.decompress(stream)
+        except zlib.error:
+            continue
+        strings = re.findall(rb"\(((?:\\.|[^\\)])*)\)\s*Tj", content)
+        if strings:
+            text = [re.sub(rb"\\(.)", rb"\1", s).decode("latin-1") for s in strings]
+            pages.append("\n".join(text))
+    return pages
+
+
+def test_report_pdf_is_the_complete_report(tmp_path):
+    # bug (#16 item 6): report.pdf held only the plots; a CMM user files a report with a
+    # header, the feature table with PASS/FAIL and the diagnosis, then the plots
+    from metro.clikit import toolkit_version
+    from metro.resources import data_path
+
+    out = tmp_path / "hole-report"
+    res = run(["report", str(data_path("samples/hole-d44.csv")), "--circle", "D44@0,0",
+               "--tolerance-um", "30", "--direction", "ccw", "--feed", "2000", "--out",
+               str(out), "--pdf", "--part", "PN-4711", "--operator", "A. Smith", "--json"])
+    assert res.exit_code == 1, res.output  # the profile is out of tolerance
+    doc = json.loads(res.stdout)
+    pages = pdf_text(out / "report.pdf")
+    first = pages[0]
+    for needle in ("Measured part report", "PN-4711", "hole-d44.csv (csv, 360 points",
+                   "A. Smith", f"laserkit {toolkit_version()}", "Result: FAIL",
+                   "nominal", "measured", "deviation", "tolerance", "Diagnosis",
+                   "Signature:"):
+        assert needle in first, needle
+    lines = first.splitlines()
+    # header fields: the machine was not given, so it is a line to fill in by hand
+    assert lines[lines.index("machine:") + 1].startswith("____")
+    f = doc["features"][0]
+    # the table: roundness passes (13.11 <= 30), profile fails (26.80 > 15)
+    assert f"{f['mzci']['ront_um']:.2f}" in lines and "<= 30.00 µm" in lines
+    assert "<= 15.00 µm" in lines and lines.count("PASS") >= 1 and lines.count("FAIL") >= 1
+    assert "44.0000" in lines and f"{2 * f['lsci']['radius_mm']:.4f}" in lines
+    assert any("reversal_spike" in x for x in lines)
+    # then the plots: one page each after the first
+    assert len(pages) >= 1 + 3

@@ -39,7 +39,8 @@ def test_iges_source_is_the_file_name(tmp_path):
 
 
 @pytest.mark.parametrize("command", [["info"], ["fit"], ["resample", "--out", "o.csv"],
-                                     ["report"], ["diagnose", "--feed", "2000"]])
+                                     ["report"],
+                                     ["diagnose", "--feed", "2000", "--direction", "ccw"]])
 def test_missing_input_is_an_input_error(tmp_path, command):
     # bug: a missing POINTS file exited 2 with click's three-line usage message; it is an
     # input error: exit 3, one line naming the file
@@ -105,7 +106,8 @@ def test_local_screen_still_finds_an_adjacent_pair_on_sparse_points():
     np.testing.assert_allclose(c.outliers.residual_um, [50, 50, -200], atol=5)  # 5 sigma
 
 
-@pytest.mark.parametrize("command", [["fit"], ["report"], ["diagnose", "--feed", "2000"]])
+@pytest.mark.parametrize("command", [["fit"], ["report"],
+                                     ["diagnose", "--feed", "2000", "--direction", "ccw"]])
 def test_json_keeps_warnings_on_stderr(tmp_path, command):
     # bug: with --json the skipped-line warnings were dropped (quiet = as_json); --json
     # keeps stdout to one JSON document, the warnings still go to stderr (-q hides them)
@@ -129,7 +131,8 @@ def test_too_few_points_names_the_file(tmp_path):
     f.write_text("0 0\n1 1\n")
     for args, message in [(["fit"], "two.csv: 2 point(s) read, at least 4 needed"),
                           (["report"], "two.csv: 2 point(s) read, at least 4 needed"),
-                          (["diagnose", "--feed", "2000"], "two.csv: 2 point(s) read"),
+                          (["diagnose", "--feed", "2000", "--direction", "ccw"],
+                           "two.csv: 2 point(s) read"),
                           (["resample", "--step", "1", "--out", tmp_path / "o.csv"],
                            "two.csv: fewer than 12 points (2): too few for a smoothing "
                            "spline")]:

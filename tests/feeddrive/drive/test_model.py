@@ -41,7 +41,7 @@ def test_poles_closed_form(fast):
 
 
 def test_thesis_kv_and_damping(fast):
-    # THESIS.md: Kv = 327.5 1/s, damping 0.50 at Kp = 20480
+    # docs/thesis.md: Kv = 327.5 1/s, damping 0.50 at Kp = 20480
     assert round(fast.model.kv_per_s, 1) == 327.5
     assert round(fast.damping_ratio, 2) == 0.50
 

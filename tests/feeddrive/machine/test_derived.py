@@ -1,6 +1,6 @@
 """Derived constants and resistance moments against every number the thesis prints.
 
-Reference: THESIS.md "Numbers the text gives" and the text of chapter 4 (eqs. 4.1-4.36,
+Reference: docs/thesis.md "Numbers the text gives" and the text of chapter 4 (eqs. 4.1-4.36,
 4.70). Tolerance: the printed digits. The thesis rounds some of its hand calculations and
 truncates others (Ub = 85.5758 V is printed 85.57, Md = 5.00347 N m is printed 5.0034),
 so a value matches when rounding *or* truncating it to the printed number of decimals
@@ -153,7 +153,7 @@ def test_kp_for_feed_4_36_4_70(mazak, feed, kp):
     printed(value, kp)
 
 
-# ---------------------------------------------------------------- speed loop (THESIS.md)
+# ---------------------------------------------------------------- speed loop (docs/thesis.md)
 def test_alpha(mazak, x):
     printed(derived.alpha(x.motor, x.speed_loop, mazak.dac), "0.7695")
 
@@ -195,7 +195,7 @@ def test_kv_and_damping(mazak, kp, kv, zeta):
 
 
 def test_kv_per_m_reading_is_unusable(mazak):
-    # Read per metre, Kp = 2730.7 bit/m gives 0.044 1/s (THESIS.md, units reading).
+    # Read per metre, Kp = 2730.7 bit/m gives 0.044 1/s (docs/thesis.md, units reading).
     c = derived.axis_constants(mazak, "x", kp=2730.7)
     printed(c.kv_per_s / 1000.0, "0.044")
 

@@ -62,8 +62,8 @@ def test_ideal_radius_loss_matches_sampled_data_closed_form(machine, ideal_equal
     lp = kv * np.exp(-s * ts / 2) / (s * (1 + tau * s))
     assert doc["radial_error_um"]["mean"] == pytest.approx(-R * (1 - abs(lp / (1 + lp))) * 1e3,
                                                            rel=1e-3)
-    assert doc["kv_per_s"]["x"] == pytest.approx(43.67, abs=0.01)  # THESIS.md: Kv = 43.67 1/s
-    assert doc["tau_s"]["x"] == pytest.approx(3.0009e-3, rel=1e-4)  # THESIS.md: tau = 3.0009 ms
+    assert doc["kv_per_s"]["x"] == pytest.approx(43.67, abs=0.01)  # docs/thesis.md: Kv = 43.67 1/s
+    assert doc["tau_s"]["x"] == pytest.approx(3.0009e-3, rel=1e-4)  # docs/thesis.md: 3.0009 ms
     # contour error of a ccw circle: + left = + for a radius loss
     assert doc["contour_error_um"]["max_abs"] == pytest.approx(-doc["radial_error_um"]["min"],
                                                                rel=1e-9)

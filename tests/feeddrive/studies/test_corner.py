@@ -20,7 +20,7 @@ from feeddrive.studies.corner_reference import (
 from feeddrive.studies.corner_settings import CornerSettings
 
 V = 250.0  # 15000 mm/min in mm/s
-KV = 327.49309265  # Kp = 20480 on the ST-X48 (THESIS.md)
+KV = 327.49309265  # Kp = 20480 on the ST-X48 (docs/thesis.md)
 TINY_J = ["axes.x.motor.j_kgm2=1e-9", "axes.y.motor.j_kgm2=1e-9"]  # tau ~ 1e-9 s
 
 
@@ -191,7 +191,7 @@ def test_linear_loop_against_scipy(ideal_both):
 def test_ideal_exact_stop_physics(ideal_both):
     d = ideal_both.to_dict()
     r = d["runs"]["exact_stop"]
-    # Kp = 20480: zeta = 0.50 (THESIS.md), an underdamped stop at the corner
+    # Kp = 20480: zeta = 0.50 (docs/thesis.md), an underdamped stop at the corner
     assert d["closed_form"]["damping_ratio"]["x"] == pytest.approx(0.504, abs=1e-3)
     assert r["oscillation_count"] >= 2
     assert r["oscillation_peaks_um"][0] < 0 < r["oscillation_peaks_um"][1]  # out, then in
@@ -214,7 +214,7 @@ def test_kd_kff_as_the_units_read_them(ideal_both):
     for lab in ("kd10_kff0", "kd10_kff0.1", "kd10_kff0.08"):
         assert sw[lab]["corner_deviation_um"] == pytest.approx(base, rel=0.01)
     assert sw["kd10_kff0"]["oscillation_count"] == sw["kd0_kff0"]["oscillation_count"]
-    # independent arithmetic: Kff Kc Umax / (100 vmax) against 1 / (K1 Kg), THESIS.md's
+    # independent arithmetic: Kff Kc Umax / (100 vmax) against 1 / (K1 Kg), docs/thesis.md's
     # K1 = 32.923 rad/(V s), Kg = 0.01 / 2 pi m/rad, Kc = 10 / 2^15 V/bit, vmax = 0.4 m/s
     pct = 100 * 0.08 * (10 / 2**15) * 10 / (100 * 0.4) * 32.923 * 0.01 / (2 * math.pi)
     ctl = ideal_both.to_dict()["controller"]

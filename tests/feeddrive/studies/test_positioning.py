@@ -25,7 +25,7 @@ def test_reference_is_the_thesis_move(ideal_move):
     # 200 mm at 24 m/min (400 mm/s) and 1.5 m/s2: t = D/v + v/a
     assert p.motion_time_s == pytest.approx(0.5 + 400 / 1500, rel=1e-12)
     assert p.position_mm[-1] == pytest.approx(200.0, abs=1e-9)
-    assert ideal_move.derived["kv_per_s"] == pytest.approx(327.5, abs=0.05)  # THESIS.md
+    assert ideal_move.derived["kv_per_s"] == pytest.approx(327.5, abs=0.05)  # docs/thesis.md
 
 
 def test_drive_torque_is_the_dynamic_moment_when_ideal(ideal_move, machine):
