@@ -25,44 +25,10 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
+from nesting.edge import DEFAULT_EDGE_TOLERANCE_MM, clip_to_sheet, is_rectangle
 from nesting.errors import InputError
+from nesting.loop import Loop
 from nesting.plan import Ignored, Part, Problem, Sheet, reading_order
-
-
-@dataclass(frozen=True, kw_only=True, eq=False)
-class Loop:
-    """One closed contour in mm.
-
-    Parameters
-    ----------
-    polygon : shapely.geometry.Polygon
-        The flattened contour (no interiors).
-    area_mm2 : float or None
-        True enclosed area when known better than the polygon's (arcs); default polygon area.
-    length_mm : float or None
-        True contour length; default the polygon's.
-    layer : str or None
-    where : str
-        Location for messages (entity handles).
-    """
-
-    polygon: Polygon
-    area_mm2: float | None = None
-    length_mm: float | None = None
-    layer: str | None = None
-    where: str = ""
-
-    @property
-    def area(self) -> float:
-        """Enclosed area (mm^2)."""
-        return float(self.polygon.area) if self.area_mm2 is None else float(self.area_mm2)
-
-    @property
-    def length(self) -> float:
-        """Contour length (mm)."""
-        if self.length_mm is None:
-            return float(self.polygon.exterior.length)
-        return float(self.length_mm)
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -159,7 +125,9 @@ def _depths(polys: Sequence[Polygon], areas: np.ndarray) -> tuple[np.ndarray, np
 def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = None,
              sheet_layer: str | None = None, part_layers: Iterable[str] | None = None,
              ignore_layers: Iterable[str] | None = None, size_tolerance_mm: float = 0.5,
-             duplicate_tolerance_mm: float = 1e-6, source: str = "plan") -> Classification:
+             duplicate_tolerance_mm: float = 1e-6,
+             edge_tolerance_mm: float = DEFAULT_EDGE_TOLERANCE_MM,
+             source: str = "plan") -> Classification:
     """Sort closed contours into the sheet, parts (with their holes) and ignored ones.
 
     Parameters
@@ -174,6 +142,9 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
         as the drawn sheet outline.
     duplicate_tolerance_mm : float
         Contours with the same bounding box and area within this are drawn twice; one is kept.
+    edge_tolerance_mm : float
+        A part reaching at most this far over the sheet edge is clipped to the sheet and
+        reported (``over_sheet_edge``, :mod:`nesting.edge`).
     source : str
         File name for messages.
 
@@ -218,15 +189,26 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
         for extra in sheet_candidates[1:]:
             ignored.append(_ignored("layer", extra, f"extra contour on sheet layer {sheet_layer}"))
         sheet = Sheet(outline=s_loop.polygon, source="layer", area_mm2_measured=s_loop.area_mm2)
-        inside = []
-        prepared = s_loop.polygon
-        shapely.prepare(prepared)
-        for loop in pool:
-            if prepared.covers(loop.polygon):
-                inside.append(loop)
-            else:
+        clipped, edge_problems, on_sheet = clip_to_sheet(pool, s_loop.polygon,
+                                                         tolerance_mm=edge_tolerance_mm)
+        problems += edge_problems
+        for loop, ok in zip(clipped, on_sheet, strict=True):
+            if not ok:
                 ignored.append(_ignored("outside_sheet", loop, "not inside the sheet outline"))
-        pool = inside
+        pool = [loop for loop, ok in zip(clipped, on_sheet, strict=True) if ok]
+    elif pool:
+        # the drawn sheet: the largest contour, a rectangle (of the --sheet size when given)
+        big = max(pool, key=lambda lp: lp.area)
+        bx = big.polygon.bounds
+        if sheet_size is not None:
+            fits = (abs(bx[2] - bx[0] - sheet_size[0]) <= size_tolerance_mm
+                    and abs(bx[3] - bx[1] - sheet_size[1]) <= size_tolerance_mm)
+        else:
+            fits = is_rectangle(big.polygon)
+        if fits:
+            pool, edge_problems, _ = clip_to_sheet(pool, big.polygon, skip=big,
+                                                   tolerance_mm=edge_tolerance_mm)
+            problems += edge_problems
 
     polys = [lp.polygon for lp in pool]
     areas = np.array([lp.area for lp in pool], dtype=float)
@@ -265,6 +247,10 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
                         f"{source}: the parts span {maxx - minx:.3f} x {maxy - miny:.3f} mm, "
                         f"more than the sheet --sheet {w:g}x{h:g}")
                 sheet = Sheet.rectangle(float(w), float(h), origin=(float(minx), float(miny)))
+                pool, edge_problems, _ = clip_to_sheet(pool, sheet.outline,
+                                                       tolerance_mm=edge_tolerance_mm)
+                problems += edge_problems
+                polys = [lp.polygon for lp in pool]
         else:
             if len(top) == 0:
                 raise InputError(f"{source}: no closed contours found")
@@ -278,8 +264,7 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
                 raise InputError(
                     f"{source}: one closed outline ({s_loop.where or 'the drawing'}) and nothing "
                     "inside it: it is a part, not a sheet; give the sheet size with --sheet WxH")
-            rect = s_loop.polygon.area >= 0.999 * shapely.oriented_envelope(s_loop.polygon).area
-            if not rect:
+            if not is_rectangle(s_loop.polygon):
                 raise InputError(
                     f"{source}: the outermost contour ({s_loop.where or 'one outline'}) is not a "
                     f"rectangle, so it is a part with {inner} contour(s) inside, not the sheet; "

@@ -35,6 +35,7 @@ import os
 from collections.abc import Iterable
 from typing import Any
 
+from nesting.edge import DEFAULT_EDGE_TOLERANCE_MM
 from nesting.errors import InputError, UnitsError
 from nesting.plan import Ignored, Plan, Problem
 from nesting.read import curves
@@ -127,7 +128,8 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
              sheet_size: tuple[float, float] | None = None, sheet_layer: str | None = None,
              part_layers: Iterable[str] | None = None, ignore_layers: Iterable[str] | None = None,
              chord_tolerance_mm: float = curves.DEFAULT_CHORD_TOLERANCE_MM,
-             join_tolerance_mm: float = 0.01, open_loops: str = "exclude") -> Plan:
+             join_tolerance_mm: float = 0.01, open_loops: str = "exclude",
+             edge_tolerance_mm: float = DEFAULT_EDGE_TOLERANCE_MM) -> Plan:
     """Read a nesting plan from a DXF file.
 
     Parameters
@@ -145,6 +147,9 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
         Largest distance between piece ends that are chained (mm).
     open_loops : {"exclude", "close"}
         What to do with chains that do not close.
+    edge_tolerance_mm : float
+        Parts reaching at most this far over the sheet edge are clipped to it and reported
+        (:mod:`nesting.edge`).
 
     Returns
     -------
@@ -246,7 +251,8 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
     closed_loops = _loops_from(pending, problems)
     closed_loops += _chain(open_pieces, join_tolerance_mm, open_loops, problems, ignored)
     cls = classify(closed_loops, sheet_size=sheet_size, sheet_layer=sheet_layer,
-                   part_layers=part_layers, ignore_layers=None, source=source)
+                   part_layers=part_layers, ignore_layers=None, source=source,
+                   edge_tolerance_mm=edge_tolerance_mm)
     layers = sorted({lp.layer or "0" for lp in closed_loops})
     return Plan(sheet=cls.sheet, parts=cls.parts, source=source, kind="dxf",
                 ignored=tuple(ignored) + cls.ignored, problems=tuple(problems) + cls.problems,

@@ -14,10 +14,11 @@ from dataclasses import dataclass
 import numpy as np
 from shapely.geometry import Polygon
 
+from nesting.loop import Loop
 from nesting.plan import Ignored, Problem
 from nesting.read import curves
 from nesting.read.dxf_entities import _xy
-from nesting.regions import Loop
+from nesting.read.dxf_faces import face_loops, split_branched
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -87,14 +88,20 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
     for k, (a, b) in enumerate(ends):
         incident.setdefault(a, []).append(k)
         incident.setdefault(b, []).append(k)
-    branch = [n for n, ks in incident.items() if len(ks) > 2]
-    for n in branch[:20]:
-        x, y = grid.points[n]
-        problems.append(Problem(code="branch_point",
-                                message=f"{len(incident[n])} pieces meet at one point; "
-                                        "chained in drawing order", where=f"x={x:.4f} y={y:.4f}"))
     used = [False] * len(kept)
     loops: list[Loop] = []
+    branched = split_branched(ends) if ends else np.zeros(0, dtype=bool)
+    if branched.any():  # shared edges: faces of the arrangement, not chains
+        sel = np.flatnonzero(branched)
+        paths = []
+        for k in sel.tolist():
+            pts = kept[k].flat.points.copy()
+            pts[0], pts[-1] = grid.points[ends[k][0]], grid.points[ends[k][1]]
+            paths.append(pts)
+            used[k] = True
+        where = ", ".join(kept[k].where for k in sel[:3].tolist()) + (" ..." if len(sel) > 3
+                                                                       else "")
+        loops += face_loops(paths, kept[sel[0]].layer, where, tol=tol, problems=problems)
 
     def walk(start_piece: int, start_node: int) -> tuple[list[tuple[int, bool]], int]:
         """Follow pieces from start_node; list of (piece, reversed) and the end node."""
@@ -115,7 +122,7 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
     for k0 in range(len(kept)):
         if used[k0]:
             continue
-        a0, b0 = ends[k0]
+        a0, _ = ends[k0]
         seq, end = walk(k0, a0)
         if end != a0:
             # open so far: extend backwards from a0
@@ -145,7 +152,9 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
                 problems.append(Problem(code="gap_closed", message=msg + "; closed by a line",
                                         where=where))
             else:
-                problems.append(Problem(code="open_loop", message=msg + "; excluded", where=where))
+                problems.append(Problem(code="open_loop", where=where, message=(
+                    msg + f"; excluded (--join-tol {_closing_tol(gap):g} would chain it, "
+                          "--open-loops close closes it with a line)")))
                 ignored.append(Ignored(kind="open_loop", x_mm=p_end[0], y_mm=p_end[1],
                                        detail=f"gap {gap:.4f} mm to x={p_start[0]:.4f} "
                                               f"y={p_start[1]:.4f}"))
@@ -157,6 +166,13 @@ def _chain(pieces: list[_Piece], tol: float, open_loops: str,
         else:
             loops.append(loop)
     return loops
+
+
+def _closing_tol(gap: float) -> float:
+    """A join tolerance that closes ``gap``: 2 % more, rounded up to two significant digits."""
+    x = gap * 1.02
+    step = 10.0 ** (math.floor(math.log10(x)) - 1) if x > 0 else 1e-9
+    return round(math.ceil(x / step) * step, 12)
 
 
 def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],

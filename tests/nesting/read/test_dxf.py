@@ -355,9 +355,11 @@ def test_branch_point_reported(tmp_path):
                  ((10, 40), (10, 10)), ((60, 10), (90, 10))]:  # a spur at (60, 10)
         msp.add_line(a, b)
     plan = read_dxf(save(doc, tmp_path))
-    branch = [p for p in plan.problems if p.code == "branch_point"]
-    assert len(branch) == 1 and branch[0].where == "x=60.0000 y=10.0000"
-    assert "3 pieces meet at one point" in branch[0].message
+    # three pieces meet at (60, 10): the group is read by its faces and the spur reported
+    dangle = [p for p in plan.problems if p.code == "dangling_piece"]
+    assert len(dangle) == 1 and dangle[0].where.startswith("x=60.0000 y=10.0000")
+    assert "1 piece(s)" in dangle[0].message and "30.000 mm" in dangle[0].message
+    assert len(plan.parts) == 1 and plan.parts[0].net_area_mm2 == pytest.approx(1500.0, rel=1e-12)
 
 
 @pytest.mark.parametrize("xscale, rotation", [(-1.0, 0.0), (-2.0, 30.0), (1.5, 200.0)])

@@ -160,3 +160,94 @@ def test_lone_part_with_holes_is_not_a_sheet(tmp_path):
     u = utilisation(read_dxf(path, sheet_size=(120.0, 120.0)), remnant=False)
     assert (u.part_count, u.hole_count) == (1, 4)
     assert u.used_area_mm2 == pytest.approx(math.pi * (2500 - 4 * 25), rel=1e-12)
+
+
+# --- 4. parts a hair over the sheet edge -----------------------------------------------------
+
+def _over_edge_doc(over):
+    # DeepNest output: a part 0.015-0.12 mm over the drawn sheet's right edge, another part with
+    # a hole well inside
+    doc, msp = new_doc()
+    msp.add_lwpolyline([(250, 50), (W + over, 50), (W + over, 100), (250, 100)], close=True)
+    msp.add_lwpolyline([(20, 20), (120, 20), (120, 120), (20, 120)], close=True)
+    msp.add_circle((70, 70), 10)
+    return doc
+
+
+@pytest.mark.parametrize("over", [0.015, 0.05, 0.12])
+def test_part_over_the_drawn_sheet_edge_is_clipped_and_reported(tmp_path, over):
+    path = save(_over_edge_doc(over), tmp_path)
+    plan = read_dxf(path)
+    u = utilisation(plan, remnant=False)
+    assert (u.part_count, u.hole_count) == (2, 1)
+    # clipped to the sheet: the edge part keeps 50 x 50 mm (exact rectangles: 1e-9 relative)
+    used = 2500.0 + 10000.0 - math.pi * 100
+    assert u.used_area_mm2 == pytest.approx(used, rel=1e-9)
+    edge = [p for p in plan.problems if p.code == "over_sheet_edge"]
+    assert len(edge) == 1
+    assert f"{over * 50:.4f} mm²" in edge[0].message and f"{over:.3f} mm" in edge[0].message
+
+
+@pytest.mark.parametrize("over", [0.05, 0.12])
+def test_part_over_the_edge_with_sheet_option_never_exceeds_100_percent(tmp_path, over):
+    # with --sheet, the part over the edge made the sheet outline a part: g = 100.6 %
+    doc, msp = new_doc(sheet=False)
+    msp.add_lwpolyline([(0, 0), (W + over, 0), (W + over, H), (0, H)], close=True)  # one part
+    msp.add_lwpolyline([(0, H + 10), (10, H + 10), (10, H + 20), (0, H + 20)], close=True)
+    path = save(doc, tmp_path)
+    u = utilisation(read_dxf(path, sheet_size=(W, H + 20)), remnant=False)
+    assert u.utilisation <= 1.0
+    assert u.used_area_mm2 == pytest.approx(W * H + 100.0, rel=1e-9)
+    u = utilisation(read_dxf(save(_over_edge_doc(over), tmp_path, "b.dxf"), sheet_size=(W, H)),
+                    remnant=False)
+    assert (u.part_count, u.hole_count) == (2, 1)
+    assert u.used_area_mm2 == pytest.approx(12500.0 - math.pi * 100, rel=1e-9)
+    assert u.utilisation <= 1.0
+
+
+# --- 5. shared-edge (common-line) layouts drawn as loose LINEs -------------------------------
+
+COMMON_LINE_PARTS = [  # counter-clockwise, T-junction points on the outlines
+    [(10, 10), (110, 10), (110, 60), (60, 60), (10, 60)],
+    [(110, 10), (210, 10), (210, 60), (110, 60)],
+    [(10, 60), (60, 60), (60, 110), (10, 110)],
+    [(110, 60), (210, 60), (210, 110), (110, 110)],
+    [(10, 110), (60, 110), (110, 110), (210, 110), (210, 140), (10, 140)],
+]
+
+
+def test_common_line_layout_is_read_by_its_faces(tmp_path):
+    # DeepNest's TopsNest.dxf / Tops_2.dxf: each part a run of LINEs, material on the left, an
+    # edge shared with a part written before it left out; the square pocket 60..110 x 60..110
+    # between four parts is waste; one part has a round hole (a CIRCLE)
+    doc, msp = new_doc()
+    drawn = set()
+    for outline in COMMON_LINE_PARTS:
+        for a, b in zip(outline, outline[1:] + outline[:1], strict=True):
+            if frozenset((a, b)) not in drawn:
+                drawn.add(frozenset((a, b)))
+                msp.add_line(a, b)
+    msp.add_circle((160, 125), 5)
+    plan = read_dxf(save(doc, tmp_path))
+    u = utilisation(plan, remnant=False)
+    assert (u.part_count, u.hole_count) == (5, 1)
+    # rectangles exact; the circle's area is exact too (arc corrections): 1e-9 relative
+    assert u.used_area_mm2 == pytest.approx(23500.0 - math.pi * 25, rel=1e-9)
+    assert u.utilisation == pytest.approx((23500.0 - math.pi * 25) / (W * H), rel=1e-9)
+    waste = [p for p in plan.problems if p.code == "waste_face"]
+    assert len(waste) == 1 and "2500.00 mm²" in waste[0].message
+    assert not any(p.code in {"open_loop", "branch_point"} for p in plan.problems)
+
+
+# --- 6. open chains: each gap's size, position and the option that closes it -----------------
+
+def test_open_chain_names_its_gap_and_the_options_that_close_it(tmp_path):
+    doc, msp = new_doc()
+    rect_lines(msp, 10, 10, 110, 60, last_end=(10.3, 10))  # a 0.3 mm gap at (10, 10)
+    msp.add_circle((200, 100), 10)
+    plan = read_dxf(save(doc, tmp_path))
+    (gap,) = [p for p in plan.problems if p.code == "open_loop"]
+    assert "gap of 0.3000 mm between x=10.3000 y=10.0000 and x=10.0000 y=10.0000" in gap.message
+    assert "--join-tol 0.31" in gap.message and "--open-loops close" in gap.message
+    u = utilisation(read_dxf(save(doc, tmp_path), join_tolerance_mm=0.31), remnant=False)
+    assert u.part_count == 2
