@@ -170,8 +170,8 @@ def test_no_reference_to_a_file_the_repository_does_not_have():
     # a file outside the repository; the digest ships as docs/thesis.md
     offenders = []
     for path in _repository_text_files():
-        if path == Path(__file__):
-            continue
+        if path.name == Path(__file__).name and path.parent.name == "tests":
+            continue  # this test names the file it looks for
         text = path.read_text(encoding="utf-8", errors="replace")
         offenders += [f"{path.relative_to(ROOT)}:{n}" for n, line in
                       enumerate(text.splitlines(), 1) if "THESIS.md" in line]
