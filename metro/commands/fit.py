@@ -17,7 +17,11 @@ METHOD_CHOICES = ("all", "lsci", "mzci", "mici", "mcci")
     "fit",
     help="Fit one circle (ISO 12181-2 reference circles LSCI, MZCI, MICI, MCCI) or one "
          "least-squares line to all the points of POINTS (CSV/TXT or IGES).\n\n"
-         "Example: metro fit hole.csv --circle --json\n\n" + EXIT_CODES_HELP)
+         "Example: metro fit hole.csv --circle --json\n\n"
+         "3 points give LSCI, MCCI and MICI (MZCI needs 4). The MICI is undefined on an open "
+         "arc (points that do not enclose their largest empty circle): it is then listed as "
+         "not defined and the others are fitted; --method mici exits 3 (the input's "
+         "nature, not a failed computation).\n\n" + EXIT_CODES_HELP)
 @input_options
 @click.option("--circle", "shape", flag_value="circle", default=True,
               help="Fit a circle (default).")
@@ -31,7 +35,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     """Fit a circle or a line."""
     verbosity = getattr(ctx.obj, "verbosity", 0)
     cloud = read_cloud(points_file, units=units, plane=plane, quiet=verbosity < 0,
-                       min_points=2 if shape == "line" else 4)
+                       min_points=2 if shape == "line" else 3)
     undefined: dict[str, str] = {}
     if shape == "line":
         from metro.fit.line import fit_line

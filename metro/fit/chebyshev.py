@@ -24,9 +24,12 @@ first-order (Clarke) stationary point of the exact objective to that accuracy. A
 closed-form step (circumcentre, midpoint or bisector intersection of the support)
 finishes the supports of two points, on which the linearisation is flat and the
 iteration converges only linearly. For the MCCI the objective is convex and the
-linearisation bounds it from below, so the certificate is global. For MZCI and MICI the
-result is the local optimum nearest the least-squares centre, which is what ISO 12181-2
-evaluation means for measured, nearly round profiles.
+linearisation bounds it from below, so the certificate is global. The MICI is started
+from the global candidate, the largest empty circle whose centre the points enclose (a
+Voronoi vertex, :mod:`metro.fit.inscribed`), so it is global too; on an open arc (that
+circle's centre on the points' convex hull) it is undefined and an :class:`InputError`.
+The MZCI is the local optimum nearest the least-squares centre; on lobed profiles and
+partial arcs it was checked against brute force over all 2+2 point configurations.
 
 References
 ----------
@@ -193,7 +196,9 @@ def fit_chebyshev(points: ArrayLike, *, kind: str, start_mm: ArrayLike | None = 
     kind : {"mzci", "mici", "mcci"}
         Which reference circle.
     start_mm : array_like, shape (2,), optional
-        Start centre (default: the least-squares centre).
+        Start centre for ``mzci`` and ``mcci`` (default: the least-squares centre). The
+        ``mici`` always starts from its global candidate (:mod:`metro.fit.inscribed`) and
+        rejects ``start_mm``.
 
     Returns
     -------
@@ -203,7 +208,7 @@ def fit_chebyshev(points: ArrayLike, *, kind: str, start_mm: ArrayLike | None = 
     Raises
     ------
     InputError
-        Unknown kind, bad points.
+        Unknown kind, bad points; ``mici`` on an open arc (undefined there).
     ComputationError
         No convergence or a failed linear programme.
 
@@ -219,6 +224,16 @@ def fit_chebyshev(points: ArrayLike, *, kind: str, start_mm: ArrayLike | None = 
     if kind not in KINDS:
         raise InputError(f"kind: expected one of {', '.join(KINDS)}, got {kind!r}")
     pts = as_points_2d(points, min_points=4 if kind == "mzci" else 3)
+    if kind == "mici":
+        if start_mm is not None:
+            raise InputError("start_mm: the MICI starts from its global candidate; "
+                             "do not pass a start centre")
+        from metro.fit.inscribed import largest_empty_circle
+
+        lec = largest_empty_circle(pts)
+        if lec.reason is not None:
+            raise InputError(f"mici: {lec.reason}")
+        start_mm = lec.center_mm
     if start_mm is None:
         from metro.fit.lsq import fit_lsci
 

@@ -15,7 +15,9 @@ deviation ``RONt`` relative to that circle; the least-squares circle also carrie
   programme about the final centre has the zero step as its optimum, and its working set
   holds the extreme points of the whole set, so the centre is optimal to first order for
   every point (:mod:`metro.fit.chebyshev`). The points that define the circle are
-  reported as ``support``.
+  reported as ``support``. The MICI is started from the global candidate, the largest
+  empty circle whose centre the points enclose (:mod:`metro.fit.inscribed`); on an open
+  arc it is undefined.
 
 References
 ----------
@@ -25,6 +27,7 @@ Roundness. ASME B89.4.10-2000 (least-squares circle test data, NIST).
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,9 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 from metro.errors import ComputationError, InputError
 
 METHODS = ("lsci", "mzci", "mici", "mcci")
-#: A MICI linear programme that fails on points with a larger angular gap than this is
-#: reported as undefined (see :func:`reference_circles`) rather than raised.
-MICI_EDGE_GAP_DEG = 170.0
+logger = logging.getLogger(__name__)
 
 __all__ = ["METHODS", "CircleFit", "ReferenceCircles", "as_points_2d", "fit_circle",
            "reference_circles"]
@@ -137,12 +138,13 @@ class CircleFit:
 class ReferenceCircles:
     """The four ISO 12181-2 reference circles of one point set.
 
-    ``mici`` is None when it is not defined (points covering less than 180 degrees
-    around the centre); ``undefined`` then says why.
+    ``mici`` is None when it is not defined (an open arc: the points do not enclose
+    their largest empty circle), ``mzci`` when there are only 3 points; ``undefined``
+    then says why.
     """
 
     lsci: CircleFit
-    mzci: CircleFit
+    mzci: CircleFit | None
     mici: CircleFit | None
     mcci: CircleFit
     undefined: dict[str, str] = field(default_factory=dict)
@@ -177,7 +179,8 @@ def fit_circle(points: ArrayLike, *, method: str = "lsci") -> CircleFit:
     Raises
     ------
     InputError
-        Bad shape, non-finite values, too few points, collinear points, unknown method.
+        Bad shape, non-finite values, too few points, collinear points, unknown method;
+        ``mici`` on an open arc (it is undefined there).
     ComputationError
         The iteration did not converge.
 
@@ -196,7 +199,10 @@ def fit_circle(points: ArrayLike, *, method: str = "lsci") -> CircleFit:
     """
     if method not in METHODS:
         raise InputError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
-    pts = as_points_2d(points, min_points=4 if method == "mzci" else 3)
+    pts = as_points_2d(points, min_points=3)
+    if method == "mzci" and len(pts) < 4:
+        raise InputError(f"mzci: needs at least 4 points, got {len(pts)} (3 points lie on one "
+                         f"circle: a zone of width 0 says nothing about the form)")
     from metro.fit.lsq import fit_lsci
 
     lsci = fit_lsci(pts)
@@ -204,44 +210,42 @@ def fit_circle(points: ArrayLike, *, method: str = "lsci") -> CircleFit:
         return lsci
     from metro.fit.chebyshev import fit_chebyshev
 
+    if method == "mici":  # global: started from the largest enclosed empty circle
+        return fit_chebyshev(pts, kind="mici")
     return fit_chebyshev(pts, kind=method, start_mm=lsci.center_mm)
 
 
 def reference_circles(points: ArrayLike) -> ReferenceCircles:
     """All four reference circles (LSCI, MZCI, MICI, MCCI) of ``points``.
 
-    The Chebyshev fits start from the least-squares centre. See :func:`fit_circle`. The
-    MICI of points covering less than 180 degrees around the centre is not defined: it
-    is then None, with the reason in ``undefined``.
+    The MZCI and MCCI start from the least-squares centre, the MICI from its global
+    candidate (see :func:`fit_circle`). A circle that is not defined is None, with the
+    reason in ``undefined``: the MICI on an open arc (points that do not enclose their
+    largest empty circle), or when its fit fails (logged; the other three are kept), and
+    the MZCI of 3 points (any circle through them is a zone of width 0).
     """
-    pts = as_points_2d(points, min_points=4)
-    from metro.fit.chebyshev import fit_chebyshev, surrounds
+    pts = as_points_2d(points, min_points=3)
+    from metro.fit.chebyshev import fit_chebyshev
     from metro.fit.lsq import fit_lsci
 
     lsci = fit_lsci(pts)
     undefined = {}
-    mici = None
-    reason = surrounds(pts, lsci.center_mm)
-    if reason is None:
-        try:
-            mici = fit_chebyshev(pts, kind="mici", start_mm=lsci.center_mm)
-        except ComputationError as exc:
-            # a half circle (a gap of 180 degrees less the noise) is on the edge of
-            # definition: the MICI centre may run off to the open side and the linear
-            # programme fail. Say so instead of failing the other three circles.
-            d = pts - lsci.center_mm
-            ang = np.sort(np.arctan2(d[:, 1], d[:, 0]))
-            gap = float(np.degrees(np.max(np.diff(np.r_[ang, ang[0] + 2 * np.pi]))))
-            if gap < MICI_EDGE_GAP_DEG:
-                raise
-            undefined["mici"] = (f"the points cover barely 180 degrees around the centre "
-                                 f"(largest gap {gap:.1f} degrees): the maximum inscribed "
-                                 f"circle is not determined (the {exc.args[0].split(':')[0]})")
+    mici = mzci = None
+    try:
+        mici = fit_chebyshev(pts, kind="mici")
+    except InputError as exc:
+        undefined["mici"] = str(exc).removeprefix("mici: ")
+    except ComputationError as exc:
+        logger.warning("MICI not computed: %s", exc)
+        undefined["mici"] = f"not computed: {exc}"
+    if len(pts) >= 4:
+        mzci = fit_chebyshev(pts, kind="mzci", start_mm=lsci.center_mm)
     else:
-        undefined["mici"] = reason
+        undefined["mzci"] = ("needs at least 4 points: 3 points lie on one circle, a zone of "
+                             "width 0 that says nothing about the form")
     return ReferenceCircles(
         lsci=lsci,
-        mzci=fit_chebyshev(pts, kind="mzci", start_mm=lsci.center_mm),
+        mzci=mzci,
         mici=mici,
         mcci=fit_chebyshev(pts, kind="mcci", start_mm=lsci.center_mm),
         undefined=undefined,

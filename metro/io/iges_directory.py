@@ -92,9 +92,11 @@ def _directory(d_rows: NDArray[np.uint8], plines: _PSection, err: _Err) -> dict[
                                   f"({len(plines)} lines)")
     # every P line must point back at the directory entry that owns it
     owner = np.zeros(len(plines), dtype=np.int64)
-    for k, (a, c) in enumerate(zip(fields["pptr"].tolist(), fields["pcount"].tolist(),
-                                   strict=True)):
-        owner[a - 1:a - 1 + c] = 2 * k + 1
+    count = np.maximum(fields["pcount"], 0)
+    starts = np.repeat(fields["pptr"] - 1, count)
+    first = np.repeat(np.cumsum(count) - count, count)
+    lines = starts + np.arange(len(starts)) - first     # each entry's P lines, vectorised
+    owner[lines] = np.repeat(2 * np.arange(len(count)) + 1, count)  # later entries win
     back, back_ok = plines.back_pointers(0, len(plines))
     wrong = np.flatnonzero((owner > 0) & ((back != owner) | ~back_ok))
     if len(wrong):

@@ -99,14 +99,55 @@ def test_fit_mici_on_short_arc_is_input_error(tmp_path):
     np.savetxt(f, np.c_[22 * np.cos(t), 22 * np.sin(t)], delimiter=",")
     res = run(["fit", str(f), "--method", "mici"])
     assert res.exit_code == 3
-    assert "metro: error: mici: the points cover less than 180 degrees around the centre" \
-        in res.stderr
+    assert "metro: error: mici: the maximum inscribed circle is undefined on an open arc: the " \
+        "points cover less than 180 degrees around the centre" in res.stderr
     # all four: the MICI is null with the reason, the others are fitted
     doc = json.loads(run(["fit", str(f), "--json"]).stdout)["features"][0]
     assert doc["mici"] is None and "less than 180 degrees" in doc["undefined"]["mici"]
     assert doc["mzci"]["radius_mm"] == pytest.approx(22.0, abs=1e-9)
     text = run(["fit", str(f)]).stdout
-    assert "MICI: not defined: the points cover less than 180 degrees" in text
+    assert "MICI: not defined: the maximum inscribed circle is undefined on an open arc: " \
+        "the points cover less than 180 degrees" in text
     rep = run(["report", str(f), "--circle", "D44", "--json"])
     assert rep.exit_code == 0, rep.output
     assert json.loads(rep.stdout)["features"][0]["mici"] is None
+
+
+NIST = __import__("pathlib").Path(__file__).resolve().parents[1] / "data" / "nist-circle2d"
+
+
+@pytest.mark.parametrize("name", ["cir2d5", "cir2d28"])
+def test_fit_near_half_circle_keeps_the_others(name):
+    # NIST cir2d5/cir2d28 cover barely 180 degrees: before, `metro fit --method mici` exited
+    # 4 ("did not converge"); now the MICI is undefined on an open arc (exit 3, one line)
+    # and plain `metro fit` reports the other three
+    res = run(["fit", str(NIST / f"{name}.ds"), "--method", "mici"])
+    assert res.exit_code == 3, res.output
+    err = res.stderr.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("metro: error: mici: the maximum inscribed "
+                                               "circle is undefined on an open arc")
+    res = run(["fit", str(NIST / f"{name}.ds"), "--json"])
+    assert res.exit_code == 0, res.output
+    feat = json.loads(res.stdout)["features"][0]
+    assert feat["mici"] is None and "undefined on an open arc" in feat["undefined"]["mici"]
+    assert all(feat[m] is not None for m in ("lsci", "mzci", "mcci"))
+    ref = np.array((NIST / f"{name}.fit").read_text().split(), dtype=float)
+    assert 2 * feat["lsci"]["radius_mm"] == pytest.approx(ref[6], abs=1e-8)
+
+
+def test_fit_three_points_nist_cir2d9():
+    # NIST cir2d9 has 3 points: refused before (exit 3 "at least 4 needed"); the LSCI is
+    # NIST's circle, MCCI and MICI are the same circumcircle (an acute triangle), the MZCI
+    # is not defined (needs 4 points)
+    res = run(["fit", str(NIST / "cir2d9.ds"), "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    feat = doc["features"][0]
+    ref = np.array((NIST / "cir2d9.fit").read_text().split(), dtype=float)
+    for m in ("lsci", "mcci", "mici"):
+        assert 2 * feat[m]["radius_mm"] == pytest.approx(ref[6], abs=1e-8)
+    assert feat["mzci"] is None and "at least 4 points" in feat["undefined"]["mzci"]
+    res = run(["fit", str(NIST / "cir2d9.ds"), "--method", "lsci"])
+    assert res.exit_code == 0 and "LSCI: centre (" in res.stdout
+    res = run(["fit", str(NIST / "cir2d9.ds"), "--method", "mzci"])
+    assert res.exit_code == 3 and "mzci: needs at least 4 points, got 3" in res.stderr
