@@ -129,7 +129,7 @@ def test_too_few_points_names_the_file(tmp_path):
     # anonymous "points: fewer than 4 points (got 0)"; resample with "fewer than 12 points"
     f = tmp_path / "two.csv"
     f.write_text("0 0\n1 1\n")
-    for args, message in [(["fit"], "two.csv: 2 point(s) read, at least 4 needed"),
+    for args, message in [(["fit"], "two.csv: 2 point(s) read, at least 3 needed"),
                           (["report"], "two.csv: 2 point(s) read, at least 4 needed"),
                           (["diagnose", "--feed", "2000", "--direction", "ccw"],
                            "two.csv: 2 point(s) read"),
@@ -230,7 +230,7 @@ def test_half_circle_scan_reports_the_other_circles():
     for seed in range(4):  # the LP fails for most noise draws
         r = 22 + np.random.default_rng(seed).normal(0, 1e-3, t.size)
         rc = reference_circles(np.c_[r * np.cos(t), r * np.sin(t)])
-        assert rc.mici is None and "180 degrees" in rc.undefined["mici"]
+        assert rc.mici is None and "undefined on an open arc" in rc.undefined["mici"]
         assert rc.lsci.radius_mm == pytest.approx(22, abs=1e-3)  # 3 sigma / sqrt(N) margin
         assert rc.mzci.ront_um < 8  # 1 µm noise on 300 points: about 6 µm
 
