@@ -214,10 +214,12 @@ def classify(loops: Sequence[Loop], *, sheet_size: tuple[float, float] | None = 
     areas = np.array([lp.area for lp in pool], dtype=float)
     depth, parent, crossing = _depths(polys, areas)
     for i, j in sorted(crossing):
-        c = polys[i].intersection(polys[j]).representative_point()
+        shared = polys[i].intersection(polys[j])
+        c = shared.representative_point()
         where = f"x={c.x:.3f} y={c.y:.3f} ({pool[i].where}; {pool[j].where})"
-        problems.append(Problem(code="overlap", message="two contours cross each other",
-                                where=where))
+        problems.append(Problem(code="overlap", where=where, message=(
+            f"two contours cross each other, sharing {shared.area:.4f} mm² (material of "
+            "overlapping parts is counted once)")))
 
     offset = 0  # depth of the first part level
     if sheet is None:

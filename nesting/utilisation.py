@@ -11,6 +11,9 @@ full sheet, not a used strip. For comparison with other tools the result also gi
 ``AP / used strip`` (the sheet's height times the length from the sheet's left edge to the
 parts' rightmost point, as strip-packing nesters such as sparrow report density).
 
+Overlapping parts are counted once: ``AP = P - G - overlap``, the overlap being the material
+two or more parts share (:mod:`nesting.overlap`; reported as ``overlap_area_mm2``).
+
 Cut length is the length of all part outlines and holes; the pierce count is one per closed
 contour (each outline and each hole). Scrap is ``S - AP``. The usable remnant is the largest
 free axis-parallel rectangle (:mod:`nesting.remnant`).
@@ -32,6 +35,7 @@ from typing import Any
 import numpy as np
 import shapely
 
+from nesting.overlap import overlap_groups
 from nesting.plan import Plan
 from nesting.remnant import FreeRectangle, largest_free_rectangle
 
@@ -80,6 +84,7 @@ class Utilisation:
     bbox_area_mm2: float
     strip_area_mm2: float
     free_rectangle: FreeRectangle | None
+    overlap_area_mm2: float = 0.0
 
     @property
     def part_count(self) -> int:
@@ -126,6 +131,7 @@ class Utilisation:
             "parts_area_mm2": self.parts_area_mm2,
             "holes_area_mm2": self.holes_area_mm2,
             "used_area_mm2": self.used_area_mm2,
+            "overlap_area_mm2": self.overlap_area_mm2,
             "scrap_area_mm2": self.scrap_area_mm2,
             "part_count": self.part_count,
             "hole_count": self.hole_count,
@@ -136,6 +142,8 @@ class Utilisation:
             "utilisation_strip_percent": pct(self.utilisation_strip),
             "largest_free_rectangle": (None if self.free_rectangle is None
                                        else self.free_rectangle.to_dict()),
+            "headline": "scaled",
+            "utilisation_pixel_ratio_percent": _pct(plan.info.get("utilisation_pixel_ratio")),
             "scale_px_per_mm": None if plan.scale is None else plan.scale.px_per_mm,
             "scale": None if plan.scale is None else plan.scale.to_dict(),
             "source_units": plan.source_units,
@@ -198,6 +206,7 @@ def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 256) 
     P = math.fsum(m.outer_area_mm2 for m in metrics)
     G = math.fsum(m.holes_area_mm2 for m in metrics)
     holes = sum(m.hole_count for m in metrics)
+    overlap = math.fsum(g.area_mm2 for g in overlap_groups([p.polygon for p in plan.parts]))
     sheet = plan.sheet
     sminx, sminy, smaxx, smaxy = sheet.outline.bounds
     if metrics:
@@ -213,7 +222,7 @@ def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 256) 
                                       max_lines=max_grid_lines)
     return Utilisation(
         plan=plan, parts=tuple(metrics), sheet_area_mm2=sheet.area_mm2, parts_area_mm2=P,
-        holes_area_mm2=G, used_area_mm2=P - G,
+        holes_area_mm2=G, used_area_mm2=P - G - overlap, overlap_area_mm2=overlap,
         cut_length_mm=math.fsum(m.perimeter_mm for m in metrics),
         pierce_count=len(metrics) + holes, hole_count=holes, bbox_area_mm2=bbox_area,
         strip_area_mm2=strip_area, free_rectangle=free)

@@ -78,6 +78,7 @@ class PlanOptions:
     open_loops: str = "exclude"
     chord_tolerance_mm: float = 0.001
     join_tolerance_mm: float = 0.01
+    edge_tolerance_mm: float = 0.5
     px_per_mm: float | None = None
     reference: tuple[float, float, float, float, float] | None = None
     style: str = "auto"
@@ -86,7 +87,8 @@ class PlanOptions:
 
 
 _KEYS = ("sheet", "units", "sheet_layer", "part_layers", "ignore_layers", "open_loops",
-         "chord_tol", "join_tol", "px_per_mm", "reference", "style", "max_pixels", "dpi_scale")
+         "chord_tol", "join_tol", "edge_tol_mm", "px_per_mm", "reference", "style", "max_pixels",
+         "dpi_scale")
 
 
 def plan_options(func: Callable) -> Callable:
@@ -99,7 +101,8 @@ def plan_options(func: Callable) -> Callable:
             sheet=v["sheet"], units=v["units"], sheet_layer=v["sheet_layer"],
             part_layers=_layers(v["part_layers"]), ignore_layers=_layers(v["ignore_layers"]),
             open_loops=v["open_loops"], chord_tolerance_mm=v["chord_tol"],
-            join_tolerance_mm=v["join_tol"], px_per_mm=v["px_per_mm"],
+            join_tolerance_mm=v["join_tol"], edge_tolerance_mm=v["edge_tol_mm"],
+            px_per_mm=v["px_per_mm"],
             reference=v["reference"], style=v["style"], max_pixels=v["max_pixels"],
             dpi_scale=v["dpi_scale"])
         return func(*args, **kwargs)
@@ -123,6 +126,9 @@ def plan_options(func: Callable) -> Callable:
         click.option("--join-tol", type=click.FloatRange(min=1e-9), default=0.01,
                      show_default=True, help="Largest gap between DXF piece ends that are "
                                              "chained [mm]."),
+        click.option("--edge-tol-mm", type=click.FloatRange(min=0), default=0.5,
+                     show_default=True, help="DXF parts reaching at most this far over the "
+                                             "sheet edge are clipped to it and reported [mm]."),
         click.option("--px-per-mm", type=click.FloatRange(min=0, min_open=True), default=None,
                      help="Image scale in pixels per mm."),
         click.option("--reference", type=Reference(), default=None,
@@ -171,7 +177,8 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
                         sheet_layer=opts.sheet_layer, part_layers=opts.part_layers,
                         ignore_layers=opts.ignore_layers,
                         chord_tolerance_mm=opts.chord_tolerance_mm,
-                        join_tolerance_mm=opts.join_tolerance_mm, open_loops=opts.open_loops)
+                        join_tolerance_mm=opts.join_tolerance_mm, open_loops=opts.open_loops,
+                        edge_tolerance_mm=opts.edge_tolerance_mm)
     dxf_only = [n for n, v in (("--units", opts.units), ("--sheet-layer", opts.sheet_layer),
                                ("--part-layers", opts.part_layers),
                                ("--ignore-layers", opts.ignore_layers)) if v is not None]

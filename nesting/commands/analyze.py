@@ -22,11 +22,16 @@ def summary_lines(u: Any) -> list[str]:
              f"  sheet {s['width_mm']:g} x {s['height_mm']:g} mm, S = {s['area_mm2']:.1f} mm2 "
              f"({s['source']})",
              f"  P = {d['parts_area_mm2']:.1f} mm2, G = {d['holes_area_mm2']:.1f} mm2, "
-             f"AP = {d['used_area_mm2']:.1f} mm2",
+             f"AP = {d['used_area_mm2']:.1f} mm2"
+             + (f" (P - G - {d['overlap_area_mm2']:.1f} mm2 of overlapping parts, counted once)"
+                if d["overlap_area_mm2"] > 0 else ""),
              f"  {d['part_count']} parts, {d['hole_count']} holes, cut length "
              f"{d['cut_length_mm']:.1f} mm, {d['pierce_count']} pierces"]
     if d["scale_px_per_mm"] is not None:
         lines.append(f"  scale {d['scale_px_per_mm']:.4f} px/mm ({d['scale']['method']})")
+        if d["utilisation_pixel_ratio_percent"] is not None:
+            lines.append(f"  pixel ratio (P - G) / S in pixels: "
+                         f"{d['utilisation_pixel_ratio_percent']:.3f} % (headline: scaled)")
     fr = d["largest_free_rectangle"]
     if fr:
         lines.append(f"  largest free rectangle {fr['width_mm']:.1f} x {fr['height_mm']:.1f} mm")

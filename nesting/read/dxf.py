@@ -250,12 +250,35 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
         log.info("%s: %d text/dimension entities left out", source, text_count)
     closed_loops = _loops_from(pending, problems)
     closed_loops += _chain(open_pieces, join_tolerance_mm, open_loops, problems, ignored)
-    cls = classify(closed_loops, sheet_size=sheet_size, sheet_layer=sheet_layer,
-                   part_layers=part_layers, ignore_layers=None, source=source,
-                   edge_tolerance_mm=edge_tolerance_mm)
+    try:
+        cls = classify(closed_loops, sheet_size=sheet_size, sheet_layer=sheet_layer,
+                       part_layers=part_layers, ignore_layers=None, source=source,
+                       edge_tolerance_mm=edge_tolerance_mm)
+    except InputError as exc:
+        gaps = _gaps_summary(problems)
+        if gaps:
+            raise InputError(f"{exc}; {gaps}") from exc
+        raise
     layers = sorted({lp.layer or "0" for lp in closed_loops})
     return Plan(sheet=cls.sheet, parts=cls.parts, source=source, kind="dxf",
                 ignored=tuple(ignored) + cls.ignored, problems=tuple(problems) + cls.problems,
                 source_units=unit_name, chord_tolerance_mm=chord_tolerance_mm,
                 info={"dxf_version": doc.dxfversion, "layers": layers,
                       "join_tolerance_mm": join_tolerance_mm, "open_loops": open_loops})
+
+
+def _gaps_summary(problems: list[Problem]) -> str:
+    """One clause naming the open chains left out: their gaps and the options that close them."""
+    from nesting.read.dxf_loops import _closing_tol
+
+    gaps = [p for p in problems if p.code == "open_loop"]
+    if not gaps:
+        return ""
+    sizes = [float(p.message.split("gap of ", 1)[1].split(" mm", 1)[0]) for p in gaps]
+    shown = "; ".join(p.message.split("open contour: ", 1)[1].split("; excluded", 1)[0]
+                      + (f" ({p.where})" if p.where else "") for p in gaps[:3])
+    more = f"; and {len(gaps) - 3} more" if len(gaps) > 3 else ""
+    return (f"{len(gaps)} open chain{'s' if len(gaps) != 1 else ''} left out: {shown}{more} "
+            f"(--join-tol {_closing_tol(max(sizes)):g} would chain "
+            f"{'them' if len(gaps) != 1 else 'it'}, --open-loops close closes "
+            f"{'them' if len(gaps) != 1 else 'it'} with a line)")

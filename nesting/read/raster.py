@@ -44,10 +44,12 @@ Public entry point::
   drawing each closed outline stays its own region (a shared edge's stroke is split at its
   centre), so touching parts are counted separately -- but a pocket of free sheet closed
   off by touching parts cannot be told from a part and is counted as one (problem
-  ``touching_outlines``: check the overlay). A part whose outline touches the *sheet*
-  outline of a line drawing is not inside the sheet region and is left out (problem
-  ``touches_sheet_outline``). Layouts with zero spacing (sparrow) are exact as filled plans
-  with a margin between the parts and the sheet's frame, and exact as DXF.
+  ``touching_outlines``: check the overlay). The sheet of a line drawing is the outermost
+  closed stroke: a part whose outline touches or merges with the *sheet* outline (drawn 1-2
+  mm from the edge at 1.5 px/mm) is a part, measured with its own stroke only (problem
+  ``touches_sheet_outline`` names it), and the sheet's area is then taken from the outer
+  boundary of that stroke less half its width. Layouts with zero spacing (sparrow) are exact
+  as filled plans with a margin between the parts and the sheet's frame, and exact as DXF.
 
 Example
 -------
@@ -164,7 +166,8 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
                     "parts); in a line drawing a pocket of free sheet enclosed by touching "
                     "parts is counted as a part: check the overlay, or use a filled plan or "
                     "the DXF", where=name))
-    info = {"style": style_, "image_width_px": cols, "image_height_px": rows,
+    info = {"utilisation_pixel_ratio": _pixel_ratio(seg, rows * cols), "style": style_,
+            "image_width_px": cols, "image_height_px": rows,
             "stroke_px": round(seg.stroke_px, 3), "paper_level": seg.levels.paper,
             "ink_level": seg.levels.ink, "px_origin": [tf.x0, tf.y0],
             "px_per_mm_xy": [sx, sy], "frame": seg.frame, "sheet_is_page": seg.sheet_is_page,
@@ -173,6 +176,16 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
         info["image"] = header.to_dict()
     return Plan(sheet=sheet, parts=parts, source=name, kind="image", ignored=ignored,
                 problems=tuple(problems), scale=scale, source_units="px", info=info)
+
+
+def _pixel_ratio(seg: Segmentation, page_px: int) -> float | None:
+    """The thesis's g = (P - G) / S counted in pixels (no scale): parts' net pixel area over
+    the sheet's (the page's when there is no sheet outline)."""
+    s_px = seg.sheet.area_px if seg.sheet is not None else float(page_px)
+    if s_px <= 0:
+        return None
+    net = sum(p.area_px - sum(h.area_px for h in p.holes) for p in seg.parts)
+    return float(net / s_px)
 
 
 def _touching_sheet(tree: Any, seg: Segmentation, tf: _Transform, min_px: float,
@@ -191,8 +204,9 @@ def _touching_sheet(tree: Any, seg: Segmentation, tf: _Transform, min_px: float,
             cx, cy = tf.point(x + w / 2, y + hh / 2)
             out.append(Problem(code="touches_sheet_outline",
                                message=f"a closed region of {tf.area(float(tree.area[h])):.0f} "
-                                       "mm2 shares the sheet outline's stroke and is left out; "
-                                       "draw parts clear of the sheet edge",
+                                       "mm2 shares the sheet outline's stroke (a part on or "
+                                       "near the sheet edge); taken as a part inside the "
+                                       "outermost closed stroke: check the overlay",
                                where=f"{name} x={cx:.1f} y={cy:.1f}"))
     return out
 

@@ -44,6 +44,7 @@ class Region:
     offset_px: float = 0.0  # buffer to apply to the contour polygon (pixel-centre trace)
     depth: int = 1  # parts: 1, 3, ...; holes: 2, 4, ...
     holes: list[Region] = field(default_factory=list)
+    merged_px: int = 0  # sheet of a line drawing: part outlines merged with its stroke
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -90,6 +91,36 @@ def find_sheet(tree: Tree, shape: tuple[int, int], style: str) -> int | None:
     return int(best)
 
 
+def edge_regions(tree: Tree, sheet_i: int, min_px: float) -> list[int]:
+    """Line drawings: light regions enclosed by the sheet's own stroke component, other than
+    the sheet region, lying inside the outermost closed stroke -- parts drawn so close to the
+    sheet edge (or on it) that their outlines merged with the sheet outline."""
+    import cv2
+
+    outline = int(tree.parent[sheet_i])
+    if outline < 0:
+        return []
+    x, y, w, h = cv2.boundingRect(tree.contours[outline])
+    out = []
+    for k in tree.children(outline):
+        if k == sheet_i or tree.area[k] < min_px:
+            continue
+        bx, by, bw, bh = cv2.boundingRect(tree.contours[k])
+        if bx > x and by > y and bx + bw < x + w and by + bh < y + h:
+            out.append(int(k))
+    return out
+
+
+def enclosed_area(outer: NDArray[np.int32], stroke: float) -> float:
+    """Area (px²) enclosed by the centreline of the outermost closed stroke whose outer
+    boundary is the pixel-centre trace ``outer``: its polygon grown by half a pixel (to the
+    pixel edges) and shrunk by half the stroke width."""
+    from shapely.geometry import Polygon
+
+    poly = Polygon(outer[:, 0, :].astype(float))
+    return float(poly.buffer(0.5 - 0.5 * stroke, join_style="mitre").area)
+
+
 def _centroid(contour: NDArray[np.int32]) -> tuple[float, float]:
     import cv2
 
@@ -134,8 +165,9 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
 
     def area_of(i: int, light: bool) -> float:
         c = tree.contours[i]
-        if line:
-            return _area_line(grey, lut, dark, c, reach, stroke)
+        if line:  # a part merged with the sheet's stroke: only its own stroke's ink
+            r = max(1, int(np.ceil(stroke))) if i in merged else reach
+            return _area_line(grey, lut, dark, c, r, stroke)
         return _area_filled(grey, lut, c, bool(tree.is_hole[i]), light)
 
     def offset(light: bool) -> float:
@@ -172,6 +204,7 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
         return out
 
     where_of: dict[int, str] = {}
+    merged: set[int] = set()
     touching: list[int] = []
 
     def walk(i: int, depth: int) -> None:
@@ -206,6 +239,15 @@ def segment(grey: NDArray, *, style: str = "auto", min_blob_px: float | None = N
                        area_px=area_of(sheet_i, True), offset_px=offset(True))
         frame = not line
         top = regions_inside(sheet_i)
+        if line:  # parts whose outlines merged with the sheet's stroke (1-2 mm from the edge)
+            edge = edge_regions(tree, sheet_i, max(min_px, 1.0))
+            merged.update(edge)
+            top += edge
+            for h in edge:
+                where_of[h] = "sheet"
+            if edge:
+                sheet.area_px = enclosed_area(tree.contours[tree.parent[sheet_i]], stroke)
+                sheet.merged_px = len(edge)
         # everything outside the sheet: blobs
         outside = [i for i in range(len(tree.contours)) if tree.parent[i] < 0]
         for i in outside:

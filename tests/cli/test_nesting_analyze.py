@@ -177,3 +177,19 @@ def test_reference_parser_round_trip(xy, d):
     if (x1, y1) == (x2, y2):
         return
     assert Reference().convert(text, None, None) == (x1, y1, x2, y2, d)
+
+
+def test_edge_tolerance_option(tmp_path):
+    # a part 0.7 mm over the right sheet edge: off the sheet at the default 0.5 mm, clipped
+    # and reported with --edge-tol-mm 1 (its 50 x 50 mm on the sheet count, exactly)
+    path = dxf(tmp_path, extra=lambda msp: msp.add_lwpolyline(
+        [(180, 20), (200.7, 20), (200.7, 70), (180, 70)], close=True))
+    res = run(["analyze", path, "--json", "--edge-tol-mm", "1"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["used_area_mm2"] == pytest.approx(2 * math.pi * 400 + 20 * 50, rel=1e-9)
+    assert [p["code"] for p in doc["problems"]].count("over_sheet_edge") == 1
+    res = run(["analyze", path])  # default 0.5 mm: the part crosses the sheet outline
+    assert res.exit_code == 3 and str(path) in res.output
+    res = run(["analyze", path, "--edge-tol-mm", "-1"])
+    assert res.exit_code == 2

@@ -334,7 +334,8 @@ def test_part_touching_the_sheet_outline_is_reported():
     inside = Part(id=2, outer=box(60, 10, 100, 50))
     plan = Plan(sheet=Sheet.rectangle(120.0, 80.0), parts=(flush, inside))
     got = plan_from_grey(render_plan(plan, px_per_mm=2.0, style="line").image, px_per_mm=2.0)
-    assert len(got.parts) == 1  # left out, not silently counted as sheet
+    assert len(got.parts) == 2  # a part inside the outermost closed stroke (issue 14, 7)
+    assert abs(g_of(got) - exact_utilisation(plan)) * 100 < 0.1
     touch = [p for p in got.problems if p.code == "touches_sheet_outline"]
     assert len(touch) == 1
     x, y = (float(v) for v in re.findall(r"[xy]=([-\d.]+)", touch[0].where))
