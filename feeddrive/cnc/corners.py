@@ -1,9 +1,10 @@
 """Corner models of the feed planner: how fast a controller family takes a junction.
 
 A part program's feed profile depends on what the CNC's look-ahead does at each junction
-of two moves. :class:`CornerModel` holds one of these models (chosen in the preset,
-``[cnc.lookahead] model = ...``, or with ``--lookahead``), and :meth:`CornerModel.speed`
-gives the junction speed [mm/s] from the two tangents (unit vectors) at the junction:
+of two moves. :class:`feeddrive.machine.program_setup.CornerModel` holds one of these models
+(chosen in the preset, ``[cnc.lookahead] model = ...``, or with ``--lookahead``), and
+:func:`junction_speed` gives the junction speed [mm/s] from the two tangents (unit vectors)
+at the junction:
 
 ``keep`` (the default, the thesis's continuous mode)
     the feed is kept through the corner and the servo lag rounds it; only ``G64 P tol``
@@ -33,14 +34,12 @@ speed is then at most what stops the axes within that many blocks.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
-from feeddrive.errors import InputError
+from feeddrive.machine.program_setup import CornerModel
 
-__all__ = ["CORNER_MODELS", "CornerModel", "blend_radius_mm", "corner_speed_mm_s"]
+__all__ = ["blend_radius_mm", "corner_speed_mm_s", "junction_speed"]
 
-CORNER_MODELS = ("keep", "linuxcnc", "junction-deviation", "angle")
 _TANGENT_RAD = 1e-6
 
 
@@ -79,67 +78,30 @@ def corner_speed_mm_s(turn_rad: float, *, tolerance_mm: float, accel_mm_s2: floa
     return math.sqrt(accel_mm_s2 * blend_radius_mm(turn_rad, tolerance_mm=tolerance_mm))
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True)
-class CornerModel:
-    """A controller family's corner rule (see the module docstring).
+def junction_speed(model: CornerModel, t_out: tuple[float, float], t_in: tuple[float, float], *,
+          v_limit: float, accel_mm_s2: float, tolerance_mm: float | None,
+          lengths_mm: tuple[float, float]) -> float:
+    """Junction speed [mm/s] under ``model`` from the tangents before and after the junction.
 
-    Attributes
-    ----------
-    model : {"keep", "linuxcnc", "junction-deviation", "angle"}
-    junction_deviation_mm : float
-        grbl's ``$11`` [mm].
-    max_speed_step_mm_min : float
-        Fanuc-type allowed speed change of an axis at a corner [mm/min].
-    window_blocks : int
-        Look-ahead window in blocks; 0: the whole program.
+    ``v_limit``: the smaller speed limit of the two moves; ``tolerance_mm``: the G64 P
+    tolerance in effect (None: none given); ``lengths_mm``: the two moves' lengths.
     """
-
-    model: str = "keep"
-    junction_deviation_mm: float = 0.01
-    max_speed_step_mm_min: float = 600.0
-    window_blocks: int = 0
-
-    def __post_init__(self) -> None:
-        if self.model not in CORNER_MODELS:
-            raise InputError(f"lookahead model: expected one of {', '.join(CORNER_MODELS)}, "
-                             f"got {self.model!r}")
-        for name in ("junction_deviation_mm", "max_speed_step_mm_min"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int | float) or not (
-                    math.isfinite(v) and v > 0):
-                raise InputError(f"lookahead {name}: expected a positive number, got {v!r}")
-        w = self.window_blocks
-        if isinstance(w, bool) or not isinstance(w, int) or w < 0:
-            raise InputError(f"lookahead window_blocks: expected an integer >= 0, got {w!r}")
-
-    def speed(self, t_out: tuple[float, float], t_in: tuple[float, float], *,
-              v_limit: float, accel_mm_s2: float, tolerance_mm: float | None,
-              lengths_mm: tuple[float, float]) -> float:
-        """Junction speed [mm/s] from the tangents before and after the junction.
-
-        ``v_limit``: the smaller speed limit of the two moves; ``tolerance_mm``: the G64 P
-        tolerance in effect (None: none given); ``lengths_mm``: the two moves' lengths.
-        """
-        dot = max(-1.0, min(1.0, t_out[0] * t_in[0] + t_out[1] * t_in[1]))
-        turn = math.acos(dot)
-        if turn <= _TANGENT_RAD:
+    dot = max(-1.0, min(1.0, t_out[0] * t_in[0] + t_out[1] * t_in[1]))
+    turn = math.acos(dot)
+    if turn <= _TANGENT_RAD:
+        return v_limit
+    m = model.model
+    if m == "keep":
+        if tolerance_mm is None:
             return v_limit
-        m = self.model
-        if m == "keep":
-            if tolerance_mm is None:
-                return v_limit
-            return min(v_limit, corner_speed_mm_s(turn, tolerance_mm=tolerance_mm,
-                                                  accel_mm_s2=accel_mm_s2))
-        if m == "linuxcnc":
-            r = blend_radius_mm(turn, tolerance_mm=math.inf if tolerance_mm is None
-                                else tolerance_mm, lengths_mm=lengths_mm)
-            return min(v_limit, math.sqrt(accel_mm_s2 * r))
-        if m == "junction-deviation":
-            return min(v_limit, corner_speed_mm_s(turn, tolerance_mm=self.junction_deviation_mm,
-                                                  accel_mm_s2=accel_mm_s2))
-        step = max(abs(t_in[0] - t_out[0]), abs(t_in[1] - t_out[1]))
-        return min(v_limit, self.max_speed_step_mm_min / 60.0 / step)
-
-    def to_dict(self) -> dict:
-        """JSON-safe form."""
-        return dataclasses.asdict(self)
+        return min(v_limit, corner_speed_mm_s(turn, tolerance_mm=tolerance_mm,
+                                              accel_mm_s2=accel_mm_s2))
+    if m == "linuxcnc":
+        r = blend_radius_mm(turn, tolerance_mm=math.inf if tolerance_mm is None
+                            else tolerance_mm, lengths_mm=lengths_mm)
+        return min(v_limit, math.sqrt(accel_mm_s2 * r))
+    if m == "junction-deviation":
+        return min(v_limit, corner_speed_mm_s(turn, tolerance_mm=model.junction_deviation_mm,
+                                              accel_mm_s2=accel_mm_s2))
+    step = max(abs(t_in[0] - t_out[0]), abs(t_in[1] - t_out[1]))
+    return min(v_limit, model.max_speed_step_mm_min / 60.0 / step)

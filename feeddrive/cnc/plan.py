@@ -51,10 +51,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from feeddrive.cnc.arc import Arc
-from feeddrive.cnc.corners import CornerModel
+from feeddrive.cnc.corners import junction_speed
 from feeddrive.cnc.gcode import Dwell, Move, Program
 from feeddrive.cnc.path import Line
 from feeddrive.errors import InputError
+from feeddrive.machine.program_setup import CornerModel
 
 __all__ = ["Limits", "Plan", "PlannedMove", "plan_program"]
 
@@ -337,7 +338,7 @@ def plan_program(program: Program, limits: Limits | Any, *,
             continue
         _, t_out = _tangents(a_m.segment)
         t_in, _ = _tangents(b_m.segment)
-        junction[i] = corners.speed((float(t_out[0]), float(t_out[1])),
+        junction[i] = junction_speed(corners, (float(t_out[0]), float(t_out[1])),
                                     (float(t_in[0]), float(t_in[1])),
                                     v_limit=min(vmax[i - 1], vmax[i]),
                                     accel_mm_s2=min(acc[i - 1], acc[i]),

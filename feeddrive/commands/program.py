@@ -90,7 +90,7 @@ def with_lookahead(machine: Any, model: str) -> Any:
         return machine
     import dataclasses
 
-    from feeddrive.cnc.corners import CornerModel
+    from feeddrive.machine.program_setup import CornerModel
 
     base = machine.lookahead or CornerModel()
     return dataclasses.replace(machine, lookahead=dataclasses.replace(base, model=model))

@@ -9,5 +9,7 @@ units and SI lives in :mod:`~feeddrive.machine.units`. Nothing here imports the 
 feeddrive.
 
 Modules: ``params`` (:func:`load_machine`, ``Machine``) · ``sections`` (``Motor``, ...,
-``Controller``, ``Axis``: the validated tables) · ``units`` · ``derived`` · ``moments``.
+``Controller``, ``Axis``: the validated tables) · ``units`` · ``derived`` · ``moments`` ·
+``program_setup`` (what the CNC brings to a program: parameters, kerf table, home, corner
+model).
 """

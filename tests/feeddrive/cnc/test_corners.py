@@ -14,11 +14,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from feeddrive.cnc.corners import CornerModel, blend_radius_mm, corner_speed_mm_s
+from feeddrive.cnc.corners import blend_radius_mm, corner_speed_mm_s
 from feeddrive.cnc.gcode import parse_gcode
 from feeddrive.cnc.plan import Limits, plan_program
 from feeddrive.errors import InputError
 from feeddrive.machine.params import load_machine
+from feeddrive.machine.program_setup import CornerModel
 from metro.resources import data_path
 
 A = 250.0  # mm/s^2
