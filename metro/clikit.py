@@ -16,7 +16,9 @@ Exit codes (STYLE.md):
 3     input or units error (unreadable file, bad field, no scale)
 4     computation failed (fit did not converge, unstable simulation)
 70    internal error (a bug: please report it with ``--debug`` output)
-130   interrupted (Ctrl-C); no half-written output is left
+130   interrupted (Ctrl-C, SIGINT); no half-written output is left
+143   terminated (SIGTERM: ``timeout``, CI, ``docker stop``); handled like Ctrl-C, so no
+      half-written output or temporary folder is left (128 + 15, as a shell reports it)
 ====  ==========================================================
 
 Subcommands are discovered, not listed: every module ``<package>.commands.<name>``
@@ -46,13 +48,20 @@ EXIT_INPUT = 3
 EXIT_COMPUTATION = 4
 EXIT_INTERNAL = 70
 EXIT_INTERRUPTED = 130
+EXIT_TERMINATED = 143
 
 EXIT_CODES_HELP = (
     "Exit codes: 0 ok; 1 ran, verdict failed (out of tolerance); 2 usage error; "
-    "3 input or units error; 4 computation failed; 70 internal error."
+    "3 input or units error; 4 computation failed; 70 internal error; "
+    "130 interrupted (Ctrl-C); 143 terminated (SIGTERM)."
 )
 
 _DISTRIBUTION = "laserkit"
+
+
+class Terminated(KeyboardInterrupt):
+    """Raised in the main thread on SIGTERM (see :func:`run`): unwinds like Ctrl-C, so that
+    ``with`` blocks (report folders, temporary files) clean up; exit 143."""
 
 
 def toolkit_version() -> str:
@@ -203,12 +212,14 @@ class ToolkitGroup(click.Group):
             raise _one_line_usage(exc, _deepest_path(ctx)) from None
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as exc:
             state = ctx.obj if isinstance(ctx.obj, CliState) else None
             if state is not None and state.debug:
                 _echo_traceback()
-            click.echo(f"{state.prog if state else ctx.info_name}: interrupted", err=True)
-            ctx.exit(EXIT_INTERRUPTED)
+            term = isinstance(exc, Terminated)
+            click.echo(f"{state.prog if state else ctx.info_name}: "
+                       f"{'terminated' if term else 'interrupted'}", err=True)
+            ctx.exit(EXIT_TERMINATED if term else EXIT_INTERRUPTED)
         except BrokenPipeError:
             # the reader of stdout went away (``cmd | head``): not an error of ours
             with contextlib.suppress(OSError):
@@ -283,8 +294,37 @@ def make_group(prog: str, help_text: str) -> click.Group:
     return group
 
 
+def _on_sigterm(signum: int, _frame: Any) -> None:
+    """SIGTERM handler of :func:`run`: raise :class:`Terminated` in the process that set it
+    (a forked worker gets the default action back), and ignore further SIGTERMs while the
+    clean-up runs."""
+    import signal
+
+    if os.getpid() != _SIGTERM_PID[0]:
+        signal.signal(signum, signal.SIG_DFL)
+        os.kill(os.getpid(), signum)
+        return
+    signal.signal(signum, signal.SIG_IGN)
+    raise Terminated()
+
+
+_SIGTERM_PID = [0]
+
+
+def install_sigterm_handler() -> None:
+    """Handle SIGTERM like Ctrl-C (:class:`Terminated`, exit 143); main thread only."""
+    import signal
+    import threading
+
+    if hasattr(signal, "SIGTERM") and threading.current_thread() is threading.main_thread():
+        _SIGTERM_PID[0] = os.getpid()
+        signal.signal(signal.SIGTERM, _on_sigterm)
+
+
 def run(group: click.Group, prog: str) -> None:
-    """Entry point for a console script: run ``group`` with its state object."""
+    """Entry point for a console script: run ``group`` with its state object (SIGTERM
+    handled like Ctrl-C, see :class:`Terminated`)."""
+    install_sigterm_handler()
     group.main(prog_name=prog, obj=CliState(prog))
 
 

@@ -73,20 +73,39 @@ class ShopConfig:
     machine_name: str = ""
 
 
+#: Largest shop TOML file read, in bytes (a shop file is a few KB).
+MAX_TOML_BYTES = 1 * 2**20
+#: Amounts (money, margin in %) are at most this and, when not 0, at least MIN_AMOUNT: a
+#: value beyond is a typo or a damaged file (and 1e999999 overflows the arithmetic).
+MAX_AMOUNT = Decimal("1e12")
+MIN_AMOUNT = Decimal("1e-6")
+#: Bounds of the positive numbers of a shop file, by the name's unit suffix.
+POSITIVE_BOUNDS: dict[str, tuple[float, float]] = {
+    "speed_mm_min": (1e-3, 1e8),       # 1 µm/min ... 100 km/min
+    "thickness_mm": (1e-3, 1e4),
+    "density_kg_m3": (1e-3, 1e6),
+}
+
+
 def _money(src: str, name: str, value: Any) -> Decimal:
     try:
         d = Decimal(str(value))
     except (InvalidOperation, ValueError) as exc:
         raise InputError(f"{src}: {name}: expected a decimal amount, got {value!r}") from exc
-    if not d.is_finite() or d < 0:
-        raise InputError(f"{src}: {name}: expected an amount >= 0, got {value!r}")
+    if not d.is_finite() or d < 0 or d > MAX_AMOUNT or 0 < d < MIN_AMOUNT:
+        raise InputError(f"{src}: {name}: expected an amount of 0 or {MIN_AMOUNT} to "
+                         f"{MAX_AMOUNT:.0E}, got {value!r}")
     return d
 
 
 def _pos(src: str, name: str, value: Any) -> float:
+    lo, hi = next((b for suffix, b in POSITIVE_BOUNDS.items() if name.endswith(suffix)),
+                  (0.0, math.inf))
     if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0 \
-            or not math.isfinite(value):
+            or not math.isfinite(min(value, 1e300)):
         raise InputError(f"{src}: {name}: expected a number > 0, got {value!r}")
+    if not lo <= value <= hi:
+        raise InputError(f"{src}: {name}: expected a number in [{lo:g}, {hi:g}], got {value!r}")
     return float(value)
 
 
@@ -108,12 +127,15 @@ def load_shop_config(path: str | os.PathLike | None = None) -> ShopConfig:
         from metro.resources import data_path
 
         path = data_path(DEFAULT_CONFIG)
+    from metro.io import read_file_bytes
+
     src = os.fspath(path)
+    data = read_file_bytes(src, max_bytes=MAX_TOML_BYTES, error=InputError)
     try:
-        with open(src, "rb") as fh:
-            raw = tomllib.load(fh)
-    except FileNotFoundError as exc:
-        raise InputError(f"{src}: no such file") from exc
+        raw = tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{src}: not UTF-8 text (byte {exc.start}); save the shop file as "
+                         "UTF-8") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{src}: not valid TOML ({exc})") from exc
     currency = str(_get(src, raw, "currency", ""))

@@ -99,12 +99,23 @@ def exponential_filter(
     ndarray, same shape
         ``y(k) = p y(k-1) + (1 - p) x(k)``, ``p = exp(-Ts/T1)``, ``y(-1) = x(0)``.
     """
-    from scipy.signal import lfilter
-
     x = _samples(signal)
     p = math.exp(-_positive("ts_s", ts_s) / _positive("time_constant_s", time_constant_s))
-    zi = p * x[:1]  # y(-1) = x(0): the state of a filter at rest there
-    y, _ = lfilter([1.0 - p], [1.0, -p], x, axis=0, zi=zi)
+    b0 = 1.0 - p
+    y = np.empty_like(x)
+    cols = x.reshape(x.shape[0], -1)
+    out = y.reshape(x.shape[0], -1)
+    for j in range(cols.shape[1]):
+        # the recurrence in Python floats (scipy.signal.lfilter's operations, in its order;
+        # no scipy import): s = p y(k-1), starting from y(-1) = x(0)
+        xs = cols[:, j].tolist()
+        ys = [0.0] * len(xs)
+        s = p * xs[0] if xs else 0.0
+        for k, v in enumerate(xs):
+            yk = b0 * v + s
+            ys[k] = yk
+            s = p * yk
+        out[:, j] = ys
     return y
 
 

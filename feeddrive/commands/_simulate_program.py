@@ -170,6 +170,11 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
               help="Analog sub-steps per CNC period (friction, current clamp).")
 @click.option("--magnification", type=click.FloatRange(min=1.0), default=None,
               help="Magnification of the deviation map (default: automatic).")
+@click.option("--sample-every", type=click.IntRange(min=1), default=1, show_default=True,
+              metavar="K",
+              help="predicted.csv keeps every K-th CNC period (plus the first and last "
+                   "sample of each element and of each stretch of the cut); 1: every "
+                   "period.")
 @click.option("--tolerance-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
               help="Verdict: exit 1 when the contour error of the cut exceeds this [µm] "
                    "anywhere (the features out of tolerance are listed).")
@@ -185,7 +190,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
 def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple[str, ...],
             kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
             td_s: float | None, ff_percent: float | None, kpy: float | None, ideal: bool,
-            split: str, substeps: int, magnification: float | None,
+            split: str, substeps: int, magnification: float | None, sample_every: int,
             tolerance_um: float | None,
             dialect: str, beam: Any, params: dict, kerf_mm: float | None,
             dwell_p_units: str | None, lookahead: str, in_position_s: float,
@@ -246,12 +251,13 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
                           "beam": doc["program"]["beam"], "out_of_tolerance": []}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite,
-         write=lambda rep: _write_report(rep, sim, doc, magnification))
+         write=lambda rep: _write_report(rep, sim, doc, magnification, sample_every))
     if "verdict" in doc and not doc["verdict"]["pass"]:
         ctx.exit(1)
 
 
-def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float | None) -> None:
+def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float | None,
+                  sample_every: int = 1) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.plot.program import plot_deviation_map, plot_program_path
@@ -260,7 +266,8 @@ def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float 
     r = sim.reference
     write_predicted_csv(rep.folder / "predicted.csv", PredictedContour(
         t_s=r.t_s, x_ref_mm=r.x_mm, y_ref_mm=r.y_mm, x_mm=sim.x_mm, y_mm=sim.y_mm,
-        segment=r.segment, contour_error_um=sim.contour_error_um, cut=sim.cutting))
+        segment=r.segment, contour_error_um=sim.contour_error_um, cut=sim.cutting),
+        every=sample_every)
     fig, ax = plt.subplots(figsize=(9, 7))
     plot_deviation_map(sim, magnification=magnification, ax=ax)
     rep.figure(fig, "deviation_map.png")
@@ -271,7 +278,9 @@ def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float 
           *summary_lines(doc), "```", "",
           "Contour error: signed distance of the simulated tool position to the nearest "
           "programmed element, + left of the direction of travel. `predicted.csv` holds "
-          "every sample (t, x_ref, y_ref, x, y, segment, contour_error); `segment` is "
+          + ("every sample" if sample_every == 1 else
+             f"every {sample_every}th sample (and each element's first and last)")
+          + " (t, x_ref, y_ref, x, y, segment, contour_error, cut); `segment` is "
           "the move index of the table below.", "",
           "![Deviation map](deviation_map.png)", "", "![Programmed path](path.png)", "",
           "## Features of the cut", "", *feature_rows(doc["features"]), ""]

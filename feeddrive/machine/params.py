@@ -57,6 +57,7 @@ from pathlib import Path
 from typing import Any
 
 from feeddrive.errors import InputError
+from feeddrive.machine.program_setup import program_setup_from
 from feeddrive.machine.sections import (
     _AXIS_SECTIONS,
     _CHECK_TEXT,
@@ -138,13 +139,17 @@ def list_presets() -> list[str]:
     return [p.stem for p in list_data("machines", "*.toml")]
 
 
+#: Largest machine TOML file read, in bytes (a preset is a few KB).
+MAX_TOML_BYTES = 1 * 2**20
+
+
 def _resolve(preset_or_path: str | Path) -> Path:
     text = str(preset_or_path)
     path = Path(text)
     if text.endswith(".toml") or path.parent != Path(".") or path.exists():
-        if not path.is_file():
+        if not path.exists():
             raise InputError(f"{text}: no such machine file")
-        return path
+        return path  # what is not a regular file is refused when read
     from metro.resources import data_path
 
     try:
@@ -311,7 +316,7 @@ def _machine_from_doc(doc: dict[str, Any], source: str) -> Machine:
         if key not in doc:
             raise InputError(f"{source}: missing table [{key}]")
     cnc_doc = dict(doc["cnc"]) if isinstance(doc["cnc"], dict) else doc["cnc"]
-    program_setup = _program_setup(cnc_doc, source) if isinstance(cnc_doc, dict) else {}
+    program_setup = program_setup_from(cnc_doc, source) if isinstance(cnc_doc, dict) else {}
     cnc = _build(Cnc, cnc_doc, "cnc", source)
     dac = _build(Dac, doc["dac"], "dac", source)
     axes_doc = doc["axes"]
@@ -341,57 +346,6 @@ def _machine_from_doc(doc: dict[str, Any], source: str) -> Machine:
                    source=source, cnc=cnc, dac=dac, axes=axes, **program_setup)
 
 
-def _program_setup(cnc_doc: dict[str, Any], source: str) -> dict[str, Any]:
-    """``[cnc.params]``, ``[cnc.kerf]`` and ``home_mm``, taken out of the [cnc] table."""
-    out: dict[str, Any] = {}
-
-    def number(value: Any, where: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
-            raise InputError(f"{source}: [{where}] expected a number, got {value!r}")
-        return float(value)
-
-    params = cnc_doc.pop("params", {})
-    if not isinstance(params, dict):
-        raise InputError(f"{source}: [cnc.params] must be a table of NAME = value")
-    out["gcode_params"] = {str(k).lower(): number(v, f"cnc.params] {k}")
-                           for k, v in params.items()}
-    kerf = cnc_doc.pop("kerf", {})
-    if not isinstance(kerf, dict):
-        raise InputError(f"{source}: [cnc.kerf] must be a table of tool number = kerf [mm]")
-    table = {}
-    for k, v in kerf.items():
-        key = str(k).upper().lstrip("TD")
-        if not key.isdigit():
-            raise InputError(f"{source}: [cnc.kerf] key {k!r}: expected a tool number "
-                             "(1, \"T1\" or \"D1\")")
-        width = number(v, f"cnc.kerf] {k}")
-        if width < 0:
-            raise InputError(f"{source}: [cnc.kerf] {k}: kerf width must be >= 0 mm")
-        table[int(key)] = width
-    out["kerf_table_mm"] = table
-    lookahead = cnc_doc.pop("lookahead", None)
-    if lookahead is not None:
-        if not isinstance(lookahead, dict):
-            raise InputError(f"{source}: [cnc.lookahead] must be a table (model = ...)")
-        from feeddrive.cnc.corners import CornerModel
-
-        fields = {f.name for f in dataclasses.fields(CornerModel)}
-        unknown = sorted(set(lookahead) - fields)
-        if unknown:
-            raise InputError(f"{source}: [cnc.lookahead] unknown key {unknown[0]!r} (valid: "
-                             f"{', '.join(sorted(fields))})")
-        try:
-            out["lookahead"] = CornerModel(**lookahead)
-        except InputError as exc:
-            raise InputError(f"{source}: [cnc.lookahead] {exc}") from None
-    if "home_mm" in cnc_doc:
-        home = cnc_doc.pop("home_mm")
-        if not (isinstance(home, list) and len(home) == 2):
-            raise InputError(f"{source}: [cnc] home_mm: expected [x, y] in mm, got {home!r}")
-        out["home_mm"] = (number(home[0], "cnc] home_mm"), number(home[1], "cnc] home_mm"))
-    return out
-
-
 def load_machine(preset_or_path: str | Path, *, overrides: Iterable[str] = ()) -> Machine:
     """Load a machine preset or TOML file, apply ``--set`` overrides and validate it.
 
@@ -419,16 +373,43 @@ def load_machine(preset_or_path: str | Path, *, overrides: Iterable[str] = ()) -
     >>> m.axis("x").load.mass_kg
     400.0
     """
+    from metro.io import read_file_bytes
+
     path = _resolve(preset_or_path)
     source = path.name
+    raw = read_file_bytes(path, max_bytes=MAX_TOML_BYTES, name=source, error=InputError)
     try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        doc = tomllib.loads(raw.decode("utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{source}: not valid TOML: {exc}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{source}: not a UTF-8 text file") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{source}: not UTF-8 text (byte {exc.start}); save the file as "
+                         "UTF-8") from None
     if isinstance(overrides, str):
         overrides = [overrides]
     for text in overrides:
         _apply_override(doc, text)
-    return _machine_from_doc(doc, source)
+    _check_magnitudes(doc, source)
+    try:
+        return _machine_from_doc(doc, source)
+    except InputError as exc:
+        if source in str(exc):
+            raise
+        raise InputError(f"{source}: {exc}") from None  # every message names the file
+
+
+#: Largest integer a machine file may hold (beyond it a float conversion overflows).
+MAX_TOML_INT = 10**15
+
+
+def _check_magnitudes(doc: Any, source: str, where: str = "") -> None:
+    """Refuse integers too large to be a machine parameter (a 400-digit ``mass_kg``)."""
+    items = doc.items() if isinstance(doc, dict) else enumerate(doc) \
+        if isinstance(doc, list) else ()
+    for key, value in items:
+        name = f"{where}.{key}" if where else str(key)
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_TOML_INT:
+            raise InputError(f"{source}: {name}: {str(value)[:20]}... has {len(str(value))} "
+                             f"digits; expected at most {MAX_TOML_INT:.0e}")
+        if isinstance(value, dict | list):
+            _check_magnitudes(value, source, name)

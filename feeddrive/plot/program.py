@@ -2,6 +2,12 @@
 
 ``plot_x(result, *, ax=None) -> Axes``: a fresh figure when ``ax`` is None; the CLI saves
 and closes the figures.
+
+Cost: linear in samples + elements. A figure cannot show millions of points, so the
+deviation map draws at most ``max_points`` (default :data:`MAX_POINTS`) samples: the
+samples in time order cut into that many runs, of each run the one of largest
+|contour error| (the peaks stay). Programmed paths are drawn from the elements, one
+line per kind of move.
 """
 
 from __future__ import annotations
@@ -13,7 +19,11 @@ from numpy.typing import NDArray
 
 from feeddrive.cnc.arc import Arc
 
-__all__ = ["deviation_map_points", "plot_deviation_map", "plot_program_path"]
+__all__ = ["MAX_POINTS", "decimate_peaks", "deviation_map_points", "plot_deviation_map",
+           "plot_program_path"]
+
+#: samples drawn at most in a deviation map
+MAX_POINTS = 40_000
 
 
 def _axes(ax: Any) -> Any:
@@ -54,13 +64,31 @@ def _left_normals(sim: Any, sel: NDArray[np.intp]) -> NDArray[np.float64]:
     return out
 
 
-def deviation_map_points(sim: Any, magnification: float) -> NDArray[np.float64]:
+def decimate_peaks(values: NDArray[np.float64], max_points: int | None) -> NDArray[np.intp]:
+    """Indices of at most ``max_points`` values: of each of that many consecutive runs, the
+    one of largest magnitude (all indices when there are no more than ``max_points``)."""
+    n = values.shape[0]
+    if max_points is None or n <= max_points:
+        return np.arange(n)
+    if max_points < 1:
+        raise ValueError(f"max_points: expected an integer >= 1, got {max_points!r}")
+    b = -(-n // int(max_points))
+    mag = np.full(-(-n // b) * b, -1.0)
+    mag[:n] = np.abs(values)
+    idx = np.argmax(mag.reshape(-1, b), axis=1) + np.arange(0, mag.size, b)
+    return idx[idx < n]
+
+
+def deviation_map_points(sim: Any, magnification: float, *,
+                         max_points: int | None = None) -> NDArray[np.float64]:
     """Cut samples drawn at their nearest programmed point + magnification x error.
 
     Parameters
     ----------
     sim : feeddrive.studies.program.ProgramSimulation
     magnification : float
+    max_points : int, optional
+        At most this many samples (:func:`decimate_peaks`); default: all.
 
     Returns
     -------
@@ -69,15 +97,36 @@ def deviation_map_points(sim: Any, magnification: float) -> NDArray[np.float64]:
         with ``p`` the simulated point, ``e`` the signed contour error [mm] and ``n`` the
         left normal of the nearest element (so ``p - e n`` is the foot point).
     """
-    sel = np.flatnonzero(sim.cutting)
+    sel = _map_samples(sim, max_points)
     n = _left_normals(sim, sel)
     e_mm = sim.contour_error_um[sel] / 1000.0
     pts = np.column_stack([sim.x_mm[sel], sim.y_mm[sel]])
     return pts + (magnification - 1.0) * e_mm[:, None] * n
 
 
+def _map_samples(sim: Any, max_points: int | None) -> NDArray[np.intp]:
+    sel = np.flatnonzero(sim.cutting)
+    return sel[decimate_peaks(sim.contour_error_um[sel], max_points)]
+
+
+def _polyline(moves: Any) -> NDArray[np.float64]:
+    """The elements as one (P, 2) polyline, NaN rows where consecutive ones do not join."""
+    parts: list[NDArray[np.float64]] = []
+    end = None
+    for seg in moves:
+        s = np.linspace(0.0, seg.length_mm, max(2, int(seg.length_mm * 2) + 2)) \
+            if isinstance(seg, Arc) else np.array([0.0, seg.length_mm])
+        p = seg.point_at(s)
+        joined = end is not None and bool(np.all(np.abs(p[0] - end) <= 1e-9))
+        if end is not None and not joined:
+            parts.append(np.full((1, 2), np.nan))
+        parts.append(p[1:] if joined else p)
+        end = p[-1]
+    return np.concatenate(parts) if parts else np.empty((0, 2))
+
+
 def plot_deviation_map(sim: Any, *, magnification: float | None = None,
-                       ax: Any = None) -> Any:
+                       max_points: int | None = MAX_POINTS, ax: Any = None) -> Any:
     """The cut path coloured by contour error, with the error magnified.
 
     Parameters
@@ -86,6 +135,8 @@ def plot_deviation_map(sim: Any, *, magnification: float | None = None,
     magnification : float, optional
         Default: the largest error drawn as about 3 % of the part's extent (rounded down
         to 1, 2 or 5 times a power of ten).
+    max_points : int, optional
+        Samples drawn at most (module docstring; None: every cut sample).
     ax : matplotlib Axes, optional
 
     Returns
@@ -110,11 +161,13 @@ def plot_deviation_map(sim: Any, *, magnification: float | None = None,
                                   if raw >= 1 else 1.0)
         else:
             magnification = 1.0
-    ref = np.where(cut, 0.0, np.nan)
-    ax.plot(r.x_mm + ref, r.y_mm + ref, color="0.6", lw=0.7, label="programmed (cut)")
-    pts = deviation_map_points(sim, magnification)
+    line = _polyline([pm.move.segment for pm in sim.plan.moves if pm.move.cutting])
+    ax.plot(line[:, 0], line[:, 1], color="0.6", lw=0.7, label="programmed (cut)")
+    sel = _map_samples(sim, max_points)
+    pts = deviation_map_points(sim, magnification, max_points=max_points)
     lim = peak or 1.0
-    sc = ax.scatter(pts[:, 0], pts[:, 1], c=e, s=1.5, cmap="coolwarm", vmin=-lim, vmax=lim,
+    sc = ax.scatter(pts[:, 0], pts[:, 1], c=sim.contour_error_um[sel], s=1.5,
+                    cmap="coolwarm", vmin=-lim, vmax=lim,
                     label=f"simulated, deviation x{magnification:g}")
     ax.figure.colorbar(sc, ax=ax, label="contour error [µm] (+ left of travel)")
     ax.set_aspect("equal")
@@ -142,15 +195,13 @@ def plot_program_path(program: Any, *, ax: Any = None) -> Any:
     styles = {"cut": dict(color="tab:blue", lw=1.0, ls="-"),
               "feed": dict(color="tab:green", lw=0.8, ls="--"),
               "rapid": dict(color="0.5", lw=0.6, ls=":")}
-    seen: set[str] = set()
+    kinds: dict[str, list[Any]] = {}       # in the order of first appearance
     for m in program.moves:
-        kind = "rapid" if m.rapid else ("cut" if m.beam_on else "feed")
-        seg = m.segment
-        s = np.linspace(0.0, seg.length_mm, max(2, int(seg.length_mm * 2) + 2)) \
-            if isinstance(seg, Arc) else np.array([0.0, seg.length_mm])
-        p = seg.point_at(s)
-        ax.plot(p[:, 0], p[:, 1], **styles[kind], label=None if kind in seen else kind)
-        seen.add(kind)
+        kinds.setdefault("rapid" if m.rapid else ("cut" if m.beam_on else "feed"),
+                         []).append(m.segment)
+    for kind, segs in kinds.items():
+        p = _polyline(segs)
+        ax.plot(p[:, 0], p[:, 1], **styles[kind], label=kind)
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")

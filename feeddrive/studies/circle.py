@@ -190,12 +190,14 @@ def axis_gain(*, kp_v_per_m: float, kd_v_s_per_m: float, kff_v_s_per_m: float,
     ``T = (C(z) + kff jw) P(z) / (1 + C(z) P(z))`` with ``P(z)`` the zero-order-hold
     discretisation of ``Kg K1 / (s (1 + tau s))`` and ``C(z) = kp + kd (1 - 1/z)/Ts``.
     """
-    from scipy.signal import cont2discrete
-
-    num, den, _ = cont2discrete(([kg_m_per_rad * k1_rad_per_v_s], [tau_s, 1.0, 0.0]), ts_s,
-                                method="zoh")
+    # exact ZOH: P(z) = K ((Ts - tau (1 - a)) z + tau (1 - a) - Ts a) / ((z - 1)(z - a))
+    h = ts_s / tau_s
+    one_a = -math.expm1(-h)       # 1 - a, a = exp(-Ts / tau), without cancellation
+    a = 1.0 - one_a
+    b1 = tau_s * (math.expm1(-h) + h)          # Ts - tau (1 - a)
+    b0 = tau_s * (one_a - h * a)               # tau (1 - a) - Ts a
     z = np.exp(1j * omega_rad_s * ts_s)
-    p = np.polyval(np.ravel(num), z) / np.polyval(np.ravel(den), z)
+    p = kg_m_per_rad * k1_rad_per_v_s * (b1 * z + b0) / ((z - 1.0) * (z - a))
     c = kp_v_per_m + kd_v_s_per_m * (1.0 - 1.0 / z) / ts_s
     return complex((c + kff_v_s_per_m * 1j * omega_rad_s) * p / (1.0 + c * p))
 

@@ -131,7 +131,7 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
     state = ctx.find_root().obj
     quiet = getattr(state, "verbosity", 0) < 0  # warnings go to stderr, also with --json
     cloud = read_cloud(measured_file, units=units, plane=plane, quiet=quiet)
-    pred = read_predicted_csv(predicted_file)
+    pred = read_predicted_csv(predicted_file, ordered=True)  # a simulated run: in order
     result = compare(cloud.points, pred, align=align, align_to=align_to,
                      features=list(features) or None, band_mm=band_mm)
     doc = {"measured": cloud.to_dict(), **result.to_dict()}

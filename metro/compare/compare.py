@@ -315,6 +315,27 @@ def _try_evaluate(feature: Feature, pts: NDArray, which: str, notes: list[str]) 
         return None
 
 
+def _check_in_order(predicted: PredictedContour) -> None:
+    """Refuse a path whose time goes back or whose segment index goes back or leaps (a
+    damaged file: a simulated run has neither); the sample is counted from 1."""
+    from metro.io.predicted import MAX_SEGMENT_STEP
+
+    dt = np.diff(predicted.t_s)
+    dseg = np.diff(predicted.segment)
+    checks = ((dt < 0, "t goes back"), (dseg < 0, "segment goes back"),
+              (dseg > MAX_SEGMENT_STEP, f"segment leaps by more than {MAX_SEGMENT_STEP}"))
+    for bad, what in checks:
+        if bad.any():
+            k = int(np.argmax(bad)) + 1
+            raise InputError(f"{predicted.source}: sample {k + 1}: {what} (t "
+                             f"{predicted.t_s[k - 1]:g} -> {predicted.t_s[k]:g} s, segment "
+                             f"{predicted.segment[k - 1]} -> {predicted.segment[k]}); expected "
+                             "a simulated run in order")
+    if len(predicted) and predicted.segment[0] > MAX_SEGMENT_STEP:
+        raise InputError(f"{predicted.source}: sample 1: segment {predicted.segment[0]} at the "
+                         f"start; expected at most {MAX_SEGMENT_STEP}")
+
+
 def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "best-fit",
             align_to: str = "reference", features: list[str] | None = None,
             band_mm: float = 0.5, leg_length_mm: float = 10.0, exclude_mm: float = 3.0
@@ -358,6 +379,7 @@ def compare(measured: ArrayLike, predicted: PredictedContour, *, align: str = "b
     if not isinstance(predicted, PredictedContour):
         raise InputError(f"predicted: expected a PredictedContour, got "
                          f"{type(predicted).__name__}")
+    _check_in_order(predicted)
     cut = cut_mask(predicted)
     if not np.any(cut):
         raise InputError(f"{predicted.source}: no sample is cut (every segment is a rapid "

@@ -27,7 +27,13 @@ API (stable; other modules and helpers call these)
     (:mod:`metro.io.iges_write`): export points or a contour.
 
 Errors: :class:`metro.errors.InputError` (one line, naming file and line or IGES section and
-sequence number), :class:`metro.errors.UnitsError` for unknown units.
+sequence number), :class:`metro.errors.UnitsError` for unknown units; also for a missing
+file, a folder, a FIFO or a device (only regular files are read, never blocking) and a file
+over the byte limit (:data:`MAX_CSV_BYTES` for CSV/TXT; see ``docs/guide/limits.md``).
+
+``read_file_bytes(path, *, max_bytes, name=None, error=InputError) -> bytes``
+    The bytes of a regular file, at most ``max_bytes`` (the readers of all three packages
+    open their text inputs through it).
 
 Example
 -------
@@ -42,13 +48,86 @@ Example
 
 from __future__ import annotations
 
+import os
+import stat
 from os import PathLike
 from pathlib import Path
 
+from metro.errors import InputError
 from metro.io.cloud import UNITS_TO_MM, EntityRecord, PointCloud, Problem
 
 __all__ = ["UNITS_TO_MM", "EntityRecord", "PointCloud", "Problem", "read_points",
-           "write_csv", "write_iges", "is_iges"]
+           "write_csv", "write_iges", "is_iges", "read_file_bytes", "MAX_CSV_BYTES"]
+
+#: Largest CSV/TXT point file read, in bytes (64 MiB: about two million points).
+MAX_CSV_BYTES = 64 * 2**20
+
+
+def _size_text(n: int) -> str:
+    return f"{n // 2**20} MiB" if n >= 2**20 and n % 2**20 == 0 else f"{n} bytes"
+
+
+def _kind(mode: int) -> str:
+    for test, what in ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO"),
+                       (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return what
+    return "not a file"
+
+
+def read_file_bytes(path: str | PathLike, *, max_bytes: int, name: str | None = None,
+                    error: type[Exception] = InputError) -> bytes:
+    """The bytes of the regular file ``path``, refusing anything else without blocking.
+
+    The file is opened without blocking (a FIFO does not wait for a writer), then refused
+    unless it is a regular file (a folder, a FIFO, ``/dev/zero``); a file larger than
+    ``max_bytes`` is refused before it is read (and one that grows past it while read).
+
+    Parameters
+    ----------
+    path : path-like
+    max_bytes : int
+        The limit.
+    name : str, optional
+        How messages name the file (default: ``path`` as given).
+    error : exception class
+        Raised with a one-line message naming the file (the caller's package's
+        ``InputError``; exit 3).
+    """
+    text = os.fspath(path)
+    name = text if name is None else name
+    if text == "":
+        raise error("no file name given (an empty path)")
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0) \
+        | getattr(os, "O_BINARY", 0)
+    try:
+        fd = os.open(text, flags)
+    except FileNotFoundError:
+        raise error(f"{name}: cannot read (no such file)") from None
+    except OSError as exc:
+        if os.path.isdir(text):
+            raise error(f"{name}: not a regular file (a folder)") from None
+        raise error(f"{name}: cannot read ({exc.strerror or exc})") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise error(f"{name}: not a regular file ({_kind(st.st_mode)}); expected a file")
+    except BaseException:
+        os.close(fd)
+        raise
+    with os.fdopen(fd, "rb") as fh:
+        if st.st_size > max_bytes:
+            raise error(f"{name}: {st.st_size} bytes, more than the limit of "
+                        f"{_size_text(max_bytes)}; not read")
+        try:
+            data = fh.read(max_bytes + 1)
+        except OSError as exc:
+            raise error(f"{name}: cannot read ({exc.strerror or exc})") from None
+    if len(data) > max_bytes:
+        raise error(f"{name}: more than the limit of {_size_text(max_bytes)} (it grew while "
+                    "read); not read")
+    return data
 
 
 def is_iges(path: str | PathLike) -> bool:
@@ -57,6 +136,8 @@ def is_iges(path: str | PathLike) -> bool:
     if path.suffix.lower() in (".igs", ".iges"):
         return True
     try:
+        if not path.is_file():
+            return False  # the reader refuses it (never open a FIFO here: it would block)
         with open(path, "rb") as fh:
             first = fh.readline(200).rstrip(b"\r\n")
     except OSError:
@@ -68,9 +149,21 @@ def read_points(path: str | PathLike, *, units: str | None = None, plane: str | 
                 curve_points: int = 200, curve_step_mm: float | None = None) -> PointCloud:
     """Read a point file (CSV/TXT or IGES) into a :class:`PointCloud` in mm.
 
-    See the module docstring for the parameters. Raises InputError for unreadable files.
+    See the module docstring for the parameters. Raises InputError for unreadable files,
+    and for what is not a regular file (also an IGES name: checked here, before its reader).
     """
+    if os.fspath(path) == "":
+        raise InputError("no file name given (an empty path)")
     if is_iges(path):
+        p = Path(path)
+        try:
+            mode = p.stat().st_mode
+        except FileNotFoundError:
+            raise InputError(f"{p.name}: no such file") from None
+        except OSError as exc:
+            raise InputError(f"{p.name}: cannot read ({exc.strerror or exc})") from None
+        if not stat.S_ISREG(mode):
+            raise InputError(f"{p.name}: not a regular file ({_kind(mode)}); expected a file")
         from metro.io.iges import read_iges
 
         return read_iges(path, units=units, plane=plane, curve_points=curve_points,

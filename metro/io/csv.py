@@ -15,6 +15,12 @@ What it accepts
   leading point-number column (integers counting up) is skipped, else the first three
   are used (reported as ``extra-columns``).
 
+* Lines end with ``\n``, ``\r\n`` or ``\r``; other Unicode separators (U+2028, U+0085,
+  form feed, ...) do not end a line (a line holding one is a bad line).
+* Only regular files of at most :data:`metro.io.MAX_CSV_BYTES` are read; coordinates beyond
+  ±:data:`MAX_COORDINATE_MM` (after the unit conversion) are refused with the line; a header
+  naming an axis twice is refused.
+
 A few bad lines are skipped and reported (:class:`~metro.io.cloud.Problem` with the line
 number and what was wrong); a file where more than ``max_bad_fraction`` of the data lines
 are bad is refused with :class:`~metro.errors.InputError` listing the first problems.
@@ -42,6 +48,10 @@ _HEADER = re.compile(
 _DELIMS = ("\t", ";", ",", " ")
 _DELIM_NAMES = {"\t": "tab", ";": "semicolon", ",": "comma", " ": "spaces"}
 MAX_PROBLEMS_LISTED = 3
+#: Largest coordinate accepted, in mm (1 km; as G-code's ``MAX_COORDINATE_MM``): beyond it a
+#: value is a damaged file, and the fits would lose every digit (1e308 overflows them).
+MAX_COORDINATE_MM = 1e6
+_LINE_BREAK = re.compile(r"\r\n?|\n")
 
 
 def parse_number(text: str, *, decimal_comma: bool = False) -> float:
@@ -99,8 +109,10 @@ def _header_columns(fields: list[str], where: str) -> tuple[dict[str, int], str 
         if not m:
             continue
         axis = m.group(1).lower()
-        if axis not in cols:
-            cols[axis] = i
+        if axis in cols:
+            raise InputError(f"{where}: header names {axis} twice (columns {cols[axis] + 1} and "
+                             f"{i + 1}); expected one column per axis")
+        cols[axis] = i
         unit = m.group(2) or m.group(3)
         if unit:
             key = unit.strip().lower()
@@ -148,10 +160,14 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
     >>> read_csv(f).points.tolist()
     [[1.5, 2.0], [-0.5, 0.0015], [3.0, 4.0]]
     """
+    if str(path) == "":
+        raise InputError("no file name given (an empty path)")
     path = Path(path)
-    name = path.name
+    name = path.name or str(path)
     units = check_units(units, what=f"{name}: units")
-    raw = path.read_bytes()
+    from metro.io import MAX_CSV_BYTES, read_file_bytes
+
+    raw = read_file_bytes(path, max_bytes=MAX_CSV_BYTES, name=name)
     try:
         if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):
             text = raw.decode("utf-16")
@@ -164,7 +180,10 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
 
     entries: list[tuple[int, str]] = []
     comment_units: str | None = None
-    for lineno, line in enumerate(text.splitlines(), 1):
+    lines = _LINE_BREAK.split(text)
+    if lines and lines[-1] == "":
+        lines.pop()
+    for lineno, line in enumerate(lines, 1):
         if "#" in line:
             cut = line.index("#")
             m = _UNITS_COMMENT.search(line[cut + 1:])
@@ -212,7 +231,7 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
     if fast is not None:
         return _finish(fast, name=name, units=units, header_units=header_units,
                        comment_units=comment_units, problems=problems, plane=plane,
-                       header=header)
+                       header=header, linenos=[n for n, _ in entries])
 
     rows: list[list[str]] = []
     linenos: list[int] = []
@@ -281,7 +300,7 @@ def read_csv(path: str | PathLike, *, units: str | None = None, plane: str | Non
 
     return _finish(np.asarray(values, dtype=float), name=name, units=units,
                    header_units=header_units, comment_units=comment_units, problems=problems,
-                   plane=plane, header=header)
+                   plane=plane, header=header, linenos=good_lines)
 
 
 def _fast_values(entries: list[tuple[int, str]], delim: str, nfields: int, dc: bool,
@@ -313,7 +332,7 @@ def _fast_values(entries: list[tuple[int, str]], delim: str, nfields: int, dc: b
 
 def _finish(arr: np.ndarray, *, name: str, units: str | None, header_units: str | None,
             comment_units: str | None, problems: list[Problem], plane: str | None,
-            header: tuple[str, ...]) -> PointCloud:
+            header: tuple[str, ...], linenos: list[int]) -> PointCloud:
     from metro.io.cloud import UNITS_TO_MM
 
     file_units = header_units or comment_units
@@ -329,6 +348,13 @@ def _finish(arr: np.ndarray, *, name: str, units: str | None, header_units: str 
     else:
         used, source = "mm", "default"
     arr = arr * UNITS_TO_MM[used]
+    with np.errstate(invalid="ignore"):
+        beyond = ~(np.abs(arr) <= MAX_COORDINATE_MM)
+    if beyond.any():
+        row, col = np.argwhere(beyond)[0]
+        value = arr[row, col] / UNITS_TO_MM[used]
+        raise InputError(f"{name} line {linenos[row]}: {'xyz'[col]} = {value:g} {used} is beyond "
+                         f"±{MAX_COORDINATE_MM:g} mm (a damaged file?); not read")
     has_z = arr.shape[1] == 3
     p3 = arr if has_z else np.column_stack([arr, np.zeros(len(arr))])
     return build_cloud(p3, curve_ids=None, source=name, format="csv", units=used,

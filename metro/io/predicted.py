@@ -28,6 +28,9 @@ The columns carry no unit suffix (the issue's contract); the units are fixed as 
 Files of the first version have no ``cut`` column (seven columns); they are still read,
 with ``cut`` unknown (``None``): ``metro compare`` then finds the rapid moves by their
 step length (:func:`metro.compare.features.rapid_segments`).
+A thinned file (``feeddrive simulate program --sample-every K``, :func:`thinned_rows`)
+holds every K-th sample plus the first and last of each element and of each stretch of
+the cut; the reader takes it as it is (the rows need not be evenly spaced in time).
 Precision: time ``%.6f`` s (1 µs), positions ``%.9f`` mm (1 pm), contour error ``%.6f`` µm.
 
 Examples
@@ -48,6 +51,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import io
 import os
 from dataclasses import dataclass
@@ -55,12 +59,12 @@ from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from metro.errors import InputError
 
 __all__ = ["COLUMNS", "PredictedContour", "predicted_csv_text", "read_predicted_csv",
-           "write_predicted_csv"]
+           "thinned_rows", "write_predicted_csv"]
 
 COLUMNS = ("t", "x_ref", "y_ref", "x", "y", "segment", "contour_error", "cut")
 #: the header of the first version of the format (no ``cut`` column), still read
@@ -178,30 +182,181 @@ def predicted_csv_text(path: PredictedContour) -> str:
     return buf.getvalue()
 
 
-def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedContour) -> None:
+def thinned_rows(segment: ArrayLike, cut: ArrayLike | None, every: int) -> NDArray[np.intp]:
+    """Rows kept when a ``predicted.csv`` keeps every ``every``-th sample.
+
+    Every ``every``-th row from the first, plus the first and the last row of each run of
+    equal ``(segment, cut)`` and the last row: every element and every start and end of
+    the cut stays in the file (``metro compare`` finds the features by their segment).
+
+    Raises
+    ------
+    InputError
+        ``every`` not an integer >= 1.
+    """
+    if isinstance(every, bool) or int(every) != every or every < 1:
+        raise InputError(f"every: expected an integer >= 1, got {every!r}")
+    seg = np.asarray(segment)
+    n = seg.shape[0]
+    keep = np.zeros(n, dtype=bool)
+    keep[::int(every)] = True
+    if n:
+        change = seg[1:] != seg[:-1]
+        if cut is not None:
+            c = np.asarray(cut)
+            change |= c[1:] != c[:-1]
+        keep[1:] |= change     # the first row of a run
+        keep[:-1] |= change    # the last row of the run before
+        keep[-1] = True
+    return np.flatnonzero(keep)
+
+
+#: rows formatted at a time by the writer (bounded memory: a few MB of text per chunk)
+CHUNK_ROWS = 1 << 16
+
+
+_DECIMALS = (6, 9, 9, 9, 9, 0, 6, 0)   # = _FORMATS: %.6f, %.9f, ..., %d
+
+
+@functools.cache
+def _digits4() -> NDArray[np.uint32]:
+    """"0000" .. "9999": the four ASCII codes of each as one 32-bit word (memory order)."""
+    text = "".join(f"{i:04d}" for i in range(10000)).encode("ascii")
+    return np.frombuffer(text, dtype=np.uint32)
+
+
+def _fixed_columns(x: NDArray[np.float64], decimals: int) -> tuple[NDArray[np.uint8],
+                                                                      NDArray[np.bool_]]:
+    """``"%.{decimals}f" % v`` for each value as a (N, W) block of ASCII codes, 0 where
+    padding; and the rows to format with Python instead (the exact decimal value of
+    ``v`` within rounding of a tie, or too large for 64-bit integers)."""
+    scaled = np.abs(x) * 10.0 ** decimals
+    q = np.rint(scaled)
+    frac = scaled - np.floor(scaled)
+    # |x * 10^d - exact| <= half an ulp < 2^-52 scaled: a tie is possible within 4e-16 x
+    slow = (np.abs(frac - 0.5) <= 4e-16 * scaled) | (scaled >= 2.0 ** 52)
+    q = np.where(slow, 0.0, q).astype(np.int64)
+    groups = max(1, -(-max(len(str(int(q.max()))) if q.size else 1, decimals + 1) // 4))
+    words = np.empty((x.shape[0], groups), dtype=np.uint32)
+    table = _digits4()
+    for g in range(groups - 1, -1, -1):
+        q, r = np.divmod(q, 10000)
+        words[:, g] = table[r]
+    out = words.view(np.uint8)
+    n_int = 4 * groups - decimals
+    whole = out[:, :n_int]
+    lead = np.logical_or.accumulate(whole != 48, axis=1)
+    lead[:, -1] = True
+    whole *= lead
+    sign = np.where(np.signbit(x), 45, 0).astype(np.uint8)[:, None]   # "-", also -0.000
+    parts = [sign, whole] + ([np.full((x.shape[0], 1), 46, np.uint8), out[:, n_int:]]
+                             if decimals else [])
+    return np.concatenate(parts, axis=1), slow
+
+
+def _format_block(cols: list[NDArray[Any]], line: str) -> str:
+    """The rows of one chunk as text, byte for byte ``np.savetxt``'s (fmt ``_FORMATS``)."""
+    n = cols[0].shape[0]
+    blocks, slow = [], np.zeros(n, dtype=bool)
+    sep = np.full((n, 1), 44, dtype=np.uint8)
+    for j, (c, d) in enumerate(zip(cols, _DECIMALS, strict=True)):
+        b, s = _fixed_columns(np.asarray(c, dtype=float), d)
+        blocks += [b, sep if j < len(cols) - 1 else np.full((n, 1), 10, np.uint8)]
+        slow |= s
+    mat = np.concatenate(blocks, axis=1)
+    pieces, start = [], 0
+    for k in [*np.flatnonzero(slow).tolist(), n]:
+        part = mat[start:k]
+        pieces.append(part.tobytes().translate(None, b"\0").decode("ascii"))
+        if k < n:
+            pieces.append(line % tuple(float(c[k]) for c in cols))
+        start = k + 1
+    return "".join(pieces)
+
+
+def _write_rows(fh: IO[str], path: PredictedContour, rows: NDArray[np.intp] | None) -> None:
+    if path.cut is None:
+        path.to_array()  # raises the "cut unknown" error
+    fh.write(",".join(COLUMNS) + "\n")
+    cols = (path.t_s, path.x_ref_mm, path.y_ref_mm, path.x_mm, path.y_mm, path.segment,
+            path.contour_error_um, path.cut)
+    n = len(path) if rows is None else rows.size
+    line = ",".join(_FORMATS) + "\n"
+    for lo in range(0, n, CHUNK_ROWS):
+        sel = slice(lo, min(lo + CHUNK_ROWS, n)) if rows is None else rows[lo:lo + CHUNK_ROWS]
+        # vectorised fixed-point formatting: the text of np.savetxt, several times faster
+        fh.write(_format_block([c[sel] for c in cols], line))
+
+
+def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedContour, *,
+                        every: int = 1) -> None:
     """Write ``path`` as ``predicted.csv`` to a file name or an open text stream.
 
-    A file name is written atomically (:func:`metro.atomic.atomic_write`); commands
-    call it inside ``report_folder``, which guards against overwriting.
+    Written in chunks of :data:`CHUNK_ROWS` rows (never one string of the whole file). A
+    file name is written atomically: to a temporary file in the same folder, renamed at
+    the end (nothing is left on an error); commands call it inside ``report_folder``,
+    which guards against overwriting. ``every``: keep every ``every``-th sample only
+    (:func:`thinned_rows`; 1, the default: every sample).
     """
     if not isinstance(path, PredictedContour):
         raise InputError(f"write_predicted_csv: expected a PredictedContour, got "
                          f"{type(path).__name__}")
+    rows = None if every == 1 else thinned_rows(path.segment, path.cut, every)
     if hasattr(target, "write"):
-        np.savetxt(target, path.to_array(), fmt=_FORMATS, delimiter=",",
-                   header=",".join(COLUMNS), comments="")
+        _write_rows(target, path, rows)
         return
-    from metro.atomic import atomic_write
+    import contextlib
+    import tempfile
 
-    atomic_write(target, predicted_csv_text(path))
+    from metro.atomic import _chmod_default
+
+    target = Path(target)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            _write_rows(fh, path, rows)
+        _chmod_default(tmp)
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
-def read_predicted_csv(source: str | os.PathLike | IO[str]) -> PredictedContour:
+#: Largest ``predicted.csv`` read, in bytes (512 MiB, as a G-code program).
+MAX_PREDICTED_BYTES = 512 * 2**20
+#: Most elements the segment index may advance by from one sample to the next (elements
+#: shorter than a sample step are skipped; 10 000 of them in one step is a damaged file).
+MAX_SEGMENT_STEP = 10_000
+
+
+def _check_order(name: str, lineno: int, prev: list[float], values: list[float]) -> None:
+    """Refuse time going backwards and a segment index that goes back or leaps."""
+    if values[0] < prev[0]:
+        raise InputError(f"{name} line {lineno}: t goes back from {prev[0]:g} s to "
+                         f"{values[0]:g} s; expected time in order (a damaged file?)")
+    step = values[5] - prev[5]
+    if step < 0:
+        raise InputError(f"{name} line {lineno}: segment goes back from {prev[5]:.0f} to "
+                         f"{values[5]:.0f}; expected the elements in order (a damaged file?)")
+    if step > MAX_SEGMENT_STEP:
+        raise InputError(f"{name} line {lineno}: segment leaps from {prev[5]:.0f} to "
+                         f"{values[5]:.0f}; expected at most {MAX_SEGMENT_STEP} elements per "
+                         "sample (a damaged file?)")
+
+
+def read_predicted_csv(source: str | os.PathLike | IO[str], *,
+                       ordered: bool = False) -> PredictedContour:
     """Read a ``predicted.csv`` (see the module docstring for the format).
 
     Parameters
     ----------
     source : path or text stream
+    ordered : bool
+        Also refuse, with the line, time going backwards and a segment index that goes
+        back or leaps by more than :data:`MAX_SEGMENT_STEP` (what a simulated run never
+        has; ``metro compare`` reads with ``ordered=True``). Off by default: the format
+        itself allows rows in any order.
 
     Returns
     -------
@@ -212,19 +367,31 @@ def read_predicted_csv(source: str | os.PathLike | IO[str]) -> PredictedContour:
     InputError
         Unreadable file, wrong header (line 1), a row that is not eight numbers (seven
         in a first-version file), a non-integer segment, a cut that is not 0/1 or a
-        non-finite value (each naming the file and line), or no rows at all.
+        non-finite value, with ``ordered`` time going backwards or a segment index that
+        goes back or leaps by more than :data:`MAX_SEGMENT_STEP`, a last row without its
+        line break (a truncated file) (each naming the file and line), or no rows at all.
+        Only a regular file of at most :data:`MAX_PREDICTED_BYTES` is read.
     """
     if hasattr(source, "read"):
         name = "predicted.csv"
         text = source.read()
     else:
+        from metro.io import read_file_bytes
+
         name = str(source)
+        raw = read_file_bytes(source, max_bytes=MAX_PREDICTED_BYTES, name=name)
         try:
-            text = Path(source).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            reason = getattr(exc, "strerror", None) or str(exc)
-            raise InputError(f"{name}: cannot read ({reason})") from exc
-    lines = text.splitlines()
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError(f"{name}: cannot read (not UTF-8 text: {exc.reason} at byte "
+                             f"{exc.start})") from None
+    # lines end with \n (\r\n) only: a U+2028 or a form feed inside a row does not split it
+    lines = [line[:-1] if line.endswith("\r") else line for line in text.split("\n")]
+    if len(lines) > 1 and lines[-1] == "":
+        lines.pop()
+    elif len(lines) > 1 and lines[-1].strip():
+        raise InputError(f"{name} line {len(lines)}: the last row does not end with a line "
+                         f"break: the file is truncated (got {lines[-1][:80]!r})")
     header = tuple(h.strip() for h in lines[0].split(",")) if lines else ()
     if header not in (COLUMNS, COLUMNS_V1):
         got = repr(lines[0][:80]) if lines else "an empty file"
@@ -250,6 +417,11 @@ def read_predicted_csv(source: str | os.PathLike | IO[str]) -> PredictedContour:
                              f"got {parts[5].strip()!r}")
         if ncol == len(COLUMNS) and values[7] not in (0.0, 1.0):
             raise InputError(f"{name} line {i}: cut must be 0 or 1, got {parts[7].strip()!r}")
+        if ordered and rows:
+            _check_order(name, i, rows[-1], values)
+        elif ordered and values[5] > MAX_SEGMENT_STEP:
+            raise InputError(f"{name} line {i}: segment {values[5]:.0f} at the first sample: "
+                             f"expected at most {MAX_SEGMENT_STEP} (a damaged file?)")
         rows.append(values)
     if not rows:
         raise InputError(f"{name}: no samples after the header")

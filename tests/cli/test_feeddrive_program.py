@@ -204,3 +204,21 @@ def test_tolerance_verdict_exit_codes(small):
                                                                                 rel=1e-12)
     text = run("simulate", "program", small, "--ideal", "--tolerance-um", "1")
     assert text.exit_code == 1 and "verdict: FAIL" in text.stdout
+
+
+def test_sample_every_thins_predicted_csv_and_metro_reads_it(small, tmp_path):
+    full, thin = tmp_path / "full", tmp_path / "thin"
+    assert run("simulate", "program", small, "--ideal", "--out", str(full)).exit_code == 0
+    r = run("simulate", "program", small, "--ideal", "--sample-every", "10", "--out", str(thin))
+    assert r.exit_code == 0, r.stderr
+    a, b = read_predicted(full / "predicted.csv"), read_predicted(thin / "predicted.csv")
+    # every 10th period, plus each element's first and last sample; the same numbers
+    assert len(a) / 10 <= len(b) < len(a) / 10 + 4 * (a.segment.max() + 2)
+    assert set(b.segment.tolist()) == set(a.segment.tolist())
+    rows = [round(t * 1000) for t in b.t_s]
+    assert set(range(0, len(a), 10)) <= set(rows) and rows[-1] == len(a) - 1
+    assert b.contour_error_um.tolist() == [a.contour_error_um[k] for k in rows]
+    # the JSON report is the same as without thinning
+    ja, jb = (json.loads((d / "report.json").read_text()) for d in (full, thin))
+    assert ja["simulation"] == jb["simulation"] and ja["features"] == jb["features"]
+    assert run("simulate", "program", small, "--sample-every", "0").exit_code == 2

@@ -295,3 +295,96 @@ def test_interrupt_and_broken_pipe():
     piped = CliRunner().invoke(group, ["pipe"])
     assert piped.exit_code == 0 and piped.stderr == ""
 
+
+
+# ----------------------------------------------------------------------------- hardening (#18)
+
+def test_report_folder_final_step_is_exclusive(tmp_path):
+    # bug (#18): the existence check was at the start and the final rename replaced whatever
+    # another run had put there meanwhile; the loser must fail (exit 2), the winner's stays
+    out = tmp_path / "rep"
+    with pytest.raises(click.UsageError, match="rep exists"):
+        with atomic.report_folder(out) as tmp:
+            (tmp / "mine.txt").write_text("loser\n")
+            out.mkdir()  # another run finished first (an empty folder: rename would take it)
+            (out / "theirs.txt").write_text("winner\n")
+    assert sorted(p.name for p in out.iterdir()) == ["theirs.txt"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]  # no temp folder left
+    empty = tmp_path / "empty"
+    with pytest.raises(click.UsageError, match="empty exists"):
+        with atomic.report_folder(empty) as tmp:
+            empty.mkdir()  # even an empty folder is not replaced
+    assert list(empty.iterdir()) == []
+
+
+def test_atomic_write_exclusive_refuses_a_file_made_meanwhile(tmp_path):
+    target = tmp_path / "dense.csv"
+    atomic.atomic_write(target, "first\n", exclusive=True)
+    with pytest.raises(click.UsageError, match="dense.csv exists"):
+        atomic.atomic_write(target, "second\n", exclusive=True)
+    assert target.read_text() == "first\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["dense.csv"]
+
+
+def test_stale_temporaries_of_our_own_are_cleaned(tmp_path):
+    import os
+    import time
+
+    old = time.time() - 2 * 3600
+    stale_dir = tmp_path / ".rep.abcd_123.tmp"
+    stale_dir.mkdir()
+    (stale_dir / "report.md").write_text("half\n")
+    stale_old = tmp_path / ".rep.zz9_zz9z.old"
+    stale_old.mkdir()
+    stale_file = tmp_path / ".rep.q1w2e3r4.tmp"
+    stale_file.write_text("x")
+    fresh = tmp_path / ".rep.fresh123.tmp"  # another run, still writing: keep
+    fresh.mkdir()
+    theirs = tmp_path / ".rep.notours.bak"  # not our pattern: keep
+    theirs.write_text("x")
+    other = tmp_path / ".other.abcd1234.tmp"  # another --out's: keep
+    other.mkdir()
+    for p in (stale_dir, stale_old, stale_file, theirs, other):
+        os.utime(p, (old, old))
+    with atomic.report_folder(tmp_path / "rep") as tmp:
+        (tmp / "report.md").write_text("ok\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        [".rep.fresh123.tmp", ".rep.notours.bak", ".other.abcd1234.tmp", "rep"])
+    dense_stale = tmp_path / ".dense.csv.a1b2c3d4.tmp"
+    dense_stale.write_text("half")
+    os.utime(dense_stale, (old, old))
+    atomic.atomic_write(tmp_path / "dense.csv", "x\n")
+    assert not dense_stale.exists()
+
+
+def test_read_only_target_names_the_out_path(tmp_path, monkeypatch):
+    # bug (#18): the message named the hidden temporary folder, not --out
+    import tempfile
+
+    def denied(*args, dir=None, prefix="", suffix="", **kwargs):
+        raise PermissionError(13, "Permission denied", f"{dir}/{prefix}xyz{suffix}")
+
+    monkeypatch.setattr(tempfile, "mkdtemp", denied)
+    monkeypatch.setattr(tempfile, "mkstemp", denied)
+    with pytest.raises(PermissionError) as info:
+        with atomic.report_folder(tmp_path / "rep"):
+            pass
+    assert info.value.filename == str(tmp_path / "rep")
+    with pytest.raises(PermissionError) as info:
+        atomic.atomic_write(tmp_path / "dense.csv", "x\n")
+    assert info.value.filename == str(tmp_path / "dense.csv")
+    res = CliRunner().invoke(_toy_group(), ["report", "--out", str(tmp_path / "rep")])
+    assert res.exit_code == 3
+    assert res.stderr.strip() == f"metro: error: Permission denied: {tmp_path / 'rep'}"
+
+
+def test_sigterm_is_handled_like_ctrl_c():
+    group = clikit.make_group("metro", "Toy.")
+
+    @group.command("term")
+    def _term():
+        raise clikit.Terminated()
+
+    res = CliRunner().invoke(group, ["term"])
+    assert res.exit_code == 143
+    assert res.stderr.strip() == "metro: terminated"

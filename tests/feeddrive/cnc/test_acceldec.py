@@ -128,3 +128,13 @@ def test_filter_response_matches_steady_amplitude():
         np.testing.assert_allclose(y[steady], abs(h) * np.sin(w * k[steady] * TS + np.angle(h)),
                                    atol=1e-12)
     assert filter_response(kind="none", time_constant_s=1, ts_s=TS, omega_rad_s=w) == 1
+
+
+@pytest.mark.parametrize("shape", [(1,), (700,), (300, 2), (50, 3)])
+def test_exponential_filter_is_scipys_lfilter_bit_for_bit(shape):
+    x = np.random.default_rng(7).normal(size=shape).cumsum(axis=0)
+    p = math.exp(-0.001 / 0.03)
+    want, _ = lfilter([1.0 - p], [1.0, -p], x, axis=0, zi=p * x[:1])
+    got = exponential_filter(x, time_constant_s=0.03, ts_s=0.001)
+    assert got.shape == x.shape
+    np.testing.assert_array_equal(got, want)

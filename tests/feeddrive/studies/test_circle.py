@@ -211,3 +211,23 @@ def test_plots_carry_the_data(ideal_equal):
     ax = plot_path.plot_circle_currents(ideal_equal)
     assert sorted(line.get_ydata()[0] for line in ax.lines[2:]) == [-132.0, 132.0]
     assert ax.get_ylabel() == "current [A]"
+
+
+@pytest.mark.parametrize("kp, kd, kff, k1, tau, kg, ts, w", [
+    (819.2, 0.5, 0.1, 50.0, 0.02, 0.0016, 0.001, 2.0),
+    (100.0, 0.0, 0.0, 30.0, 0.005, 0.001, 0.002, 30.0),
+    (5000.0, 2.0, 0.3, 80.0, 0.05, 0.002, 0.0005, 300.0)])
+def test_axis_gain_zoh_closed_form_matches_cont2discrete(kp, kd, kff, k1, tau, kg, ts, w):
+    from scipy.signal import cont2discrete
+
+    from feeddrive.studies.circle import axis_gain
+
+    num, den, _ = cont2discrete(([kg * k1], [tau, 1.0, 0.0]), ts, method="zoh")
+    z = np.exp(1j * w * ts)
+    p = np.polyval(np.ravel(num), z) / np.polyval(np.ravel(den), z)
+    c = kp + kd * (1.0 - 1.0 / z) / ts
+    want = (c + kff * 1j * w) * p / (1.0 + c * p)
+    got = axis_gain(kp_v_per_m=kp, kd_v_s_per_m=kd, kff_v_s_per_m=kff, k1_rad_per_v_s=k1,
+                    tau_s=tau, kg_m_per_rad=kg, ts_s=ts, omega_rad_s=w)
+    # cont2discrete goes through a matrix exponential (its error: up to ~2e-10 here)
+    assert abs(got - want) <= 1e-9 * abs(want)

@@ -151,3 +151,24 @@ def test_cut_error_ignores_rapid_moves_nearby():
     # exact reference: the distance to the line y = 0, + left of travel (+x) = +y
     assert np.allclose(sim.contour_error_um[cut], sim.y_mm[cut] * 1000.0, atol=1e-9)
     assert np.all(sim.contour_element[cut] == 3)
+
+
+def test_deviation_map_decimates_to_max_points_keeping_the_peaks():
+    from feeddrive.plot.program import decimate_peaks
+
+    v = np.sin(np.arange(10_001) / 50.0)
+    v[1234] = 7.0
+    idx = decimate_peaks(v, 100)
+    assert idx.size <= 100 and 1234 in idx and np.all(np.diff(idx) > 0)
+    assert decimate_peaks(v[:50], 100).tolist() == list(range(50))
+    machine = load_machine("mazak-stx48")
+    sim = run("G21 G90\nM3 S1\nG1 X20 F6000\nG1 Y20\nM5\nG0 X0 Y0\n", machine, ideal=True)
+    ax = plot_deviation_map(sim, magnification=100, max_points=50)
+    pts = ax.collections[0].get_offsets()
+    assert len(pts) <= 50
+    assert np.allclose(pts, deviation_map_points(sim, 100, max_points=50))
+    peak = np.max(np.abs(sim.contour_error_um[sim.cutting]))
+    assert np.max(np.abs(ax.collections[0].get_array())) == peak
+    # the programmed cut drawn from the elements: (0, 0) -> (20, 0) -> (20, 20)
+    line = ax.lines[0]
+    assert line.get_xdata().tolist() == [0.0, 20.0, 20.0]

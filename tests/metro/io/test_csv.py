@@ -132,6 +132,8 @@ def _number_text():
         # a number has a digit, and a fraction needs its point (mapped, not filtered: a
         # filter rejecting ~45 % of the draws trips hypothesis's health check)
         sign, ip, dot, fp, exp, esign, e = t
+        if exp and esign != "-":  # stay within the reader's bound (|x| <= 1e6 mm)
+            e = min(e, max(0, 5 - len(ip.lstrip("0"))))
         return sign, ip or ("" if fp else "0"), dot or bool(fp), fp, exp, esign, e
 
     return st.tuples(st.sampled_from(["", "-", "+"]), digits, st.booleans(), digits,
@@ -178,3 +180,76 @@ def test_parse_number_formats(text, value):
 def test_parse_number_rejects(text):
     with pytest.raises(ValueError, match="not a number"):
         parse_number(text)
+
+
+# ----------------------------------------------------------------------------- hardening (#18)
+
+def _fifo(tmp_path, name="pipe.csv"):
+    import os
+
+    f = tmp_path / name
+    os.mkfifo(f)
+    return f
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev-zero", "folder"])
+def test_what_is_not_a_regular_file_is_refused(tmp_path, kind):
+    # bug (#18): a FIFO blocked forever, /dev/zero was read until memory ran out, a folder
+    # gave IsADirectoryError (and '' became '.')
+    import pathlib
+
+    path = {"fifo": lambda: _fifo(tmp_path), "dev-zero": lambda: pathlib.Path("/dev/zero"),
+            "folder": lambda: tmp_path}[kind]()
+    for reader in (read_csv, read_points):
+        with pytest.raises(InputError, match="not a regular file") as info:
+            reader(path)
+        assert path.name in str(info.value) and "\n" not in str(info.value)
+
+
+def test_missing_and_empty_names_are_input_errors(tmp_path):
+    with pytest.raises(InputError, match="no such file"):
+        read_points(tmp_path / "nope.csv")
+    with pytest.raises(InputError, match="no file name"):
+        read_points("")
+
+
+def test_bytes_read_are_capped(tmp_path, monkeypatch):
+    import metro.io
+
+    f = _write(tmp_path, "0,0\n1,0\n1,1\n" * 10)
+    monkeypatch.setattr(metro.io, "MAX_CSV_BYTES", 64)
+    with pytest.raises(InputError, match=r"p.csv: .*more than the limit of 64 bytes"):
+        read_csv(f)
+
+
+@pytest.mark.parametrize("bad", ["1e308", "-2e6", "1e309"])
+def test_coordinates_beyond_the_bound_are_refused_with_the_line(tmp_path, bad):
+    # bug (#18): 1e308 was accepted, then the plane fit failed with LinAlgError (exit 70)
+    from metro.io.csv import MAX_COORDINATE_MM
+
+    assert MAX_COORDINATE_MM == 1e6
+    f = _write(tmp_path, f"x,y,z\n0,0,0\n1,0,0\n0,1,{bad}\n1,1,0\n")
+    with pytest.raises(InputError, match=r"p.csv line 4: z = \S+ mm is beyond ±1e\+06 mm"):
+        read_csv(f)
+    g = _write(tmp_path, "# units: inch\n0 0\n50000 0\n0 1\n", name="inch.csv")
+    with pytest.raises(InputError, match="inch.csv line 3: "):
+        read_csv(g)  # 50000 inch = 1.27e6 mm
+
+
+def test_a_header_naming_an_axis_twice_is_refused(tmp_path):
+    # bug (#18): "x,x,z" style headers read y from the z column without a word
+    f = _write(tmp_path, "x,y,x\n1,2,3\n4,5,6\n7,8,9\n")
+    with pytest.raises(InputError, match=r"p.csv line 1: header names x twice \(columns 1 and 3\)"):
+        read_csv(f)
+
+
+def test_unicode_line_separators_do_not_split_a_line(tmp_path):
+    # bug (#18): str.splitlines() split "0,22\u20283,4" into two lines, a point 742 m away
+    lines = [f"{22 * np.cos(a):.4f},{22 * np.sin(a):.4f}" for a in np.linspace(0, 6, 30)]
+    lines[5] = lines[5] + "\u2028" + "742000,0"
+    cloud = read_csv(_write(tmp_path, "\n".join(lines) + "\n"))
+    assert cloud.n_points == 29
+    assert [p.where for p in cloud.skipped if p.code == "bad-line"] == ["line 6"]
+    assert np.abs(cloud.points).max() < 23
+    old_mac = read_csv(_write(tmp_path, "0,0\r1,0\r1,1\r", name="cr.csv"))
+    assert old_mac.n_points == 3

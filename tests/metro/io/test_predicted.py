@@ -99,3 +99,131 @@ def test_reader_refuses_a_bad_cut_value():
 def test_writer_errors():
     with pytest.raises(InputError, match="expected a PredictedContour"):
         write_predicted_csv(io.StringIO(), {"t": [0]})
+
+
+# ----------------------------------------------------------------------------- hardening (#18)
+
+def _file(tmp_path, text, name="predicted.csv"):
+    f = tmp_path / name
+    f.write_text(text, encoding="utf-8")
+    return f
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev-zero", "folder"])
+def test_what_is_not_a_regular_file_is_refused(tmp_path, kind):
+    import os
+    import pathlib
+
+    if kind == "fifo":
+        path = tmp_path / "predicted.csv"
+        os.mkfifo(path)
+    else:
+        path = pathlib.Path("/dev/zero") if kind == "dev-zero" else tmp_path
+    with pytest.raises(InputError, match="not a regular file") as info:
+        read_predicted_csv(path)
+    assert str(path) in str(info.value)
+
+
+def test_bytes_read_are_capped(tmp_path, monkeypatch):
+    import metro.io.predicted as mod
+
+    f = _file(tmp_path, predicted_csv_text(sample()))
+    monkeypatch.setattr(mod, "MAX_PREDICTED_BYTES", 100)
+    with pytest.raises(InputError, match="more than the limit of 100 bytes"):
+        read_predicted_csv(f)
+
+
+def test_a_truncated_file_is_refused(tmp_path):
+    # bug (#18): a predicted.csv cut short was compared as if it were the whole run
+    text = predicted_csv_text(sample())
+    for cut_at in (len(text) - 1, len(text) - 3, len(text) - 12):
+        f = _file(tmp_path, text[:cut_at])
+        with pytest.raises(InputError, match=r"line 6: .*truncated"):
+            read_predicted_csv(f)
+    assert len(read_predicted_csv(_file(tmp_path, text))) == 5
+
+
+def _rows(tmp_path, t, seg):
+    lines = [",".join(COLUMNS)] + [f"{ti},0,0,0,0,{si},0,1" for ti, si in zip(t, seg, strict=True)]
+    return _file(tmp_path, "\n".join(lines) + "\n")
+
+
+def test_time_going_backwards_is_refused_with_the_line(tmp_path):
+    f = _rows(tmp_path, [0, 0.001, 0.002, 0.0015, 0.003], [0, 0, 0, 0, 0])
+    with pytest.raises(InputError, match=r"predicted.csv line 5: t goes back"):
+        read_predicted_csv(f, ordered=True)
+    assert len(read_predicted_csv(f)) == 5  # the format allows it; metro compare does not
+
+
+@pytest.mark.parametrize(("seg", "line"), [([0, 0, 99999, 1, 1], 4), ([0, 0, 1, 1, 99999], 6),
+                                           ([0, 1, 2, 1, 2], 5),
+                                           ([10001, 10001, 10002, 10002, 10003], 2)])
+def test_implausible_segment_indices_are_refused_with_the_line(tmp_path, seg, line):
+    # bug (#18): a segment index of 99999 was taken as it came
+    f = _rows(tmp_path, [0, 0.001, 0.002, 0.003, 0.004], seg)
+    with pytest.raises(InputError, match=rf"predicted.csv line {line}: segment"):
+        read_predicted_csv(f, ordered=True)
+
+
+def _awkward(n=3000, seed=3):
+    """Values that test a formatter: ties at the 6th / 9th decimal (multiples of 2^-10,
+    2^-7), negative zero and tiny negatives ("-0.000000"), big and random values."""
+    rng = np.random.default_rng(seed)
+    x = rng.normal(0, 500, n)
+    special = [0.0, -0.0, -1e-12, 1e-12, 0.0078125, -0.0078125, 1e7, -1e7, 0.5, -0.5,
+               9.9999999995, -0.9999999995, 123456.789] + [j / 1024 for j in range(-40, 40)]
+    x[:len(special)] = special
+    e = rng.normal(0, 50, n)
+    e[:len(special)] = special
+    return PredictedContour(t_s=np.arange(n) * 1e-3, x_ref_mm=x, y_ref_mm=-x[::-1],
+                            x_mm=x * 1.001, y_mm=rng.uniform(-1e-8, 1e-8, n),
+                            segment=rng.integers(0, 10**6, n), contour_error_um=e,
+                            cut=rng.integers(0, 2, n).astype(bool))
+
+
+def test_writer_text_is_np_savetxt_byte_for_byte(tmp_path, monkeypatch):
+    import metro.io.predicted as mod
+
+    p = _awkward()
+    old = io.StringIO()
+    np.savetxt(old, p.to_array(), fmt=mod._FORMATS, delimiter=",",
+               header=",".join(COLUMNS), comments="")
+    monkeypatch.setattr(mod, "CHUNK_ROWS", 1000)          # several chunks, a short last one
+    write_predicted_csv(tmp_path / "p.csv", p)
+    assert (tmp_path / "p.csv").read_text() == old.getvalue() == predicted_csv_text(p)
+
+
+def test_thinned_rows_keep_every_element_and_the_cut_edges():
+    from metro.io.predicted import thinned_rows
+
+    seg = np.array([0] * 25 + [1] * 3 + [2] * 30)
+    cut = np.zeros(seg.size, dtype=bool)
+    cut[40:50] = True
+    rows = thinned_rows(seg, cut, 10).tolist()
+    assert set(range(0, 58, 10)) <= set(rows)
+    assert {24, 25, 27, 28, 39, 40, 49, 50, 57} <= set(rows)
+    assert len(rows) == len(set(rows)) and rows == sorted(rows)
+    assert thinned_rows(seg, cut, 1).tolist() == list(range(seg.size))
+    with pytest.raises(InputError, match="every: expected an integer >= 1"):
+        thinned_rows(seg, cut, 0)
+    p = sample(12)
+    back = read_predicted_csv(io.StringIO(_text(p, every=5)))
+    assert back.t_s.tolist() == pytest.approx(p.t_s[thinned_rows(p.segment, p.cut, 5)])
+
+
+def _text(p, **kw):
+    buf = io.StringIO()
+    write_predicted_csv(buf, p, **kw)
+    return buf.getvalue()
+
+
+def test_writer_leaves_nothing_on_an_error(tmp_path, monkeypatch):
+    import metro.io.predicted as mod
+
+    def boom(*a, **k):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(mod, "_format_block", boom)
+    with pytest.raises(OSError, match="disk full"):
+        write_predicted_csv(tmp_path / "p.csv", sample())
+    assert list(tmp_path.iterdir()) == []
