@@ -185,16 +185,10 @@ def read_gcode(path: str | os.PathLike, **options: object) -> Program:
     InputError
         Missing, unreadable, not a regular file, too large, binary, or refused G-code.
     """
+    from metro.io import read_file_bytes
+
     path = FilePath(path)
-    try:
-        if not path.is_file():
-            raise InputError(f"{path}: not a regular file" if path.exists()
-                             else f"{path}: no such file")
-        if path.stat().st_size > MAX_BYTES:
-            raise InputError(f"{path}: larger than {MAX_BYTES // 2**20} MB; not read")
-        data = path.read_bytes()
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read ({exc.strerror or exc})") from exc
+    data = read_file_bytes(path, max_bytes=MAX_BYTES, name=str(path), error=InputError)
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:

@@ -75,7 +75,7 @@ def test_info_refuses_unsupported_gcode_with_line_and_column(tmp_path):
 def test_missing_file_is_an_input_error(tmp_path):
     result = run("program", "info", str(tmp_path / "none.nc"))
     assert result.exit_code == 3
-    assert "none.nc: no such file" in result.stderr
+    assert "none.nc: cannot read (no such file)" in result.stderr
 
 
 def test_dwell_units_option(small):

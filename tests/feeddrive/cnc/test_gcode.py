@@ -295,6 +295,18 @@ def test_sample_programs_read_cleanly():
     assert all(isinstance(m.segment, Line | Arc) for m in inch.moves)
 
 
+def test_read_gcode_refuses_what_is_not_a_regular_file(tmp_path):
+    # a FIFO would block forever, /dev/zero would fill the memory (metro.io.read_file_bytes)
+    import os
+
+    fifo = tmp_path / "p.nc"
+    os.mkfifo(fifo)
+    for path, why in ((fifo, "not a regular file"), (tmp_path, "not a regular file"),
+                      ("/dev/zero", "not a regular file")):
+        with pytest.raises(InputError, match=why):
+            read_gcode(path)
+
+
 def test_read_gcode_refuses_binary(tmp_path):
     f = tmp_path / "x.nc"
     f.write_bytes(b"G1\x00X1")
