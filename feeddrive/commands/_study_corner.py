@@ -73,7 +73,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
     for key, sweep in doc["sweep"].items():
         lines.append(f"  {key} sweep (Kd, Kff): " + "; ".join(
             f"({r['kd']:g}, {r['kff']:g}) dev {r['corner_deviation_um']:.4g} um, "
-            f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} um"
+            f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} um, "
+            f"Y following error {r['following_error_um']['y_max']:.4g} um"
             for r in sweep))
     return lines + thesis_lines(doc["thesis"], section="sec. 4.7")
 

@@ -53,6 +53,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"{_cell(m['acceleration_min_m_s2'])} .. {_cell(m['acceleration_max_m_s2'])} m/s^2",
         "  thesis vs ours:",
     ]
+    if doc["mode"] == "speed-step":
+        lines.insert(2, f"  step {d['step_um_per_period']:.4g} um per period; encoder count "
+                        f"{d['blu_um']:g} um, velocity resolution "
+                        f"{d['velocity_resolution_rad_s']:.4g} rad/s")
+    lines[1:1] = [f"  warning: {w}" for w in doc.get("warnings", [])]
     for c in doc["thesis"]:
         lines.append(f"    {c['quantity']}: thesis {c['thesis']}; ours {c['ours']} -> "
                      f"{'agrees' if c['agree'] else 'DIFFERS'} ({c['criterion']})")
@@ -97,7 +102,7 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
     "Fast positioning (thesis 4.5): a trapezoidal move of --distance mm at the axis's rapid "
     "feed and acceleration (preset: 24 m/min, 1.5 m/s^2), simulated with the sampled-data "
     "P+D+FF position loop, DAC, speed loop, current limit and friction; or, with "
-    "--speed-step W, a speed step of W rad/s at the motor (figs. 4.11-4.12). Each run is "
+    "--step-rad-s W, a speed step of W rad/s at the motor (figs. 4.11-4.12). Each run is "
     "repeated with the companion Kd (0, or the thesis's 10) for the Kd comparison. Prints "
     "the metrics beside the thesis's numbers.\n\n" + EXIT_CODES_HELP))
 @preset_options
@@ -105,8 +110,12 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
 @controller_options
 @click.option("--distance", "distance_mm", type=float, default=200.0, show_default=True,
               help="Move length [mm].")
+@click.option("--step-rad-s", "step_rad_s", type=float, default=None, metavar="RAD_S",
+              help="Run the speed-step test instead: a step of this motor speed [rad/s] "
+                   "(thesis: 1 rad/s, below the encoder's velocity resolution of one count "
+                   "per period; the output warns when a step is).")
 @click.option("--speed-step", "speed_step", type=float, default=None, metavar="RAD_S",
-              help="Run the speed-step test instead: step of this motor speed [rad/s].")
+              help="Older name of --step-rad-s.")
 @ideal_option
 @inertia_option("total")
 @click.option("--substeps", type=click.IntRange(1, 64), default=4, show_default=True,
@@ -114,11 +123,16 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
 @json_option
 @out_options
 def positioning(preset: str, overrides: tuple[str, ...], axis: str, distance_mm: float,
-                speed_step: float | None, ideal: bool, inertia: str, substeps: int,
-                as_json: bool, out_dir: Any, overwrite: bool, **controller: Any) -> None:
+                step_rad_s: float | None, speed_step: float | None, ideal: bool, inertia: str,
+                substeps: int, as_json: bool, out_dir: Any, overwrite: bool,
+                **controller: Any) -> None:
     """Run the study and print or write the report."""
     from feeddrive.studies.positioning import run_positioning
 
+    if step_rad_s is not None and speed_step is not None and step_rad_s != speed_step:
+        raise click.UsageError("--step-rad-s and --speed-step (its older name) differ; "
+                               "give one")
+    speed_step = step_rad_s if step_rad_s is not None else speed_step
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
     controller = panel_settings(machine, axis, **controller)  # --kv/--td/--ff-percent -> panel

@@ -45,7 +45,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
             num = isinstance(x, int | float) and r["unit"]
             return _fmt(x) + (f" {r['unit']}" if num else "")
 
-        lines.append(f"{r['verdict']:8s} {r['id']:22s} thesis {val(r['thesis'])}; ours "
+        origin = "derived" if r.get("thesis_origin") == "derived" else "thesis"
+        lines.append(f"{r['verdict']:8s} {r['id']:22s} {origin} {val(r['thesis'])}; ours "
                      f"{val(r['ours'])}" + (f"  [{r['reason']}]" if r["reason"] else ""))
     for n in doc["notes"]:
         lines.append(f"note: {n}")
@@ -56,6 +57,11 @@ def _md_cell(x: Any) -> str:
     return _fmt(x).replace("|", "\\|")
 
 
+def _thesis_cell(r: dict[str, Any]) -> str:
+    derived = r.get("thesis_origin") == "derived"
+    return _md_cell(r["thesis"]) + (" *(derived)*" if derived else "")
+
+
 def markdown(doc: dict[str, Any]) -> str:
     """``report.md`` of a validation document."""
     out = ["# The thesis reproduced", "",
@@ -64,7 +70,8 @@ def markdown(doc: dict[str, Any]) -> str:
            "Constants agree when ours, rounded or truncated to the printed decimals, shows the "
            "printed digits; claims are checked by running the studies (criterion in each "
            "reason). `differs` with *not reproducible* marks a measurement or a figure the "
-           "text does not contain.", "",
+           "text does not contain. A thesis value marked *(derived)* is not printed in the "
+           "text: it is computed here from the text's data (docs/thesis.md).", "",
            "| kind | agrees | differs |", "|---|---|---|"]
     out += [f"| {k} | {c['agrees']} | {c['differs']} |" for k, c in doc["counts"].items()]
     out += ["", "![verdicts](verdicts.png)", ""]
@@ -79,7 +86,7 @@ def markdown(doc: dict[str, Any]) -> str:
                 "| id | quantity | source | thesis | ours | unit | difference | verdict | "
                 "reason |", "|---|---|---|---|---|---|---|---|---|"]
         out += [f"| {r['id']} | {_md_cell(r['quantity'])} | {r['source']} | "
-                f"{_md_cell(r['thesis'])} | {_md_cell(r['ours'])} | {r['unit']} | "
+                f"{_thesis_cell(r)} | {_md_cell(r['ours'])} | {r['unit']} | "
                 f"{_md_cell(r['difference'])} | {r['verdict']} | {_md_cell(r['reason'])} |"
                 for r in rows]
         out.append("")

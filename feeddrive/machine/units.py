@@ -38,6 +38,16 @@ Conventional settings:
     percentage that 3.23 calls Kff*Kc (that one refers to F*Umax/Fmax, not to the
     voltage that actually produces feed F); ``kff_to_ff_percent`` converts between them.
 
+Readings of Kd and Kff (issue 15; a named, documented choice):
+
+``kd_reading``  ``"eq-3.23"`` (default, as above: Td = 0.01 s * Kd / Kp, so Kd = 10 at
+    Kp = 20480 is 4.9 µs) or ``"x1000"`` (the same mm/m slip the text makes in Kp's label:
+    Td = 10 s * Kd / Kp, Kd = 10 is 4.9 ms). :func:`kd_for_reading` gives the eq.-3.23
+    panel value that a reading means (x1000: 1000 Kd).
+``kff_reading``  ``"eq-3.23"`` (default, Kff*Kc % of F*Umax/Fmax) or ``"fraction"``
+    (Kff as a fraction of the ideal feed-forward ``1/(K1 Kg)``: 0.08 = 8 %).
+    :func:`kff_for_reading` gives the eq.-3.23 panel value.
+
 Simple scalings: ``mm_min_to_m_s``, ``m_s_to_mm_min``, ``m_to_um``, ``um_to_m``,
 ``rpm_to_rad_s``, ``rad_s_to_rpm``.
 
@@ -67,12 +77,18 @@ KD_TIME_BASE_S = 0.010
 #: 1 mm / 10 ms: the error rate at which Kd*Kc volts are commanded [m/s]
 KD_RATE_BASE_M_S = 1.0 / MM_PER_M / KD_TIME_BASE_S
 MM_MIN_PER_M_S = 60000.0
+#: readings of the panel Kd and Kff (module docstring); the first is the default
+KD_READINGS = ("eq-3.23", "x1000")
+KFF_READINGS = ("eq-3.23", "fraction")
+#: x1000: Td = 10 s * Kd / Kp instead of 0.01 s * Kd / Kp
+KD_X1000 = 1000.0
 
 __all__ = [
     "LoopGains", "PanelSettings", "ConventionalSettings",
     "panel_to_gains", "gains_to_panel", "conventional_to_gains", "gains_to_conventional",
     "kp_to_kv_per_s", "kv_per_s_to_kp", "kd_to_td_s", "td_s_to_kd",
     "kff_to_ff_percent", "ff_percent_to_kff",
+    "KD_READINGS", "KFF_READINGS", "kd_for_reading", "kff_for_reading",
     "mm_min_to_m_s", "m_s_to_mm_min", "m_to_um", "um_to_m", "rpm_to_rad_s", "rad_s_to_rpm",
 ]
 
@@ -253,6 +269,38 @@ def ff_percent_to_kff(ff_percent: float, *, kc_v_per_bit: float, umax_v: float,
                                  fmax_mm_min=fmax_mm_min, k1_rad_per_v_s=k1_rad_per_v_s,
                                  kg_m_per_rad=kg_m_per_rad)
     return _num("ff_percent", ff_percent) / per_unit
+
+
+# ----------------------------------------------------------------------------- readings
+
+def _reading(name: str, value: str, valid: tuple[str, ...]) -> str:
+    if value not in valid:
+        raise InputError(f"{name}: expected one of {', '.join(valid)}, got {value!r}")
+    return value
+
+
+def kd_for_reading(kd: float, *, reading: str = "eq-3.23") -> float:
+    """The eq.-3.23 panel Kd that panel ``kd`` means under ``reading`` (:data:`KD_READINGS`).
+
+    >>> kd_to_td_s(kd_for_reading(10.0, reading="x1000"), kp=20480.0) * 1e3  # ms
+    4.8828125
+    """
+    r = _reading("kd_reading", reading, KD_READINGS)
+    return _num("kd", kd) * (KD_X1000 if r == "x1000" else 1.0)
+
+
+def kff_for_reading(kff: float, *, reading: str = "eq-3.23", kc_v_per_bit: float,
+                    umax_v: float, fmax_mm_min: float, k1_rad_per_v_s: float,
+                    kg_m_per_rad: float) -> float:
+    """The eq.-3.23 panel Kff that panel ``kff`` means under ``reading``
+    (:data:`KFF_READINGS`; ``"fraction"``: ``kff`` of the ideal feed-forward 1/(K1 Kg))."""
+    r = _reading("kff_reading", reading, KFF_READINGS)
+    kff = _num("kff", kff)
+    if r == "eq-3.23":
+        return kff
+    return ff_percent_to_kff(100.0 * kff, kc_v_per_bit=kc_v_per_bit, umax_v=umax_v,
+                             fmax_mm_min=fmax_mm_min, k1_rad_per_v_s=k1_rad_per_v_s,
+                             kg_m_per_rad=kg_m_per_rad)
 
 
 # ----------------------------------------------------------------------------- scalings

@@ -69,4 +69,25 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
                "agree if 1 % below both Kff 0 and 0.1; Kff is a % of F Umax/Fmax (3.23): "
                f"Kff = 0.08 is {ff08_pct:.2g} % of the ideal feed-forward"),
     ]
+    # what Kff changes: the Y following error, and the corner in continuous mode
+    out += _kff_entries("Y following error (exact stop)",
+                        {k: r["following_error_um"]["y_max"] for k, r in
+                         (("0", kd10), ("0.1", ff1), ("0.08", ff08))})
+    if "continuous" in doc["sweep"]:
+        cw = {r["label"]: r for r in doc["sweep"]["continuous"]}
+        out += _kff_entries("corner contour error (continuous)",
+                            {k: cw[lab]["corner_deviation_um"] for k, lab in
+                             (("0", "kd10_kff0"), ("0.1", "kd10_kff0.1"),
+                              ("0.08", "kd10_kff0.08"))})
     return out
+
+
+def _kff_entries(what: str, by_kff: dict[str, float]) -> list[dict]:
+    """The two Kff statements of sec. 4.7 judged on one measure (Kd = 10 throughout)."""
+    y0, y1, y08 = by_kff["0"], by_kff["0.1"], by_kff["0.08"]
+    return [
+        _entry(f"{what}, Kd 10 + Kff 0.1 [um]", y1, f"reduced (Kff 0: {y0:.4g})",
+               y1 < 0.99 * y0, "agree if 1 % lower"),
+        _entry(f"{what}, Kd 10 + Kff 0.08 [um]", y08, f"lowest (Kff 0.1: {y1:.4g})",
+               y08 < 0.99 * min(y1, y0), "agree if 1 % below both Kff 0 and 0.1"),
+    ]

@@ -88,6 +88,7 @@ class PositioningStudy:
     speed_metrics: tuple[dict[str, Any], dict[str, Any]]
     drive_torque_nm: float
     comparisons: tuple[Comparison, ...] = field(default=())
+    warnings: tuple[str, ...] = field(default=())
 
     def metrics(self, set_index: int = 0) -> dict[str, Any]:
         """Simulator metrics of one set (JSON-safe)."""
@@ -108,6 +109,7 @@ class PositioningStudy:
             "drive_torque_nm": self.drive_torque_nm,
             "kd_comparison": runs,
             "thesis": [c.to_dict() for c in self.comparisons],
+            "warnings": list(self.warnings),
         }
 
 
@@ -226,6 +228,9 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
         "damping_ratio": derived.damping_ratio(kv, tau, td_s=td),
         "friction_nm": float(drives.friction_nm[0, 0]),
         "blu_um": float(drives.blu_m[0, 0] * 1e6), "ts_s": ts,
+        # the smallest speed the encoder sees within one period: one count per period
+        "velocity_resolution_mm_s": float(drives.blu_m[0, 0] / ts * 1000.0),
+        "velocity_resolution_rad_s": float(drives.blu_m[0, 0] / ts / kg),
         "thesis_total_moment_nm": mo.rapid.total_nm,
         # Kd that would make the linear loop critically damped, (1 + Kv Td) = 2 sqrt(Kv tau)
         "kd_for_critical_damping": units.td_s_to_kd(
@@ -245,6 +250,19 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
             torque = float(drives.j_kgm2[0, 0] * dwdt + drives.b_nm_s_per_rad[0, 0]
                            * abs(np.mean(w[k1:k2])) + fric)
     speed = (_speed_metrics(sim, 0, profile), _speed_metrics(sim, 1, profile))
+    warnings = []
+    if mode == "speed-step":
+        per_period_um = abs(step) * kg * ts * 1e6
+        derived_doc["step_um_per_period"] = per_period_um
+        derived_doc["below_velocity_resolution"] = per_period_um < derived_doc["blu_um"]
+        if derived_doc["below_velocity_resolution"] and not ideal:
+            warnings.append(
+                f"the speed step of {abs(step):g} rad/s moves {per_period_um:.3g} µm per CNC "
+                f"period, less than one encoder count ({derived_doc['blu_um']:g} µm): the "
+                "position loop sees it as a count every "
+                f"{derived_doc['blu_um'] / per_period_um:.3g} periods, not as a speed (the "
+                f"velocity resolution is {derived_doc['velocity_resolution_rad_s']:.3g} rad/s "
+                "at the motor); use a larger step to see the loop's dynamics")
     inputs = {
         "distance_mm": distance_mm if mode == "move" else None,
         "feed_mm_min": ax.load.rapid_feed_mm_min, "accel_m_s2": ax.load.rapid_accel_m_s2,
@@ -255,7 +273,7 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     study = PositioningStudy(
         machine=machine.name, axis=ax.name, mode=mode, inputs=inputs, derived=derived_doc,
         profile=profile, sim=sim, kd_values=(kd_main, kd_other), speed_metrics=speed,
-        drive_torque_nm=torque)
+        drive_torque_nm=torque, warnings=tuple(warnings))
     return _with_comparisons(study)
 
 

@@ -39,7 +39,8 @@ def run_studies(machine: Any, *, quick: bool = False, progress: bool = False
     ``speed_step`` (1 rad/s), ``circle``, ``circle_kpy15``, ``circle_kd1`` (R = 30 mm,
     F = 2000 mm/min, Kp = 2730.7), ``quota_rectangle`` (dicts of :func:`quota_rectangle`
     for table 5.4's Kpy, ``nonlinear`` and ``ideal``), ``corner_outer`` and
-    ``corner_inner`` (F = 15000, Kp = 20480; the inner run's requested set is sec. 5.5's
+    ``corner_inner`` (F = 15000, Kp = 20480; the outer runs exact stop and continuous mode,
+    for the Kff claims; the inner run's requested set is sec. 5.5's
     setting 4, Kd = 0, Kff = 0.08) and ``corner_outer_ideal`` (the outer case, linear
     loop). The corner runs are left out, with a note, when :mod:`feeddrive.studies.corner`
     is missing.
@@ -71,7 +72,7 @@ def run_studies(machine: Any, *, quick: bool = False, progress: bool = False
     else:
         jobs += [
             ("corner_outer", lambda: corner_study(machine, CornerSettings(
-                kp=KP_15000, kd=0.0, kff=0.0, corner="outer"))),
+                kp=KP_15000, kd=0.0, kff=0.0, corner="outer", mode="both"))),
             ("corner_outer_ideal", lambda: corner_study(machine, CornerSettings(
                 kp=KP_15000, kd=0.0, kff=0.0, corner="outer", ideal=True))),
             ("corner_inner", lambda: corner_study(machine, CornerSettings(

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from feeddrive.errors import InputError
+from feeddrive.validate.kff_claims import corner_kff, corner_kff_contour
 from feeddrive.validate.tables import dead_band_um, kpy_quotas, quota_deviations_um
 
 __all__ = ["EVALUATORS", "KP_2000", "KP_15000", "Result"]
@@ -308,21 +309,6 @@ def _corner_kd10_dev(s: dict, m: Any) -> Result:
         + _ideal_corner_note(s))
 
 
-def _corner_kff(s: dict, m: Any) -> Result:
-    sw = _sweep(s)
-    ys = {0.0: sw["kd10_kff0"], 0.1: sw["kd10_kff0.1"], 0.08: sw["kd10_kff0.08"]}
-    y = {k: float(r["axis_deviation_um"]["y"]["max_abs"]) for k, r in ys.items()}
-    best = min(y, key=y.get)
-    others = [v for k, v in y.items() if k != best]
-    unique = all(y[best] < 0.99 * v for v in others)
-    pct = s["corner_outer"].summary["controller"]["ff_percent_per_kff"]["x"] * 0.08
-    ours: Any = best if unique else "none (equal within 1 %)"
-    text = ", ".join(f"Kff {k:g}: {v:.4g} µm" for k, v in y.items())
-    return ours, "1", unique and best == 0.08, (
-        f"Y deviation with Kd = 10: {text}; Kff = 0.08 is {pct:.2g} % of the ideal "
-        "feed-forward (3.23 as written)")
-
-
 def _exp_kpy(s: dict, m: Any) -> Result:
     dev = quota_deviations_um()
     n = sum(all(dev[k][q] < dev[0][q] for k in (1, 2)) for q in dev[0])
@@ -406,7 +392,7 @@ EVALUATORS: dict[str, Callable[[dict, Any], Result]] = {
     "corner-deviation": _corner_dev, "corner-oscillation": _corner_osc,
     "corner-sense-x": _corner_sense("x"), "corner-sense-y": _corner_sense("y"),
     "corner-kd10": _corner_kd10, "corner-kd10-deviation": _corner_kd10_dev,
-    "corner-kff": _corner_kff,
+    "corner-kff": corner_kff, "corner-kff-contour": corner_kff_contour,
     "exp-kpy": _exp_kpy, "exp-kpy-model": _exp_kpy_model, "exp-kpy-12-15": _exp_kpy_12_15,
     "exp-kpy-values": _exp_kpy_values,
     "exp-corner": _corner_exp,

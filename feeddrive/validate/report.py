@@ -38,11 +38,13 @@ from typing import Any
 
 from feeddrive.errors import InputError
 
-__all__ = ["VERDICTS", "KINDS", "Row", "ValidationReport", "StudyRows", "printed_agrees",
-           "printed_shown", "read_thesis_csv", "preset_value", "input_rows", "constant_values",
-           "constant_rows", "validate_thesis"]
+__all__ = ["VERDICTS", "THESIS_ORIGINS", "KINDS", "Row", "ValidationReport", "StudyRows",
+           "printed_agrees", "printed_shown", "read_thesis_csv", "preset_value", "input_rows",
+           "constant_values", "constant_rows", "validate_thesis"]
 
 VERDICTS = ("agrees", "differs")
+#: where a row's ``thesis`` value comes from: printed in the text, or derived here from its data
+THESIS_ORIGINS = ("printed", "derived")
 KINDS = ("input", "constant", "claim", "measurement")
 ROW_KEYS = ("quantity", "source", "thesis", "ours", "unit", "verdict", "reason")
 
@@ -107,6 +109,10 @@ class Row:
         One line: why we differ, or how we agree.
     difference : float, optional
         ``ours - thesis`` when both are numbers.
+    thesis_origin : {"printed", "derived"}
+        ``"printed"``: ``thesis`` is in the text; ``"derived"``: the text prints no such
+        value, ``thesis`` is computed here from the text's data (alpha, tau, K1, Kv, zeta;
+        the ``origin`` column of ``chapter4-numbers.csv``).
     """
 
     id: str
@@ -119,8 +125,12 @@ class Row:
     verdict: str
     reason: str = ""
     difference: float | None = None
+    thesis_origin: str = "printed"
 
     def __post_init__(self) -> None:
+        if self.thesis_origin not in THESIS_ORIGINS:
+            raise InputError(f"thesis_origin: expected one of {', '.join(THESIS_ORIGINS)}, "
+                             f"got {self.thesis_origin!r}")
         if self.verdict not in VERDICTS:
             raise InputError(
                 f"verdict: expected one of {', '.join(VERDICTS)}, got {self.verdict!r}")
@@ -135,7 +145,8 @@ class Row:
             return float(x) if _is_num(x) else x
 
         return {"id": self.id, "kind": self.kind, "quantity": self.quantity,
-                "source": self.source, "thesis": conv(self.thesis), "ours": conv(self.ours),
+                "source": self.source, "thesis": conv(self.thesis),
+                "thesis_origin": self.thesis_origin, "ours": conv(self.ours),
                 "unit": self.unit, "difference": self.difference, "verdict": self.verdict,
                 "reason": self.reason}
 
@@ -260,6 +271,10 @@ def constant_rows(machine: Any) -> list[Row]:
             raise InputError(f"thesis/chapter4-numbers.csv: symbol {sym!r} has no "
                              "computation in feeddrive.validate.report.constant_values")
         v = float(ours[sym])
+        origin = rec["origin"]
+        if origin not in THESIS_ORIGINS:
+            raise InputError(f"thesis/chapter4-numbers.csv: symbol {sym!r}: origin expected "
+                             f"one of {', '.join(THESIS_ORIGINS)}, got {origin!r}")
         ok = printed_agrees(v, text)
         rounded, truncated = printed_shown(v, text)
         target = Decimal(text)
@@ -269,9 +284,13 @@ def constant_rows(machine: Any) -> list[Row]:
             reason = f"agrees when truncated (rounded it shows {rounded}): the text truncates"
         else:
             reason = ""
+        if origin == "derived":
+            reason = "; ".join(x for x in (
+                "not printed in the text: derived here from its data (docs/thesis.md)",
+                reason) if x)
         rows.append(Row(id=sym, kind="constant", quantity=rec["quantity"],
                         source=rec["source"], thesis=float(text), ours=v, unit=rec["unit"],
-                        verdict=verdict(ok), reason=reason))
+                        verdict=verdict(ok), reason=reason, thesis_origin=origin))
     return rows
 
 

@@ -43,8 +43,11 @@ def test_json_document_both_modes():
         "kd0_kff0", "kd10_kff0", "kd10_kff0.1", "kd10_kff0.08"]
     # Kd = 10 on the panel is Td = 10 ms * 10 / 20480 = 4.88 us (feeddrive.machine.units)
     assert doc["controller"]["td_s"]["x"] == 0.0
-    assert len(doc["thesis"]) == 8 and all(e["agree"] in (True, False, None)
-                                           for e in doc["thesis"])
+    # 8 statements + the two Kff ones on the Y following error and on the continuous corner
+    assert len(doc["thesis"]) == 12 and all(e["agree"] in (True, False, None)
+                                            for e in doc["thesis"])
+    q = [e["quantity"] for e in doc["thesis"]]
+    assert "corner contour error (continuous), Kd 10 + Kff 0.1 [um]" in q
 
 
 def test_closed_form_through_the_cli():

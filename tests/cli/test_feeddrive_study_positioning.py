@@ -37,6 +37,20 @@ def test_text_summary_and_speed_step():
     assert "speed step, P only: thesis very strong oscillation" in res.stdout
 
 
+def test_step_option_and_the_resolution_warning():
+    # 1 rad/s * (10 mm / 2 pi) * 1 ms = 1.59 µm per period < one 4 µm count (docs/thesis.md)
+    res = run("--kp", "20480", "--step-rad-s", "1")
+    assert res.exit_code == 0, res.output
+    assert "warning: the speed step of 1 rad/s moves 1.59 µm per CNC period, less than " \
+           "one encoder count (4 µm)" in res.stdout
+    assert "step 1.592 um per period; encoder count 4 um" in res.stdout
+    doc = json.loads(run("--kp", "20480", "--step-rad-s", "4", "--json").stdout)
+    assert doc["inputs"]["speed_step_rad_s"] == 4.0 and doc["warnings"] == []
+    assert doc["derived"]["below_velocity_resolution"] is False
+    clash = run("--step-rad-s", "2", "--speed-step", "1")
+    assert clash.exit_code == 2 and "--step-rad-s and --speed-step" in clash.stderr
+
+
 def test_out_report(tmp_path):
     out = tmp_path / "rep"
     res = run("--kp", "20480", "--distance", "20", "--set", "cnc.ts_s=0.002", "--out", str(out))

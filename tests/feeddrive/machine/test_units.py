@@ -121,3 +121,31 @@ def test_scaling_values():
 def test_bad_values(kwargs, message):
     with pytest.raises(InputError, match=message):
         units.panel_to_gains(**kwargs, **DAC)
+
+
+# ---------------------------------------------------------------- readings (issue 15, item 4)
+def test_kd_readings_closed_form():
+    from feeddrive.machine.units import kd_for_reading, kd_to_td_s
+
+    # eq. 3.23: Td = 10 ms Kd / Kp = 4.88 µs; x1000: Td = 10 s Kd / Kp = 4.88 ms
+    assert kd_to_td_s(kd_for_reading(10.0), kp=20480.0) == pytest.approx(0.01 * 10 / 20480)
+    assert kd_to_td_s(kd_for_reading(10.0, reading="x1000"), kp=20480.0) == pytest.approx(
+        10.0 * 10 / 20480, rel=1e-12)
+    with pytest.raises(InputError, match=r"^kd_reading: expected one of eq-3.23, x1000, got"):
+        kd_for_reading(1.0, reading="x100")
+
+
+def test_kff_readings_closed_form():
+    from feeddrive.machine.units import kff_for_reading, kff_to_ff_percent
+
+    kw = {"kc_v_per_bit": 10 / 2**15, "umax_v": 10.0, "fmax_mm_min": 24000.0,
+          "k1_rad_per_v_s": 32.923, "kg_m_per_rad": 0.01 / (2 * math.pi)}
+    assert kff_for_reading(0.08, **kw) == 0.08
+    kff = kff_for_reading(0.08, reading="fraction", **kw)
+    assert kff_to_ff_percent(kff, **kw) == pytest.approx(8.0, rel=1e-12)
+    # closed form: 8 % of 1/(K1 Kg) V per m/s = Kff Kc Umax / (100 vmax)
+    vmax = 24000.0 / 60000.0
+    assert kff * (10 / 2**15) * 10.0 / (100 * vmax) == pytest.approx(
+        0.08 / (32.923 * 0.01 / (2 * math.pi)), rel=1e-12)
+    with pytest.raises(InputError, match=r"^kff_reading: expected one of eq-3.23, fraction"):
+        kff_for_reading(0.1, reading="percent", **kw)

@@ -96,3 +96,29 @@ def test_bad_inputs(machine):
         run_positioning(machine, axis="q")
     with pytest.raises(InputError, match="^plot: expected one of"):
         plot_positioning(run_positioning(machine, distance_mm=1.0, ideal=True), "torque")
+
+
+@pytest.mark.parametrize(("step_rad_s", "below"), [(1.0, True), (2.5, True), (3.0, False)])
+def test_speed_step_below_the_encoder_velocity_resolution_is_flagged(machine, step_rad_s,
+                                                                      below):
+    # reference, closed form from the preset's data (docs/thesis.md): Kg = 10 mm / 2 pi per
+    # rad, Ts = 1 ms, 1 count = 10 mm / 2500 = 4 µm; the step moves W Kg Ts per period
+    # (1 rad/s: 1.5915 µm), and one count per period is 4 µm / 1 ms = 2.5133 rad/s
+    st = run_positioning(machine, kp=20480, speed_step_rad_s=step_rad_s, substeps=1)
+    kg_mm = 10.0 / (2 * math.pi)
+    per_period_um = step_rad_s * kg_mm * 1e-3 * 1e3
+    assert st.derived["step_um_per_period"] == pytest.approx(per_period_um, rel=1e-12)
+    assert st.derived["velocity_resolution_rad_s"] == pytest.approx(
+        4e-3 / 1e-3 / kg_mm, rel=1e-12)
+    assert st.derived["below_velocity_resolution"] is below
+    assert bool(st.warnings) is below
+    if below:
+        assert f"{per_period_um:.3g} µm per CNC period" in st.warnings[0]
+        assert "less than one encoder count (4 µm)" in st.warnings[0]
+    assert st.to_dict()["warnings"] == list(st.warnings)
+
+
+def test_moves_and_ideal_steps_carry_no_resolution_warning(machine, ideal_move):
+    assert ideal_move.warnings == () and "step_um_per_period" not in ideal_move.derived
+    st = run_positioning(machine, kp=20480, speed_step_rad_s=1.0, ideal=True)
+    assert st.derived["below_velocity_resolution"] and st.warnings == ()  # no encoder

@@ -208,11 +208,13 @@ def test_corner_claims_come_from_the_study(report, mazak):
     from feeddrive.studies.corner import corner_study
     from feeddrive.studies.corner_settings import CornerSettings
 
-    st = corner_study(mazak, CornerSettings(kp=KP_15000, kd=0.0, kff=0.0, corner="outer"))
+    st = corner_study(mazak, CornerSettings(kp=KP_15000, kd=0.0, kff=0.0, corner="outer",
+                                            mode="both"))
     sw = {r["label"]: r for r in st.summary["sweep"]["exact_stop"]}
     assert report.row("corner-deviation").ours == pytest.approx(
         sw["kd0_kff0"]["corner_deviation_um"], rel=1e-12)
-    y = {k: sw[lab]["axis_deviation_um"]["y"]["max_abs"] for k, lab in (
+    # Kff is judged on what it changes: the Y following error (issue 15, item 3)
+    y = {k: sw[lab]["following_error_um"]["y_max"] for k, lab in (
         (0.0, "kd10_kff0"), (0.1, "kd10_kff0.1"), (0.08, "kd10_kff0.08"))}
     row = report.row("corner-kff")
     best = min(y, key=y.get)
