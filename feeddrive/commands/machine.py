@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import click
@@ -13,7 +14,7 @@ from feeddrive.commands._machine_options import (
     panel_settings,
     preset_options,
 )
-from metro.clikit import json_option
+from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.output import echo_json
 
 SCHEMA_SHOW = "feeddrive.machine-show/1"
@@ -27,7 +28,8 @@ SHOW_UNITS = {
 }
 
 
-@click.group(name="machine", help="Machine presets: list them, show one axis.")
+@click.group(name="machine", help="Machine presets: list them, show one axis, start your own "
+             "machine file from one (init).")
 def command() -> None:
     """The ``machine`` group."""
 
@@ -120,3 +122,47 @@ def show_cmd(preset: str, overrides: tuple[str, ...], axis: str, kp: float | Non
     click.echo(f"\n[accel_check] eps_max = M/Jt = {chk['max_accel_rad_s2']:.4f} rad/s^2 -> "
                f"{chk['max_accel_m_s2']:.4f} m/s^2 (required {chk['required_accel_m_s2']:g}): "
                f"{'ok' if chk['ok'] else 'NOT REACHABLE'}")
+
+
+_INIT_HEADER = """\
+# Machine file for feeddrive, written by `feeddrive machine init` from the bundled preset
+# {preset!r} ({name}). Edit the values to describe YOUR machine, then pass this file
+# wherever a preset name goes:
+#     feeddrive machine show --preset {file} --axis x
+#     feeddrive simulate program part.nc --preset {file}
+# Units are in the key names: SI (m, kg, s, N, N m, kg m2, V, A, ohm, rad) except mm and
+# mm/min where the shop floor uses them (pitch_mm, rapid_feed_mm_min, ...); `kp` is in bit/mm
+# (thesis eq. 3.22). Every key below is read; a missing or unknown key, or a value of the
+# wrong sign, is refused with the table and key named. Lines marked ASSUMPTION are the
+# preset's guesses where its source is silent: check them first. One value can also be
+# changed for a single run with --set x.controller.kp=3000.
+#
+# ---------------------------------------------------------------- the preset as bundled
+"""
+
+
+@command.command(name="init", epilog=EXIT_CODES_HELP, help=(
+    "Write a machine file to FILE from a bundled preset (--from, default mazak-stx48), "
+    "commented, to edit for your own machine; then use --preset FILE.\n\n"
+    "Example: feeddrive machine init my-laser.toml --from fibre-gantry-ac"))
+@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--from", "preset", default="mazak-stx48", show_default=True, metavar="PRESET",
+              help="Bundled preset to start from (see 'feeddrive machine list').")
+@click.option("--overwrite", is_flag=True, help="Replace an existing FILE.")
+def init_cmd(file: Path, preset: str, overwrite: bool) -> None:
+    from feeddrive.errors import InputError
+    from feeddrive.machine.params import list_presets, load_machine
+    from metro.atomic import atomic_write
+    from metro.cliparams import check_output_target
+    from metro.resources import data_path
+
+    presets = list_presets()
+    if preset not in presets:
+        raise InputError(f"--from {preset!r}: expected one of {', '.join(presets)}")
+    check_output_target(file, overwrite, option="FILE")
+    machine = load_machine(preset)
+    text = data_path(f"machines/{preset}.toml").read_text(encoding="utf-8")
+    header = _INIT_HEADER.format(preset=preset, name=machine.name, file=file)
+    atomic_write(file, header + text, exclusive=not overwrite)
+    click.echo(f"machine file written to {file} (from preset {preset}): edit it, then use "
+               f"--preset {file}")

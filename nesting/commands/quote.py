@@ -13,6 +13,27 @@ from metro.output import echo_json
 from nesting.commands._options import load_plan, plan_options
 from nesting.errors import InputError
 
+EXAMPLE_NOTICE = ("EXAMPLE PRICES: the shop file holds the bundled example values, not your "
+                  "prices; write your own with 'nesting shop init my-shop.toml' and pass "
+                  "--config my-shop.toml")
+
+
+def is_example_config(config_path: Path | None) -> bool:
+    """True when the shop file is the bundled example (no ``--config``, the bundled file or a
+    byte-for-byte copy of it, e.g. from ``metro samples copy``) or the untouched template of
+    ``nesting shop init``: its prices are example values."""
+    if config_path is None:
+        return True
+    from metro.resources import data_path
+    from nesting.commands.shop import TEMPLATE
+    from nesting.quote import DEFAULT_CONFIG
+
+    try:
+        data = Path(config_path).read_bytes()
+    except OSError:
+        return False
+    return data in (data_path(DEFAULT_CONFIG).read_bytes(), TEMPLATE.encode("utf-8"))
+
 
 @click.command(name="quote", epilog=EXIT_CODES_HELP)
 @click.argument("plan", type=InputFile(InputError))
@@ -46,14 +67,20 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
     u = utilisation(p)
     q = quote(u, config, material=material, thickness_mm=thickness, pricing=pricing)
     doc = report_payload(u, q)
+    example = is_example_config(config_path)
+    doc["example_prices"] = example
     warn_problems(p)
     if out_dir is not None:
         write_report(out_dir, overwrite, u, doc, SCHEMA_QUOTE, quote=q)
     if as_json:
+        if example:
+            click.echo(f"nesting: warning: {EXAMPLE_NOTICE}", err=True)
         echo_json(doc, schema=SCHEMA_QUOTE, units={**UNITS, "money": q.currency})
         return
     for line in summary_lines(u):
         click.echo(line)
+    if example:
+        click.echo(f"  {EXAMPLE_NOTICE}")
     t = q.machine_time_s
     click.echo(f"  quote: {q.material} {q.thickness_mm:g} mm, material {q.material_cost}, "
                f"machine {q.machine_cost} ({t / 60:.1f} min), setup {q.setup_cost}, "

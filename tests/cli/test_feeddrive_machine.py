@@ -134,3 +134,33 @@ def test_show_both_forms_is_usage_error(a, b):
     result = run("machine", "show", a, "1", b, "1")
     assert result.exit_code == 2
     assert f"give {a} or {b}, not both" in result.stderr
+
+
+# ------------------------------------------------ machine init (#16 item 8)
+
+@pytest.mark.parametrize("preset", ["mazak-stx48", "fibre-gantry-ac"])
+def test_init_writes_a_commented_preset_that_loads_back(tmp_path, preset):
+    from feeddrive.machine.params import load_machine
+
+    f = tmp_path / "my-machine.toml"
+    res = run("machine", "init", str(f), "--from", preset)
+    assert res.exit_code == 0, res.stderr
+    text = f.read_text(encoding="utf-8")
+    assert text.startswith("# Machine file for feeddrive") and f"--preset {f}" in text
+    mine, bundled = load_machine(f), load_machine(preset)
+    assert mine.name == bundled.name
+    assert mine.axis("x").load.mass_kg == bundled.axis("x").load.mass_kg
+    doc = show_json("--preset", str(f), "--axis", "x")
+    assert doc["machine"]["source"] == "my-machine.toml"
+
+
+def test_init_default_preset_overwrite_and_unknown(tmp_path):
+    f = tmp_path / "m.toml"
+    assert run("machine", "init", str(f)).exit_code == 0
+    assert "MAZAK" in f.read_text(encoding="utf-8")
+    again = run("machine", "init", str(f))
+    assert again.exit_code == 2 and "pass --overwrite" in again.stderr
+    assert run("machine", "init", str(f), "--overwrite").exit_code == 0
+    bad = run("machine", "init", str(tmp_path / "n.toml"), "--from", "nope")
+    assert bad.exit_code == 3 and "mazak-stx48" in bad.stderr
+    assert not (tmp_path / "n.toml").exists()

@@ -1,0 +1,136 @@
+"""``metro batch`` through click's CliRunner, on holes generated with metro.samples (#16 item 9).
+
+Five noise-free holes of known diameters 44.00 ... 44.04 mm: the LSCI diameter is the
+generated one, so the statistics are known by hand: mean 44.02 mm, σ (n − 1) =
+sqrt(0.001 / 4) = 0.0158114 mm; with ±50 µm on the diameter Cp = 0.1 / (6σ) = 1.054093 and
+Cpk = min(44.05 − 44.02, 44.02 − 43.95) / (3σ) = 0.03 / 0.0474342 = 0.632456.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from metro.cli import cli
+from metro.commands.batch import capability
+from metro.samples import HoleSample
+
+DIAMETERS = (44.00, 44.01, 44.02, 44.03, 44.04)
+
+
+def _hole(path, diameter_mm):
+    s = HoleSample(diameter_mm=diameter_mm, center_mm=(0.0, 0.0), radius_error_um=0.0,
+                   noise_um=0.0, lag_difference_ms=0.0, spike_um=0.0, angle_jitter_deg=0.0)
+    np.savetxt(path, s.points(), delimiter=",", fmt="%.6f")
+
+
+@pytest.fixture
+def holes(tmp_path):
+    folder = tmp_path / "holes"
+    folder.mkdir()
+    for i, d in enumerate(DIAMETERS, start=1):
+        _hole(folder / f"part{i}.csv", d)
+    return folder
+
+
+def run(*args):
+    return CliRunner().invoke(cli, ["batch", *map(str, args)])
+
+
+def _stat(doc, characteristic):
+    (row,) = [s for s in doc["statistics"] if s["characteristic"] == characteristic]
+    return row
+
+
+def test_capability_against_hand_computed_values():
+    s = capability([1.0, 2.0, 3.0, 4.0, 5.0], lsl=0.0, usl=7.0)
+    sigma = (10 / 4) ** 0.5                               # 1.5811388
+    assert s["mean"] == 3.0 and s["std"] == pytest.approx(sigma)
+    assert s["cp"] == pytest.approx(7 / (6 * sigma))      # 0.737865
+    assert s["cpk"] == pytest.approx(3 / (3 * sigma))     # min(4, 3) / 3σ = 0.632456
+    one_sided = capability([1.0, 2.0, 3.0, 4.0, 5.0], usl=7.0)
+    assert one_sided["cp"] is None and one_sided["cpk"] == pytest.approx(4 / (3 * sigma))
+    assert capability([2.0])["std"] is None and capability([2.0, 2.0])["cpk"] is None
+
+
+def test_folder_statistics_match_hand_computed_values(holes):
+    res = run(holes, "--circle", "D44@0,0", "--diameter-tol-um", 50, "--json",
+              "--backend", "serial")
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert doc["schema"] == "metro.batch/1" and doc["ok"] is True and doc["n_files"] == 5
+    d = _stat(doc, "diameter_mm")
+    assert d["n"] == 5 and d["mean"] == pytest.approx(44.02, abs=1e-6)
+    assert d["std"] == pytest.approx(0.0158114, rel=1e-4)
+    assert d["min"] == pytest.approx(44.00, abs=1e-6) and d["max"] == pytest.approx(44.04, abs=1e-6)
+    assert (d["lsl"], d["usl"]) == pytest.approx((43.95, 44.05))
+    assert d["cp"] == pytest.approx(1.054093, rel=1e-4)
+    assert d["cpk"] == pytest.approx(0.632456, rel=1e-4)
+    assert [p["part"] for p in doc["parts"]] == [f"part{i}.csv" for i in range(1, 6)]
+
+
+def test_failed_file_is_named_and_batch_goes_on_exit_1(holes):
+    (holes / "broken.csv").write_text("hello\n", encoding="utf-8")
+    res = run(holes, "--circle", "D44", "--json")
+    assert res.exit_code == 1
+    doc = json.loads(res.stdout)
+    assert doc["n_failed"] == 1 and doc["n_ok"] == 5 and doc["ok"] is False
+    (bad,) = [p for p in doc["parts"] if p["status"] == "failed"]
+    assert bad["part"] == "broken.csv" and "broken.csv" in res.stderr
+    assert _stat(doc, "diameter_mm")["n"] == 5
+
+
+def test_out_of_tolerance_exits_1(holes):
+    # profile limit t/2 = 15 µm: part5 (radius +20 µm) fails it; the diameter limit ±10 µm
+    # fails part3 (+20 µm) to part5; part1 and part2 pass both
+    res = run(holes, "--circle", "D44@0,0", "--tolerance-um", 30, "--diameter-tol-um", 10,
+              "--json")
+    assert res.exit_code == 1, res.stderr
+    doc = json.loads(res.stdout)
+    status = {p["part"]: p["status"] for p in doc["parts"]}
+    assert status["part1.csv"] == status["part2.csv"] == "ok"
+    assert status["part5.csv"] == "out_of_tolerance"
+    assert "diameter" in [p for p in doc["parts"] if p["part"] == "part5.csv"][0]["failed_checks"]
+    assert _stat(doc, "ront_um")["usl"] == 30 and _stat(doc, "profile_um")["usl"] == 15
+
+
+def test_manifest_with_per_file_features_and_out_folder(holes, tmp_path):
+    manifest = tmp_path / "parts-manifest.csv"   # beside nothing: paths are relative to it
+    # the circle spec holds a comma: quote it as a CSV cell
+    manifest.write_text("file,part,circle,diameter_tol_um\n" + "".join(
+        f'holes/part{i}.csv,P{i},"D44@0,0",50\n' for i in range(1, 6)), encoding="utf-8")
+    out = tmp_path / "batch-out"
+    res = run("--manifest", manifest, "--out", out, "--csv", tmp_path / "stats.csv", "--json",
+              "--backend", "process", "--workers", 2)
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert [p["part"] for p in doc["parts"]] == ["P1", "P2", "P3", "P4", "P5"]
+    assert _stat(doc, "diameter_mm")["cpk"] == pytest.approx(0.632456, rel=1e-4)
+    assert {"report.md", "report.json", "summary.csv", "parts.csv", "trend.png"} <= {
+        p.name for p in out.iterdir()}
+    with open(tmp_path / "stats.csv", encoding="utf-8") as fh:
+        stats = {r["characteristic"]: r for r in csv.DictReader(fh)}
+    assert float(stats["diameter_mm"]["cp"]) == pytest.approx(1.054093, rel=1e-4)
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert "| circle 1 | diameter_mm |" in md and "trend.png" in md
+    assert json.loads((out / "report.json").read_text(encoding="utf-8"))["n_files"] == 5
+
+
+def test_manifest_errors_and_usage(holes, tmp_path):
+    bad = tmp_path / "m.csv"
+    bad.write_text("file,colour\npart1.csv,red\n", encoding="utf-8")
+    res = run("--manifest", bad)
+    assert res.exit_code == 3 and "unknown column(s) 'colour'" in res.stderr
+    bad.write_text("file,tolerance_um\npart1.csv,-3\n", encoding="utf-8")
+    res = run("--manifest", bad)
+    assert res.exit_code == 3 and "m.csv line 2: tolerance_um" in res.stderr
+    assert run().exit_code == 2
+    assert run(holes, "--manifest", bad).exit_code == 2
+    assert run(tmp_path / "empty*.csv").exit_code == 2
+    out = tmp_path / "exists"
+    out.mkdir()
+    assert run(holes, "--out", out).exit_code == 2
