@@ -10,7 +10,7 @@ the number of executed blocks turns an endless loop into a clear error.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from feeddrive.cnc.dialect import Dialect
 from feeddrive.cnc.flow import FlowIndex
@@ -286,7 +286,3 @@ def _subprogram(jump: tuple, b: Block, pc: int, flow: FlowIndex, frames: list[_F
         frames.append(_Frame(pc + 1, "m98", None, repeats, start))
     return start + 1
 
-
-def external_values(values: Mapping[str, float] | None) -> dict[str, float]:
-    """Outside values as given (``--param``/``[cnc.params]``), keys as written in ``#<..>``."""
-    return dict(values or {})
