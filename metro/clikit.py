@@ -167,9 +167,11 @@ class ToolkitGroup(click.Group):
     prints the traceback first and keeps the exit code.
     """
 
-    def __init__(self, *args: Any, commands_package: str, **kwargs: Any) -> None:
+    def __init__(self, *args: Any, commands_package: str,
+                 aliases: dict[str, str] | None = None, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self._commands_package = commands_package
+        self._aliases = dict(aliases or {})
 
     def _module_names(self) -> dict[str, str]:
         pkg = importlib.import_module(self._commands_package)
@@ -183,6 +185,7 @@ class ToolkitGroup(click.Group):
         return sorted(set(super().list_commands(ctx)) | set(self._module_names()))
 
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        cmd_name = self._aliases.get(cmd_name, cmd_name)
         cmd = super().get_command(ctx, cmd_name)
         if cmd is not None:
             return _with_debug_option(cmd)
@@ -191,6 +194,17 @@ class ToolkitGroup(click.Group):
             return None
         module = importlib.import_module(f"{self._commands_package}.{module_name}")
         return _with_debug_option(module.command)
+
+    def resolve_command(self, ctx: click.Context,
+                        args: list[str]) -> tuple[str | None, click.Command | None, list[str]]:
+        """As click's, with an alias resolved to its command's name, and "Did you mean"
+        drawn from the discovered subcommands too (click looks only at the listed ones)."""
+        try:
+            name, cmd, rest = super().resolve_command(ctx, args)
+        except click.exceptions.NoSuchCommand:
+            raise click.exceptions.NoSuchCommand(
+                str(args[0]), possibilities=self.list_commands(ctx), ctx=ctx) from None
+        return self._aliases.get(name, name) if name else name, cmd, rest
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         rest = super().parse_args(ctx, args)
@@ -255,7 +269,8 @@ def _echo_traceback() -> None:
     click.echo(traceback.format_exc().rstrip("\n"), err=True)
 
 
-def make_group(prog: str, help_text: str) -> click.Group:
+def make_group(prog: str, help_text: str,
+               aliases: dict[str, str] | None = None) -> click.Group:
     """Build the top-level click group of one of the toolkit's CLIs.
 
     Parameters
@@ -265,12 +280,15 @@ def make_group(prog: str, help_text: str) -> click.Group:
         modules of ``<prog>.commands``.
     help_text : str
         First paragraph of ``--help``.
+    aliases : dict, optional
+        Other names of subcommands (``{"analyse": "analyze"}``), accepted but not listed.
     """
 
     @click.group(
         name=prog,
         cls=ToolkitGroup,
         commands_package=f"{prog}.commands",
+        aliases=aliases,
         help=f"{help_text}\n\n{EXIT_CODES_HELP}",
         context_settings={"help_option_names": ["-h", "--help"]},
     )

@@ -6,6 +6,7 @@ cli = make_group(
     "nesting",
     "Material utilisation of a carving (nesting) plan from an image or a DXF, "
     "and a price quote from it.",
+    aliases={"analyse": "analyze"},  # the British spelling users type (issue 16)
 )
 
 

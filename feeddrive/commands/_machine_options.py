@@ -117,11 +117,20 @@ def ideal_option(func: Callable) -> Callable:
                              "friction.")(func)
 
 
-def inertia_option(default: str) -> Callable[[Callable], Callable]:
-    """``--inertia motor|total``: the inertia in the speed loop's time constant tau_m."""
+#: the default of ``--inertia`` in every command (one default, issue 16). ``total`` (Jt, what
+#: the load sees) is the better physics, but every documented number of the circle and
+#: corner studies, tune and analyze is the thesis's tau = 3.0 ms of the motor's own J; a
+#: switch to ``total`` means re-deriving all of them at once, not one command at a time.
+DEFAULT_INERTIA = "motor"
+
+
+def inertia_option(default: str = DEFAULT_INERTIA) -> Callable[[Callable], Callable]:
+    """``--inertia motor|total``: the inertia in the speed loop's time constant tau_m
+    (default :data:`DEFAULT_INERTIA`, the same in every command)."""
     def decorate(func: Callable) -> Callable:
         return click.option(
             "--inertia", type=click.Choice(INERTIAS), default=default, show_default=True,
-            help="Inertia in the speed loop's tau_m: the motor's own J (the thesis's tau = "
-                 "3.0 ms) or the axis total Jt (eq. 3.35, what the load sees).")(func)
+            help="Inertia in the speed loop's tau_m: 'motor', the motor's own J (the "
+                 "thesis's tau = 3.0 ms; the default of every feeddrive command), or "
+                 "'total', the axis total Jt (eq. 3.35, what the load sees).")(func)
     return decorate

@@ -11,9 +11,11 @@ import click
 
 from feeddrive.commands._machine_options import (
     check_stable,
+    controller_options,
     ideal_option,
     inertia_option,
     load,
+    panel_settings,
     preset_options,
 )
 from feeddrive.commands._output import thesis_lines, thesis_rows
@@ -44,15 +46,15 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
            else ""),
         f"  Kv x/y = {doc['kv_per_s']['x']:.4g}/{doc['kv_per_s']['y']:.4g} 1/s, "
         f"tau x/y = {doc['tau_s']['x'] * 1e3:.4g}/{doc['tau_s']['y'] * 1e3:.4g} ms",
-        f"  radial error [um]: max {r['max']:.4g}, min {r['min']:.4g}, mean {r['mean']:.4g} "
+        f"  radial error [µm]: max {r['max']:.4g}, min {r['min']:.4g}, mean {r['mean']:.4g} "
         f"(closed form, sampled-data loop: {-cf['radius_loss_um']:.4g})",
-        f"  contour error max |.| {ce['max_abs']:.4g} um; following error max x "
-        f"{fe['x_max']:.4g} um, y {fe['y_max']:.4g} um (v/Kv: "
+        f"  contour error max |.| {ce['max_abs']:.4g} µm; following error max x "
+        f"{fe['x_max']:.4g} µm, y {fe['y_max']:.4g} µm (v/Kv: "
         f"{cf['steady_following_error_um']['x']:.4g}/{cf['steady_following_error_um']['y']:.4g})",
-        f"  axis deviation max x {doc['axis_deviation_um']['x_max']:.4g} um, "
-        f"y {doc['axis_deviation_um']['y_max']:.4g} um",
+        f"  axis deviation max x {doc['axis_deviation_um']['x_max']:.4g} µm, "
+        f"y {doc['axis_deviation_um']['y_max']:.4g} µm",
         f"  ellipse: major axis {doc['ellipse']['major_axis_deg']:.2f} deg, amplitude "
-        f"{doc['ellipse']['amplitude_um']:.4g} um (closed form {cf['ellipse_amplitude_um']:.4g}, "
+        f"{doc['ellipse']['amplitude_um']:.4g} µm (closed form {cf['ellipse_amplitude_um']:.4g}, "
         f"first order (v/2)|1/Kvx - 1/Kvy| = {cf['ellipse_first_order_um']:.4g})",
         f"  peak current x {doc['peak_current_a']['x']:.4g} A, y "
         f"{doc['peak_current_a']['y']:.4g} A (Imax {doc['imax_a']:g} A)",
@@ -72,16 +74,12 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
               help="Circle radius R [mm].")
 @click.option("--feed", "feed_mm_min", type=float, default=2000.0, show_default=True,
               help="Feed F [mm/min].")
-@click.option("--kp", type=float, default=None,
-              help="Kp of X (and of Y unless --kpy) [bit/mm]; default: preset.")
+@controller_options
 @click.option("--kpy", type=float, default=None, help="Kp of Y [bit/mm]; default: --kp.")
-@click.option("--kd", type=float, default=None, help="Kd of both axes (3.23); default: preset.")
-@click.option("--kff", type=float, default=None,
-              help="Kff of both axes (3.23); default: preset.")
 @click.option("--direction", type=click.Choice(["ccw", "cw"]), default="ccw",
               show_default=True, help="Sense of travel (G3 = ccw, G2 = cw).")
 @ideal_option
-@inertia_option("motor")
+@inertia_option()
 @click.option("--method", type=click.Choice(["exact", "euler", "taylor2", "taylor3", "tustin"]),
               default="exact", show_default=True, help="Reference-word method (A, B).")
 @click.option("--revolutions", type=float, default=1.0, show_default=True,
@@ -95,14 +93,18 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @out_options
 @click.pass_context
 def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_mm: float,
-            feed_mm_min: float, kp: float | None, kpy: float | None, kd: float | None,
-            kff: float | None, direction: str, ideal: bool, inertia: str, method: str,
+            feed_mm_min: float, kp: float | None, kd: float | None, kff: float | None,
+            kv_per_s: float | None, td_s: float | None, ff_percent: float | None,
+            kpy: float | None, direction: str, ideal: bool, inertia: str, method: str,
             revolutions: float, accdec: str, t1_s: float, as_json: bool, out_dir: Any,
             overwrite: bool) -> None:
     from feeddrive.studies.circle import CircleSettings, circle_study
 
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
+    gains = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
+                           ff_percent=ff_percent)  # --kv/--td/--ff-percent -> panel units
+    kp, kd, kff = gains["kp"], gains["kd"], gains["kff"]
     settings = CircleSettings(radius_mm=radius_mm, feed_mm_min=feed_mm_min, kp=kp, kpy=kpy,
                               kd=kd, kff=kff, direction=direction, ideal=ideal,
                               inertia=inertia, method=method, revolutions=revolutions,

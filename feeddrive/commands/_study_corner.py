@@ -55,26 +55,26 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
     for run in doc["runs"].values():
         ad = run["axis_deviation_um"]
         lines += [
-            f"  {run['mode']}: corner deviation {run['corner_deviation_um']:.4g} um (cut "
+            f"  {run['mode']}: corner deviation {run['corner_deviation_um']:.4g} µm (cut "
             f"{run['corner_cut_um']:.4g}, overshoot beyond leg 2 {run['overshoot_um']:.4g}); "
             f"oscillation {run['oscillation_count']} reversals, amplitude "
-            f"{run['oscillation_amplitude_um']:.4g} um"
+            f"{run['oscillation_amplitude_um']:.4g} µm"
             + (f"; in-position wait {run['in_position_wait_s'] * 1e3:.4g} ms"
                if run.get("in_position_wait_s") is not None else ""),
-            f"    axis deviation x {ad['x']['extreme']:.4g} um ({ad['x']['sense']}), y "
-            f"{ad['y']['extreme']:.4g} um ({ad['y']['sense']}); following error max x "
+            f"    axis deviation x {ad['x']['extreme']:.4g} µm ({ad['x']['sense']}), y "
+            f"{ad['y']['extreme']:.4g} µm ({ad['y']['sense']}); following error max x "
             f"{run['following_error_um']['x_max']:.4g}, y {run['following_error_um']['y_max']:.4g}"
-            f" um; peak current x {run['peak_current_a']['x']:.4g}, y "
+            f" µm; peak current x {run['peak_current_a']['x']:.4g}, y "
             f"{run['peak_current_a']['y']:.4g} A (Imax {doc['imax_a']:g})",
         ]
     lines.append(f"  closed form (first-order axes, feed {cf['corner_speed_mm_s']:.4g} mm/s at "
-                 f"the corner): v/(e Kv) = {cf['first_order_corner_um']:.4g} um, sampled "
-                 f"pure-integrator loop {fmt_value(cf['sampled_first_order_corner_um'])} um")
+                 f"the corner): v/(e Kv) = {cf['first_order_corner_um']:.4g} µm, sampled "
+                 f"pure-integrator loop {fmt_value(cf['sampled_first_order_corner_um'])} µm")
     for key, sweep in doc["sweep"].items():
         lines.append(f"  {key} sweep (Kd, Kff): " + "; ".join(
-            f"({r['kd']:g}, {r['kff']:g}) dev {r['corner_deviation_um']:.4g} um, "
-            f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} um, "
-            f"Y following error {r['following_error_um']['y_max']:.4g} um"
+            f"({r['kd']:g}, {r['kff']:g}) dev {r['corner_deviation_um']:.4g} µm, "
+            f"{r['oscillation_count']} rev, Y {r['axis_deviation_um']['y']['max_abs']:.4g} µm, "
+            f"Y following error {r['following_error_um']['y_max']:.4g} µm"
             for r in sweep))
     return lines + thesis_lines(doc["thesis"], section="sec. 4.7")
 
@@ -109,7 +109,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
                    "when both axes are within this band [µm]; default: when the first "
                    "block's reference has stopped (the thesis).")
 @ideal_option
-@inertia_option("motor")
+@inertia_option()
 @json_option
 @out_options
 @click.pass_context

@@ -28,10 +28,19 @@ UNITS = {
 }
 
 
+#: below this a printed value is 0 (float round-off of an exact zero, e.g. 4.89e-16 um)
+_TINY = 1e-9
+
+
 def _cell(v: Any) -> str:
     if isinstance(v, float):
-        return f"{v:.5g}"
+        return "0" if abs(v) < _TINY else f"{v:.5g}"
     return "n/a" if v is None else str(v)
+
+
+def _qty(v: Any, unit: str) -> str:
+    """``v`` with its unit, or ``n/a`` alone (never "n/a s")."""
+    return "n/a" if v is None else f"{_cell(v)} {unit}"
 
 
 def summary_lines(doc: dict[str, Any]) -> list[str]:
@@ -45,17 +54,18 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"Kd = {d['kd']:g}, Kff = {d['kff']:g}{' (ideal)' if doc['inputs']['ideal'] else ''}",
         f"  Kv = {d['kv_per_s']:.4g} 1/s, tau = {d['tau_s'] * 1e3:.4g} ms ({d['inertia']} "
         f"inertia), damping ratio {d['damping_ratio']:.3f}, Ts = {d['ts_s'] * 1e3:g} ms",
-        f"  max following error {_cell(m['max_following_error_um'])} um, overshoot "
-        f"{_cell(m['overshoot_um'])} um, final error {_cell(m['final_positioning_error_um'])} um",
-        f"  settling ({doc['simulation']['settle_band_um']:g} um) "
-        f"{_cell(m['settling_time_s'])} s, peak current {_cell(m['peak_current_a'])} A"
+        f"  max following error {_qty(m['max_following_error_um'], 'µm')}, overshoot "
+        f"{_qty(m['overshoot_um'], 'µm')}, final error "
+        f"{_qty(m['final_positioning_error_um'], 'µm')}",
+        f"  settling ({doc['simulation']['settle_band_um']:g} µm) "
+        f"{_qty(m['settling_time_s'], 's')}, peak current {_qty(m['peak_current_a'], 'A')}"
         f"{' (LIMITED)' if m['current_limit_reached'] else ''}, acceleration "
         f"{_cell(m['acceleration_min_m_s2'])} .. {_cell(m['acceleration_max_m_s2'])} m/s^2",
         "  thesis vs ours:",
     ]
     if doc["mode"] == "speed-step":
-        lines.insert(2, f"  step {d['step_um_per_period']:.4g} um per period; encoder count "
-                        f"{d['blu_um']:g} um, velocity resolution "
+        lines.insert(2, f"  step {d['step_um_per_period']:.4g} µm per period; encoder count "
+                        f"{d['blu_um']:g} µm, velocity resolution "
                         f"{d['velocity_resolution_rad_s']:.4g} rad/s")
     lines[1:1] = [f"  warning: {w}" for w in doc.get("warnings", [])]
     for c in doc["thesis"]:
@@ -117,7 +127,7 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
 @click.option("--speed-step", "speed_step", type=float, default=None, metavar="RAD_S",
               help="Older name of --step-rad-s.")
 @ideal_option
-@inertia_option("total")
+@inertia_option()
 @click.option("--substeps", type=click.IntRange(1, 64), default=4, show_default=True,
               help="Sub-steps per CNC period for friction and the current clamp.")
 @json_option

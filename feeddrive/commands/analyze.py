@@ -86,7 +86,7 @@ def _approximation_lines(c: dict[str, Any] | None) -> list[str]:
                    "(Pade approximation).")
 @click.option("--pade-order", type=click.IntRange(1, 10), default=3, show_default=True,
               help="Order of the Pade approximation of the delay.")
-@inertia_option("motor")
+@inertia_option()
 @json_option
 @out_options
 def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,

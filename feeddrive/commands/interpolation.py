@@ -26,7 +26,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"circle R = {doc['radius_mm']:g} mm at F = {doc['feed_mm_min']:g} mm/min, "
         f"Ts = {doc['ts_s'] * 1e3:g} ms: a = F Ts / R = {doc['step_angle_rad']:.6g} rad, "
         f"n = 2 pi R / (F Ts) = {doc['n_samples']:.2f} samples per revolution",
-        f"{'method':8s} {'chord err [um]':>15s} {'drift/rev [um]':>15s} "
+        f"{'method':8s} {'chord err [µm]':>15s} {'drift/rev [µm]':>15s} "
         f"{'feed err [%]':>13s} {'< 1 BLU':>8s}",
     ]
     for name, m in doc["methods"].items():
@@ -35,7 +35,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
             f"{m['feed_error_pct']:13.4g} {'yes' if m['chord_within_blu'] else 'NO':>8s}"
         )
     lines.append(
-        f"chord error <= 1 BLU ({doc['blu_um']:g} um): Ts <= {doc['ts_max_s'] * 1e3:.4g} ms "
+        f"chord error <= 1 BLU ({doc['blu_um']:g} µm): Ts <= {doc['ts_max_s'] * 1e3:.4g} ms "
         f"at this radius, R >= {doc['radius_min_mm']:.4g} mm at this feed and Ts"
     )
     return lines

@@ -120,12 +120,14 @@ def read_program(path: str, machine: Any, *, dialect: str = "auto", beam: Any = 
     """Read ``path`` with the preset's travel, parameters and kerf table; print the reader's
     warnings on stderr."""
     from feeddrive.cnc.gcode import read_gcode
+    from metro.sniff import check_kind
 
+    ctx = click.get_current_context()
+    check_kind(path, {"gcode"}, command=ctx.command_path, reads="G-code programs")
     program = read_gcode(path, travel_mm=travel_of(machine), dialect=dialect, beam=beam,
                          params={**machine.gcode_params, **(params or {})},
                          kerf_mm=kerf_mm, kerf_table=machine.kerf_table_mm,
                          home_mm=machine.home_mm, dwell_p_units=dwell_p_units)
-    ctx = click.get_current_context()
     prog = getattr(ctx.find_root().obj, "prog", "feeddrive")
     for problem in program.problems:
         click.echo(f"{prog}: warning: {problem}", err=True)

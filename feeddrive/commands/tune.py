@@ -51,9 +51,9 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
     imp = doc["improvement_percent"]
     lines = [f"{doc['machine']}: tune for {doc['objective']} over {tests}"
              f"{' (ideal loop)' if doc['settings']['ideal'] else ''}",
-             f"  recommended ({rec['objective_um']:.4g} um):"]
+             f"  recommended ({rec['objective_um']:.4g} µm):"]
     lines += [_axis_line(a, rec[a]) for a in ("x", "y")]
-    lines.append(f"  current ({cur['objective_um']:.4g} um"
+    lines.append(f"  current ({cur['objective_um']:.4g} µm"
                  f"{'' if doc['current_feasible'] else ', violates a constraint'}):")
     lines += [_axis_line(a, cur[a]) for a in ("x", "y")]
     lines.append("  predicted improvement: "
@@ -109,12 +109,13 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
               help="Circle radius R [mm].")
 @click.option("--feed", "feed_mm_min", type=float, default=2000.0, show_default=True,
               help="Feed F of the circle (and of the corner unless --corner-feed) [mm/min].")
-@click.option("--leg", "leg_mm", type=float, default=20.0, show_default=True,
-              help="Corner leg length [mm].")
+@click.option("--leg-mm", "leg_mm", type=float, default=20.0, show_default=True,
+              help="Length of each leg of the corner test [mm] (as 'study corner').")
 @click.option("--corner-feed", "corner_feed", type=float, default=None,
               help="Feed of the corner test [mm/min] (default: --feed).")
-@click.option("--corner-mode", type=click.Choice(["exact-stop", "continuous"]),
-              default="exact-stop", show_default=True, help="Corner mode (G61 / G64).")
+@click.option("--mode", "corner_mode", type=click.Choice(["exact-stop", "continuous"]),
+              default="exact-stop", show_default=True,
+              help="Block transition of the corner test, G61 / G64 (as 'study corner').")
 @click.option("--objective", type=click.Choice(["contour", "roundness", "corner"]),
               default="contour", show_default=True,
               help="Measure: max |contour error|, roundness (max - min radial error) or the "
@@ -136,7 +137,7 @@ def _tests(test: tuple[str, ...], radius_mm: float, feed_mm_min: float, leg_mm: 
               help="Acceleration limit of both axes [m/s2] (default: the preset's rapid "
                    "acceleration per axis).")
 @ideal_option
-@inertia_option("motor")
+@inertia_option()
 @click.option("--grid", "grid_n", type=click.IntRange(2, 50), default=7, show_default=True,
               help="Points per axis of each grid map.")
 @click.option("--maxiter", type=click.IntRange(0, 1000), default=12, show_default=True,

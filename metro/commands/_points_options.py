@@ -26,6 +26,16 @@ def points_options(func: Callable) -> Callable:
     return click.argument("points", type=InputFile())(func)
 
 
+def check_points_file(path) -> None:
+    """Refuse a file that is surely not CMM points (a DXF, G-code, an image): exit 3 with
+    what it is and which command reads it (:func:`metro.sniff.check_kind`)."""
+    from metro.sniff import check_kind
+
+    ctx = click.get_current_context(silent=True)
+    check_kind(path, {"csv", "iges"}, command=ctx.command_path if ctx is not None else "metro",
+               reads="CMM points (CSV, IGES)")
+
+
 def warn_skipped(cloud, limit: int = 5) -> None:
     """Print what the reader skipped as warnings on stderr (at most ``limit`` lines)."""
     import logging

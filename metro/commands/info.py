@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 
 from metro.clikit import EXIT_CODES_HELP, json_option
-from metro.commands._points_options import points_options
+from metro.commands._points_options import check_points_file, points_options
 from metro.output import echo_json
 
 
@@ -22,6 +22,7 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
     """
     from metro.io import read_points
 
+    check_points_file(points)
     cloud = read_points(points, units=units, plane=plane, curve_points=curve_points)
     info = cloud.to_dict()
     if as_json:
@@ -38,7 +39,7 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
         pl = cloud.plane
         click.echo(f"  plane: {pl.name} ({pl.method}), normal "
                    f"({', '.join(f'{v:.6f}' for v in pl.normal)}), flatness "
-                   f"{pl.flatness_um:.3f} um")
+                   f"{pl.flatness_um:.3f} µm")
     if cloud.entities:
         counts: dict[str, int] = {}
         for e in cloud.entities:

@@ -9,6 +9,7 @@ import click
 
 from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, json_option, out_options
 from metro.cliparams import InputFile
+from metro.commands._points_options import check_points_file
 from metro.commands._report_common import (
     direction_option,
     input_options,
@@ -126,6 +127,9 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     nominal = parse_nominal(circle_spec) if circle_spec is not None else None
     verbosity = getattr(ctx.obj, "verbosity", 0)
     warn_no_direction(feed_mm_min, direction, quiet=verbosity < 0)
+    check_points_file(points_file)
+    if reverse_file is not None:
+        check_points_file(reverse_file)
     cloud = read_cloud(points_file, units=units, plane=plane, quiet=verbosity < 0,
                        min_points=4)
     reverse = None

@@ -160,6 +160,12 @@ def plan_kind(path: str | Path) -> str:
 
 def load_plan(path: str | Path, opts: PlanOptions) -> Any:
     """Read the plan at ``path`` (DXF or image) with ``opts`` into a :class:`nesting.plan.Plan`."""
+    from metro.sniff import check_kind
+
+    ctx = click.get_current_context(silent=True)
+    check_kind(path, {"dxf", "png", "tiff", "jpeg", "bmp"},
+               command=ctx.command_path if ctx is not None else "nesting",
+               reads="nesting plans (DXF, PNG/TIFF/JPEG/BMP images)")
     kind = plan_kind(path)
     if kind == "dxf":
         image_only = [n for n, v in (("--px-per-mm", opts.px_per_mm),

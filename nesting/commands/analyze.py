@@ -14,6 +14,11 @@ from nesting.commands._options import load_plan, plan_options
 from nesting.errors import InputError
 
 
+def _count(n: int, noun: str) -> str:
+    """``1 hole``, ``2 holes``, ``0 holes``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def summary_lines(u: Any) -> list[str]:
     """Short human summary of a utilisation result (stdout without --json)."""
     d = u.to_dict()
@@ -25,8 +30,8 @@ def summary_lines(u: Any) -> list[str]:
              f"AP = {d['used_area_mm2']:.1f} mm2"
              + (f" (P - G - {d['overlap_area_mm2']:.1f} mm2 of overlapping parts, counted once)"
                 if d["overlap_area_mm2"] > 0 else ""),
-             f"  {d['part_count']} parts, {d['hole_count']} holes, cut length "
-             f"{d['cut_length_mm']:.1f} mm, {d['pierce_count']} pierces"]
+             f"  {_count(d['part_count'], 'part')}, {_count(d['hole_count'], 'hole')}, cut length "
+             f"{d['cut_length_mm']:.1f} mm, {_count(d['pierce_count'], 'pierce')}"]
     if d["scale_px_per_mm"] is not None:
         lines.append(f"  scale {d['scale_px_per_mm']:.4f} px/mm ({d['scale']['method']})")
         if d["utilisation_pixel_ratio_percent"] is not None:

@@ -43,7 +43,7 @@ def test_step_option_and_the_resolution_warning():
     assert res.exit_code == 0, res.output
     assert "warning: the speed step of 1 rad/s moves 1.59 µm per CNC period, less than " \
            "one encoder count (4 µm)" in res.stdout
-    assert "step 1.592 um per period; encoder count 4 um" in res.stdout
+    assert "step 1.592 µm per period; encoder count 4 µm" in res.stdout
     doc = json.loads(run("--kp", "20480", "--step-rad-s", "4", "--json").stdout)
     assert doc["inputs"]["speed_step_rad_s"] == 4.0 and doc["warnings"] == []
     assert doc["derived"]["below_velocity_resolution"] is False
