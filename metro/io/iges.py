@@ -58,6 +58,9 @@ from metro.io.iges_format import (
 )
 from metro.io.nurbs import arc_length_samples, bspline_points
 
+#: Highest B-spline degree read (entity 126; CAD systems write at most about 25): evaluation
+#: costs degree squared per point.
+MAX_BSPLINE_DEGREE = 50
 _COPIOUS_POINT_FORMS = {1: 1, 2: 2, 3: 3, 11: 1, 12: 2, 13: 3, 63: 1}
 _COPIOUS_ANNOTATION = {20: "centerline", 21: "centerline", 31: "section", 32: "section",
                        33: "section", 34: "section", 35: "section", 36: "section",
@@ -87,6 +90,27 @@ def _batch_points(dir_entries: dict[int, dict], plines, pd: str, rd: str
     if not np.all(np.isfinite(values)):
         return {}
     return dict(zip(cand, map(tuple, values.tolist()), strict=True))
+
+
+def _check_coordinates(p3: NDArray[np.float64], cid: NDArray[np.int64],
+                       entities: list[EntityRecord], unit_mm: float | None, units: str | None,
+                       err: _Err) -> None:
+    """Refuse non-finite coordinates and those beyond +/-MAX_COORDINATE_MM (in mm), naming the
+    first entity that has one."""
+    from metro.io.cloud import UNITS_TO_MM
+    from metro.io.csv import MAX_COORDINATE_MM
+
+    mm = UNITS_TO_MM[units] if unit_mm is None else unit_mm
+    with np.errstate(all="ignore"):
+        bad = ~(np.abs(p3 * mm) <= MAX_COORDINATE_MM).all(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        rec = entities[int(cid[i])]
+        v = p3[i][~(np.abs(p3[i] * mm) <= MAX_COORDINATE_MM)][0]
+        what = "beyond" if np.isfinite(v * mm) else "not finite, or beyond"
+        raise err("D", rec.d_sequence, f"entity {rec.entity_type} (D {rec.d_sequence}): "
+                                       f"coordinate {v:g} {what} +/-{MAX_COORDINATE_MM:g} mm "
+                                       "(metro.io.csv.MAX_COORDINATE_MM); not read")
 
 
 def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | None = None,
@@ -124,7 +148,10 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         raise InputError(f"curve_points must be >= 2, got {curve_points}")
     if curve_step_mm is not None and not curve_step_mm > 0:
         raise InputError(f"curve_step_mm must be > 0, got {curve_step_mm}")
-    sections, plines, d_rows = _read_lines(path.read_bytes(), err)
+    from metro.io import MAX_CSV_BYTES, read_file_bytes
+
+    sections, plines, d_rows = _read_lines(read_file_bytes(path, max_bytes=MAX_CSV_BYTES,
+                                                           name=name), err)
     problems: list[Problem] = []
     sizes = {k: len(v) for k, v in sections.items()}
     sizes["P"] = len(plines)
@@ -202,24 +229,29 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
     xform_cache: dict[int, tuple[NDArray, NDArray]] = {}
 
     def matrix(seq: int, chain: tuple[int, ...] = ()) -> tuple[NDArray, NDArray]:
-        if seq in xform_cache:
-            return xform_cache[seq]
-        if seq not in dir_entries:
-            raise err("D", chain[-1] if chain else seq, f"transformation pointer {seq} is not "
-                                                        "a directory entry")
-        e = dir_entries[seq]
-        if e["type"] != 124:
-            raise err("D", chain[-1] if chain else seq, f"transformation pointer {seq} is "
-                                                        f"entity {e['type']}, not 124")
-        if seq in chain:
-            raise err("D", seq, "transformation matrices point at each other in a loop")
-        v = numbers(seq, params(seq), 1, 12).reshape(3, 4)
-        r, tr = v[:, :3], v[:, 3]
-        if e["xform"]:
-            r2, t2 = matrix(e["xform"], chain + (seq,))
-            r, tr = r2 @ r, r2 @ tr + t2
-        xform_cache[seq] = (r, tr)
-        return r, tr
+        # iterative: follow the chain to its end (or a cached matrix), then compose back
+        walk: list[int] = []
+        seen = set(chain)
+        prev = chain[-1] if chain else seq
+        while seq and seq not in xform_cache:
+            if seq not in dir_entries:
+                raise err("D", prev, f"transformation pointer {seq} is not a directory entry")
+            e = dir_entries[seq]
+            if e["type"] != 124:
+                raise err("D", prev, f"transformation pointer {seq} is entity {e['type']}, "
+                                     "not 124")
+            if seq in seen:
+                raise err("D", seq, "transformation matrices point at each other in a loop")
+            seen.add(seq)
+            walk.append(seq)
+            prev, seq = seq, e["xform"]
+        r2, t2 = xform_cache[seq] if seq else (np.eye(3), np.zeros(3))
+        for s in reversed(walk):
+            v = numbers(s, params(s), 1, 12).reshape(3, 4)
+            with np.errstate(all="ignore"):
+                r2, t2 = r2 @ v[:, :3], r2 @ v[:, 3] + t2
+            xform_cache[s] = (r2, t2)
+        return r2, t2
 
     chunks: list[NDArray[np.float64]] = []
     pending: list[tuple[float, float, float]] = []    # points of 116 entities, batched
@@ -335,12 +367,19 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             if m < 0 or k < m:
                 raise err("P", e["pptr"], f"entity 126 (D {seq}): needs K >= M >= 0, "
                                           f"got K = {k}, M = {m}")
+            if m > MAX_BSPLINE_DEGREE:
+                raise err("P", e["pptr"], f"entity 126 (D {seq}): degree {m} above the limit "
+                                          f"of {MAX_BSPLINE_DEGREE} "
+                                          "(metro.io.iges.MAX_BSPLINE_DEGREE)")
             nk = k + m + 2
             vals = numbers(seq, f, 7, nk + 4 * (k + 1) + 2)
             knots = vals[:nk]
             w = vals[nk:nk + k + 1]
             cp = vals[nk + k + 1:nk + 4 * (k + 1)].reshape(k + 1, 3)
             t0, t1 = vals[-2], vals[-1]
+            if not np.isfinite(vals).all():
+                raise err("P", e["pptr"], f"entity 126 (D {seq}): a knot, weight, control "
+                                          "point or parameter is not a finite number")
             if np.any(np.diff(knots) < 0):
                 raise err("P", e["pptr"], f"entity 126 (D {seq}): knots decrease")
             if np.any(w <= 0):
@@ -363,7 +402,8 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             pts = pts[:-1]
         if e["xform"]:
             r, tr = matrix(e["xform"], (seq,))
-            pts = pts @ r.T + tr
+            with np.errstate(all="ignore"):
+                pts = pts @ r.T + tr
         if etype == 110 and last_point is not None and \
                 np.array_equal(np.asarray(last_point), pts[0]):
             pts = pts[1:]
@@ -383,6 +423,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         chunks.append(np.array(pending, dtype=float))
     p3 = np.concatenate(chunks) if chunks else np.zeros((0, 3))
     cid = np.repeat(np.arange(len(counts), dtype=np.int64), counts)
+    _check_coordinates(p3, cid, entities, unit_mm if units is None else None, units, err)
     has_z = bool(np.any(p3[:, 2] != 0))
     if units is not None:
         from metro.io.cloud import UNITS_TO_MM

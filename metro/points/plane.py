@@ -105,12 +105,16 @@ def _check_points(points_3d: ArrayLike, min_points: int = 3) -> NDArray[np.float
 
 def _make(name: str, method: str, origin, normal, u, v, p) -> PlaneFit:
     normal = np.asarray(normal, dtype=float)
-    d = (p - origin) @ normal
+    with np.errstate(over="ignore", invalid="ignore"):  # near the float range: inf, not a warning
+        d = (p - origin) @ normal
+        big = float(np.max(np.abs(d))) if len(d) else 0.0
+        rms = big * float(np.sqrt(np.mean((d / big) ** 2))) if 0 < big < np.inf else big
+        flatness = float(np.ptp(d)) * 1e3
     tilt = float(np.degrees(np.arccos(min(1.0, float(np.max(np.abs(normal)))))))
     return PlaneFit(name=name, method=method, origin_mm=np.asarray(origin, dtype=float),
                     normal=normal, u_axis=np.asarray(u, dtype=float),
                     v_axis=np.asarray(v, dtype=float),
-                    flatness_um=float(np.ptp(d) * 1e3), rms_um=float(np.sqrt(np.mean(d**2)) * 1e3),
+                    flatness_um=flatness, rms_um=rms * 1e3,
                     tilt_deg=tilt)
 
 
@@ -169,8 +173,12 @@ def fit_plane(points_3d: ArrayLike) -> PlaneFit:
                 break
             fit = named_plane(name, p)
             return PlaneFit(**{**fit.__dict__, "method": "coordinate"})
-    centroid = p.mean(axis=0)
-    _, s, vt = np.linalg.svd(p - centroid, full_matrices=False)
+    q = p / scale  # near the float range p - centroid would overflow
+    centroid = q.mean(axis=0) * scale
+    try:
+        _, s, vt = np.linalg.svd(q - q.mean(axis=0), full_matrices=False)
+    except np.linalg.LinAlgError as exc:
+        raise InputError(f"no plane: the SVD did not converge ({exc})") from None
     if s[1] <= 1e-12 * max(s[0], 1e-300):
         raise InputError("points are collinear (or coincident): no plane")
     normal = vt[2] / np.linalg.norm(vt[2])

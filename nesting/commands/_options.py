@@ -84,11 +84,12 @@ class PlanOptions:
     style: str = "auto"
     max_pixels: int | None = None
     dpi_scale: str | None = None
+    max_entities: int | None = None
 
 
 _KEYS = ("sheet", "units", "sheet_layer", "part_layers", "ignore_layers", "open_loops",
          "chord_tol", "join_tol", "edge_tol_mm", "px_per_mm", "reference", "style", "max_pixels",
-         "dpi_scale")
+         "dpi_scale", "max_entities")
 
 
 def plan_options(func: Callable) -> Callable:
@@ -104,7 +105,7 @@ def plan_options(func: Callable) -> Callable:
             join_tolerance_mm=v["join_tol"], edge_tolerance_mm=v["edge_tol_mm"],
             px_per_mm=v["px_per_mm"],
             reference=v["reference"], style=v["style"], max_pixels=v["max_pixels"],
-            dpi_scale=v["dpi_scale"])
+            dpi_scale=v["dpi_scale"], max_entities=v["max_entities"])
         return func(*args, **kwargs)
 
     opts = [
@@ -129,8 +130,8 @@ def plan_options(func: Callable) -> Callable:
         click.option("--edge-tol-mm", type=click.FloatRange(min=0), default=0.5,
                      show_default=True, help="DXF parts reaching at most this far over the "
                                              "sheet edge are clipped to it and reported [mm]."),
-        click.option("--px-per-mm", type=click.FloatRange(min=0, min_open=True), default=None,
-                     help="Image scale in pixels per mm."),
+        click.option("--px-per-mm", type=click.FloatRange(min=1e-3, max=1e4), default=None,
+                     help="Image scale in pixels per mm (1e-3 to 1e4)."),
         click.option("--reference", type=Reference(), default=None,
                      help="Image scale from two pixel points (column,row) a known distance "
                           "apart: X1,Y1,X2,Y2=40mm (the thesis's E = e / c)."),
@@ -138,6 +139,9 @@ def plan_options(func: Callable) -> Callable:
                      help="Image drawing style: line drawing or filled plan."),
         click.option("--max-pixels", type=click.IntRange(min=1), default=None,
                      help="Refuse images with more pixels than this (default: the reader's)."),
+        click.option("--max-entities", type=click.IntRange(min=1), default=None,
+                     help="Refuse DXF drawings that expand (blocks, MINSERT arrays) to more "
+                          "entities than this (default: the reader's, 1000000)."),
         click.option("--dpi-scale", default=None, metavar="1:N",
                      help="Image scale from the file's DPI metadata and the drawing's print "
                           "scale (e.g. 1:10)."),
@@ -184,8 +188,11 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
                         ignore_layers=opts.ignore_layers,
                         chord_tolerance_mm=opts.chord_tolerance_mm,
                         join_tolerance_mm=opts.join_tolerance_mm, open_loops=opts.open_loops,
-                        edge_tolerance_mm=opts.edge_tolerance_mm)
+                        edge_tolerance_mm=opts.edge_tolerance_mm,
+                        **({} if opts.max_entities is None
+                           else {"max_entities": opts.max_entities}))
     dxf_only = [n for n, v in (("--units", opts.units), ("--sheet-layer", opts.sheet_layer),
+                               ("--max-entities", opts.max_entities),
                                ("--part-layers", opts.part_layers),
                                ("--ignore-layers", opts.ignore_layers)) if v is not None]
     if dxf_only:

@@ -27,6 +27,8 @@ from numpy.typing import NDArray
 from nesting.errors import InputError
 
 DEFAULT_CHORD_TOLERANCE_MM = 0.001
+MIN_CHORD_TOLERANCE_MM = 1e-6  # the CLI's --chord-tol bound, checked by read_dxf too
+MAX_SEGMENTS = 5_000_000  # flattening segments of one plan (about 80 MB of points)
 _MIN_SEGMENTS_FULL_CIRCLE = 8
 _MIN_BULGE = 1e-9  # smaller bulges (sagitta < 5e-10 x chord) are straight segments
 
@@ -45,6 +47,17 @@ class Flat:
                     length_mm=self.length_mm)
 
 
+class SegmentLimitError(InputError):
+    """Flattening would need more than the segment limit: ``needed`` segments (in total, or
+    of the polyline at ``index`` for :func:`bulge_polylines`)."""
+
+    def __init__(self, needed: float, index: int | None = None) -> None:
+        self.needed, self.index = needed, index
+        shown = f"{needed:,.0f}" if math.isfinite(needed) else "infinitely many"
+        super().__init__(f"flattening needs {shown} segments, more than the limit of "
+                         f"{MAX_SEGMENTS:,} (nesting.read.curves.MAX_SEGMENTS)")
+
+
 def _check_tol(tol: float) -> None:
     if not (math.isfinite(tol) and tol > 0):
         raise InputError(f"chord tolerance: expected a number > 0 mm, got {tol!r}")
@@ -60,8 +73,11 @@ def arc_segments(radius: float, sweep: float, tol: float) -> int:
         step = math.pi / 2
     else:
         step = max(2.0 * math.acos(1.0 - tol / radius), 1e-9)
+    n = sweep / step
+    if not n <= MAX_SEGMENTS:  # NaN too
+        raise SegmentLimitError(n)
     n_min = math.ceil(sweep / (2 * math.pi) * _MIN_SEGMENTS_FULL_CIRCLE - 1e-9)
-    return max(1, n_min, math.ceil(sweep / step - 1e-12))
+    return max(1, n_min, math.ceil(n - 1e-12))
 
 
 def line(p0: tuple[float, float], p1: tuple[float, float]) -> Flat:
@@ -124,10 +140,13 @@ def bulge_polyline(points: NDArray[np.float64], bulges: NDArray[np.float64], *, 
 
 
 def bulge_polylines(polylines: list[tuple[Any, Any, bool]], *,
-                    tol: float = DEFAULT_CHORD_TOLERANCE_MM) -> list[Flat]:
+                    tol: float = DEFAULT_CHORD_TOLERANCE_MM,
+                    max_segments: int = MAX_SEGMENTS) -> list[Flat]:
     """Many polylines ``(points (n, 2), bulges (n,), closed)`` flattened in one vectorised pass.
 
-    A circle is the closed 2-vertex polyline with bulges (1, 1).
+    A circle is the closed 2-vertex polyline with bulges (1, 1). More than ``max_segments``
+    segments in all raise :class:`SegmentLimitError` (naming the largest polyline) before any
+    point is made.
     """
     _check_tol(tol)
     if not polylines:
@@ -166,7 +185,14 @@ def bulge_polylines(polylines: list[tuple[Any, Any, bool]], *,
         step = np.maximum(step, 1e-9)
         sw = np.abs(sweep)
         k_min = np.ceil(sw / (2 * np.pi) * _MIN_SEGMENTS_FULL_CIRCLE - 1e-9)
-        k = np.maximum(np.maximum(k_min, np.ceil(sw / step - 1e-12)), 1).astype(np.int64)
+        kf = np.maximum(np.maximum(k_min, np.ceil(sw / step - 1e-12)), 1)
+        kf = np.where(np.isnan(kf), np.inf, kf)
+        need = np.ones(segs)
+        need[arcs] = kf
+        if not need.sum() <= max_segments:
+            per = np.bincount(poly, weights=need, minlength=len(pts))
+            raise SegmentLimitError(float(need.sum()), int(np.argmax(per)))
+        k = kf.astype(np.int64)
         m[arcs] = k
         phi = sw / k
         seg_corr[arcs] = np.sign(ba) * k * 0.5 * radius * radius * (phi - np.sin(phi))
@@ -259,6 +285,8 @@ def parametric(point_at: Callable[[NDArray[np.float64]], NDArray[np.float64]],
         bad = dist > tol
         if not bad.any():
             break
+        if len(t) + int(bad.sum()) > MAX_SEGMENTS:
+            raise SegmentLimitError(len(t) + int(bad.sum()))
         t = np.sort(np.concatenate([t, tm[bad]]))
     tm = 0.5 * (t[:-1] + t[1:])
     p, pm = point_at(t), point_at(tm)

@@ -39,7 +39,16 @@ from nesting.edge import DEFAULT_EDGE_TOLERANCE_MM
 from nesting.errors import InputError, UnitsError
 from nesting.plan import Ignored, Plan, Problem
 from nesting.read import curves
-from nesting.read.dxf_entities import _entities, _flatten, _planar, _Raw, _where, _xy
+from nesting.read.dxf_entities import (
+    MAX_EXPANDED_ENTITIES,
+    _entities,
+    _flatten,
+    _planar,
+    _Raw,
+    _where,
+    _xy,
+    expanded_count,
+)
 from nesting.read.dxf_loops import _chain, _loops_from, _Piece
 from nesting.regions import classify
 
@@ -60,7 +69,13 @@ def _units_factor(doc: Any, units: str | None, source: str) -> tuple[float, str,
     if units is not None and units not in UNITS_MM:
         raise UnitsError(f"--units: expected one of {', '.join(UNITS_MM)}, got {units!r}")
     has_header = _has_header(source)
-    code = int(doc.header.get("$INSUNITS", 0) or 0) if has_header else 0
+    raw = doc.header.get("$INSUNITS", 0) if has_header else 0
+    try:
+        code = int(raw or 0)
+    except (TypeError, ValueError, OverflowError):
+        raise UnitsError(f"{source}: $INSUNITS = {raw!r} is not a units code; expected "
+                         f"{', '.join(f'{k} ({v})' for k, v in _INSUNITS_SUPPORTED.items())}"
+                         ) from None
     if code == 0:
         if units is None:
             what = "$INSUNITS = 0" if has_header else "no HEADER section"
@@ -129,7 +144,8 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
              part_layers: Iterable[str] | None = None, ignore_layers: Iterable[str] | None = None,
              chord_tolerance_mm: float = curves.DEFAULT_CHORD_TOLERANCE_MM,
              join_tolerance_mm: float = 0.01, open_loops: str = "exclude",
-             edge_tolerance_mm: float = DEFAULT_EDGE_TOLERANCE_MM) -> Plan:
+             edge_tolerance_mm: float = DEFAULT_EDGE_TOLERANCE_MM,
+             max_entities: int = MAX_EXPANDED_ENTITIES) -> Plan:
     """Read a nesting plan from a DXF file.
 
     Parameters
@@ -150,6 +166,10 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
     edge_tolerance_mm : float
         Parts reaching at most this far over the sheet edge are clipped to it and reported
         (:mod:`nesting.edge`).
+    max_entities : int
+        Refuse drawings that expand (blocks, MINSERT arrays) to more entities than this,
+        counted before anything is expanded (``--max-entities``). The flattened curves of a
+        plan are limited to ``nesting.read.curves.MAX_SEGMENTS`` segments.
 
     Returns
     -------
@@ -159,8 +179,9 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
     Raises
     ------
     InputError
-        Unreadable file, no sheet, parts off the sheet. ``UnitsError`` for missing or
-        contradicting units.
+        Unreadable or damaged file (non-finite or out-of-range numbers, undefined blocks),
+        limits exceeded, no sheet, parts off the sheet: one line naming the file (and the
+        entity where there is one). ``UnitsError`` for missing or contradicting units.
 
     Example
     -------
@@ -174,9 +195,40 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
                          f"got {open_loops!r}")
     if not (join_tolerance_mm > 0):
         raise InputError(f"join tolerance: expected a number > 0 mm, got {join_tolerance_mm!r}")
+    if not (chord_tolerance_mm >= curves.MIN_CHORD_TOLERANCE_MM):
+        raise InputError(f"chord tolerance: expected a number >= "
+                         f"{curves.MIN_CHORD_TOLERANCE_MM:g} mm, got {chord_tolerance_mm!r}")
+    if not (isinstance(max_entities, int) and max_entities >= 1):
+        raise InputError(f"max_entities: expected a whole number >= 1, got {max_entities!r}")
     source = os.fspath(path)
     doc, problems = _load(source)
+    try:
+        return _read(doc, problems, source, units=units, sheet_size=sheet_size,
+                     sheet_layer=sheet_layer, part_layers=part_layers,
+                     ignore_layers=ignore_layers, chord_tolerance_mm=chord_tolerance_mm,
+                     join_tolerance_mm=join_tolerance_mm, open_loops=open_loops,
+                     edge_tolerance_mm=edge_tolerance_mm, max_entities=max_entities)
+    except InputError as exc:
+        if source in str(exc):
+            raise
+        raise type(exc)(f"{source}: {exc}") from exc
+    except Exception as exc:  # ezdxf or geometry errors on a damaged file: located, exit 3
+        raise InputError(f"{source}: cannot read the drawing ({type(exc).__name__}: "
+                         f"{str(exc).splitlines()[0] if str(exc) else ''})") from exc
+
+
+def _read(doc: Any, problems: list[Problem], source: str, *, units: str | None,
+          sheet_size: tuple[float, float] | None, sheet_layer: str | None,
+          part_layers: Iterable[str] | None, ignore_layers: Iterable[str] | None,
+          chord_tolerance_mm: float, join_tolerance_mm: float, open_loops: str,
+          edge_tolerance_mm: float, max_entities: int) -> Plan:
     factor, unit_name, unit_problems = _units_factor(doc, units, source)
+    n_entities = expanded_count(doc, doc.modelspace())
+    if n_entities > max_entities:
+        raise InputError(f"{source}: the drawing expands to {n_entities:,} entities (blocks and "
+                         f"MINSERT arrays), more than the limit of {max_entities:,} expanded "
+                         f"entities; --max-entities raises it")
+    segments = 0
     problems += unit_problems
     tol = chord_tolerance_mm / factor  # flatten in drawing units, then scale
     ignore = {s.upper() for s in ignore_layers} if ignore_layers else set()
@@ -209,9 +261,11 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
                                     "left out", where=_where(e)))
             continue
         try:
-            res = _flatten(e, tol)
-        except InputError:
-            raise
+            res = _flatten(e, tol, factor)
+        except curves.SegmentLimitError as exc:
+            raise _too_many_segments(source, _where(e), exc.needed, chord_tolerance_mm) from exc
+        except InputError as exc:
+            raise InputError(f"{source}: {_where(e)}: {exc}") from exc
         except Exception as exc:  # any geometry error becomes a located problem
             problems.append(Problem(code="bad_entity", where=_where(e),
                                     message=f"cannot use entity: {type(exc).__name__}: {exc}"))
@@ -224,6 +278,9 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
         if isinstance(flat, _Raw):
             raws.append((flat, layer, _where(e), t == "CIRCLE"))
             continue
+        segments += len(flat.points) - 1
+        if segments > curves.MAX_SEGMENTS:
+            raise _too_many_segments(source, f"up to {_where(e)}", segments, chord_tolerance_mm)
         if factor != 1.0:
             flat = curves.Flat(points=flat.points * factor,
                                area_correction_mm2=flat.area_correction_mm2 * factor * factor,
@@ -232,8 +289,14 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
             pending.append((flat, layer, _where(e), t == "ELLIPSE"))
         else:
             open_pieces.append(_Piece(flat=flat, layer=layer, where=_where(e)))
-    flats = curves.bulge_polylines([(r.points * factor, r.bulges, r.closed) for r, *_ in raws],
-                                   tol=chord_tolerance_mm)
+    try:
+        flats = curves.bulge_polylines([(r.points * factor, r.bulges, r.closed)
+                                        for r, *_ in raws], tol=chord_tolerance_mm,
+                                       max_segments=curves.MAX_SEGMENTS - segments)
+    except curves.SegmentLimitError as exc:
+        where = raws[exc.index][2] if exc.index is not None else "the polylines"
+        raise _too_many_segments(source, f"{where} and the rest", exc.needed + segments,
+                                 chord_tolerance_mm) from exc
     for flat, (raw, layer, where, is_circle) in zip(flats, raws, strict=True):
         if raw.closed:
             pending.append((flat, layer, where, is_circle))
@@ -265,6 +328,13 @@ def read_dxf(path: str | os.PathLike, *, units: str | None = None,
                 source_units=unit_name, chord_tolerance_mm=chord_tolerance_mm,
                 info={"dxf_version": doc.dxfversion, "layers": layers,
                       "join_tolerance_mm": join_tolerance_mm, "open_loops": open_loops})
+
+
+def _too_many_segments(source: str, where: str, needed: float, tol: float) -> InputError:
+    shown = f"{needed:,.0f}" if needed < float("inf") else "infinitely many"
+    return InputError(f"{source}: {where}: flattening needs {shown} segments, more than the "
+                      f"limit of {curves.MAX_SEGMENTS:,} (nesting.read.curves.MAX_SEGMENTS); a "
+                      f"larger --chord-tol (now {tol:g} mm) needs fewer")
 
 
 def _gaps_summary(problems: list[Problem]) -> str:

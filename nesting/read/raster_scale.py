@@ -26,6 +26,10 @@ from nesting.read.raster_segment import Segmentation
 
 MAX_ANISOTROPY_PERCENT = 3.0
 
+#: Image scale bounds (``--px-per-mm``): a pixel from 1 m down to 0.1 um.
+MIN_PX_PER_MM = 1e-3
+MAX_PX_PER_MM = 1e4
+
 
 @dataclass(frozen=True, kw_only=True)
 class Reference:
@@ -116,8 +120,9 @@ def _choose_scale(*, header: ImageHeader | None, px_per_mm: float | None,
         raise InputError(f"{name}: give one scale source, got {' and '.join(given)}")
     if px_per_mm is not None:
         v = float(px_per_mm)
-        if not (math.isfinite(v) and v > 0):
-            raise InputError(f"px_per_mm: expected a number > 0, got {px_per_mm!r}")
+        if not (MIN_PX_PER_MM <= v <= MAX_PX_PER_MM):
+            raise InputError(f"px_per_mm: expected a number from {MIN_PX_PER_MM:g} to "
+                             f"{MAX_PX_PER_MM:g} px/mm, got {px_per_mm!r}")
         return Scale(px_per_mm=v, method="px_per_mm", detail=f"given: {v:g} px/mm")
     if reference is not None:
         ref = parse_reference(reference)

@@ -86,7 +86,9 @@ def _number():
     digits = st.text("0123456789", min_size=0, max_size=5)
     return st.tuples(st.sampled_from(["", "-", "+"]), digits, st.booleans(), digits,
                      st.sampled_from(["", "E", "D", "e", "d"]), st.sampled_from(["", "-", "+"]),
-                     st.integers(0, 20)).filter(lambda t: (t[1] or t[3]) and (t[2] or not t[3]))
+                     st.integers(0, 20)).filter(
+        lambda t: (t[1] or t[3]) and (t[2] or not t[3])).map(
+        lambda t: t if abs(_text(t)[1]) <= 1e6 else (*t[:5], "-", t[6]))  # coordinate limit
 
 
 def _text(t):
@@ -109,7 +111,7 @@ def test_number_formats(tmp_path_factory, rows):
 
 
 @settings(max_examples=25, deadline=None)
-@given(st.lists(st.tuples(*[st.floats(-1e6, 1e6, allow_subnormal=False)] * 3), min_size=1,
+@given(st.lists(st.tuples(*[st.floats(-9.99e5, 9.99e5, allow_subnormal=False)] * 3), min_size=1,
                 max_size=30),
        st.sampled_from(["points", "copious", "polyline"]), st.sampled_from(["mm", "inch"]))
 def test_writer_round_trip(tmp_path_factory, pts, kind, units):

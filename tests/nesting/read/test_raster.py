@@ -150,7 +150,7 @@ def test_scale_errors(tmp_path, thesis):
         read_plan_image(path, sheet_mm="600x300")
     with pytest.raises(InputError, match="no DPI metadata"):
         read_plan_image(path, dpi_scale="1:10")
-    with pytest.raises(InputError, match="px_per_mm: expected a number > 0"):
+    with pytest.raises(InputError, match="px_per_mm: expected a number from 0.001 to 10000 px/mm"):
         read_plan_image(path, px_per_mm=-1.0)
     with pytest.raises(InputError, match="style: expected one of auto, line, filled"):
         read_plan_image(path, px_per_mm=1.5, style="sketch")
