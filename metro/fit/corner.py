@@ -52,6 +52,9 @@ from metro.errors import ComputationError, InputError
 from metro.fit.line import LineFit, fit_line, intersect
 
 KINDS = ("inner", "outer")
+MAX_COORDINATE_MM = 1e6
+"""Largest coordinate accepted (as :data:`metro.io.csv.MAX_COORDINATE_MM`): beyond it the
+norms and fits overflow."""
 _SPEC = re.compile(r"^\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*(?::\s*(\w+))?\s*$")
 
 
@@ -187,6 +190,16 @@ def inscribed_circle_stop(points: ArrayLike, vertex: ArrayLike, bisector: ArrayL
     return float(stops[k]), p[near][k]
 
 
+def _check_coordinates(p: NDArray, what: str = "point") -> None:
+    """Refuse a non-finite coordinate or one beyond ±MAX_COORDINATE_MM, naming the point."""
+    bad = ~(np.abs(p) <= MAX_COORDINATE_MM)
+    if bad.any():
+        k, j = (int(i) for i in np.argwhere(bad)[0])
+        where = f"point {k + 1}" if what == "point" else what
+        raise InputError(f"{where}: coordinate {'xy'[j]} = {p[k, j]!r} outside "
+                         f"±{MAX_COORDINATE_MM:g} mm (or not finite); check the units")
+
+
 def _split_legs(p: NDArray, v0: NDArray) -> tuple[NDArray, NDArray]:
     """Ordered points on either side of the point nearest v0 (contour order)."""
     k = int(np.argmin(np.linalg.norm(p - v0, axis=1)))
@@ -252,6 +265,9 @@ def measure_corner(points: ArrayLike, *, corner: ArrayLike | CornerSpec | None =
         raise InputError(f"expected points of shape (N, 2), got {p.shape}")
     if len(p) < 10:
         raise InputError(f"fewer than 10 points ({len(p)}): cannot measure a corner")
+    _check_coordinates(p)
+    if corner is not None:
+        _check_coordinates(np.asarray(corner, dtype=float).reshape(1, 2), "corner")
     ordering = order_points(p)
     p = p[ordering.index]
     if corner is None:
@@ -373,6 +389,9 @@ def find_corners(points: ArrayLike, *, tolerance_mm: float = 0.05, angle_deg: fl
     first guesses for :func:`measure_corner`, not measurements.
     """
     p = np.asarray(points, dtype=float)
+    if p.ndim != 2 or p.shape[1] != 2:
+        raise InputError(f"expected points of shape (N, 2), got {p.shape}")
+    _check_coordinates(p)
     if not ordered:
         from metro.points.order import order_points
 

@@ -33,6 +33,10 @@ from nesting.errors import InputError
 IMAGE_FORMATS = ("png", "tiff", "jpeg", "bmp")
 DEFAULT_MAX_PIXELS = 150_000_000
 """Default pixel limit (width x height): 150 Mpx, ~1 GB of working memory in the reader."""
+BYTES_PER_ALLOWED_PIXEL = 4
+"""Decoded-size budget: ``max_pixels * 4`` bytes (600 MB by default) for width x height x
+channels x bytes per sample, checked from the header; 8-bit grey, colour and RGBA fit at the
+pixel limit, 16-bit colour images need fewer pixels (or a higher ``max_pixels``)."""
 
 _MM_PER_INCH = 25.4
 
@@ -49,6 +53,8 @@ class ImageHeader:
         Image size in pixels (TIFF: the first page).
     bit_depth : int
         Bits per sample (8 or 16 for the images this reader accepts).
+    channels : int
+        Samples per pixel once decoded (1 grey, 3 colour or palette, 4 with alpha).
     dpi_x, dpi_y : float or None
         Resolution metadata in dots per inch when the file carries a physical unit
         (PNG ``pHYs`` in metres, JFIF in inches or cm, TIFF inch/cm, BMP pixels per metre);
@@ -59,6 +65,7 @@ class ImageHeader:
     width_px: int
     height_px: int
     bit_depth: int = 8
+    channels: int = 1
     dpi_x: float | None = None
     dpi_y: float | None = None
 
@@ -67,16 +74,23 @@ class ImageHeader:
         """``width_px * height_px``."""
         return self.width_px * self.height_px
 
+    @property
+    def decoded_bytes(self) -> int:
+        """Bytes of the decoded image: pixels x channels x bytes per sample."""
+        return self.pixels * self.channels * (2 if self.bit_depth > 8 else 1)
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe dict."""
         return {"format": self.format, "width_px": self.width_px, "height_px": self.height_px,
-                "bit_depth": self.bit_depth, "dpi_x": self.dpi_x, "dpi_y": self.dpi_y}
+                "bit_depth": self.bit_depth, "channels": self.channels, "dpi_x": self.dpi_x,
+                "dpi_y": self.dpi_y}
 
 
 def _png(data: bytes, name: str) -> ImageHeader:
     if len(data) < 33 or data[12:16] != b"IHDR":
         raise InputError(f"{name}: PNG without an IHDR chunk (truncated or damaged file)")
-    width, height, depth = struct.unpack(">IIB", data[16:25])
+    width, height, depth, colour = struct.unpack(">IIBB", data[16:26])
+    channels = {0: 1, 2: 3, 3: 3, 4: 4, 6: 4}.get(colour, 4)  # grey+alpha decodes as BGRA
     dpi_x = dpi_y = None
     pos = 8
     while pos + 8 <= len(data):
@@ -90,7 +104,7 @@ def _png(data: bytes, name: str) -> ImageHeader:
             break
         pos += 12 + length
     return ImageHeader(format="png", width_px=int(width), height_px=int(height),
-                       bit_depth=int(depth), dpi_x=dpi_x, dpi_y=dpi_y)
+                       bit_depth=int(depth), channels=channels, dpi_x=dpi_x, dpi_y=dpi_y)
 
 
 def _bmp(data: bytes, name: str) -> ImageHeader:
@@ -100,14 +114,15 @@ def _bmp(data: bytes, name: str) -> ImageHeader:
     if dib == 12:
         width, height, _planes, bits = struct.unpack("<HHHH", data[18:26])
         return ImageHeader(format="bmp", width_px=width, height_px=height,
-                           bit_depth=8 if bits >= 8 else bits)
+                           bit_depth=8 if bits >= 8 else bits, channels=4 if bits == 32 else 3)
     if len(data) < 46:
         raise InputError(f"{name}: BMP header truncated")
     width, height, _planes, bits = struct.unpack("<iiHH", data[18:30])
     ppm_x, ppm_y = struct.unpack("<ii", data[38:46])
     dpi = (ppm_x * 0.0254, ppm_y * 0.0254) if ppm_x > 0 and ppm_y > 0 else (None, None)
     return ImageHeader(format="bmp", width_px=abs(width), height_px=abs(height),
-                       bit_depth=8 if bits >= 8 else bits, dpi_x=dpi[0], dpi_y=dpi[1])
+                       bit_depth=8 if bits >= 8 else bits, channels=4 if bits == 32 else 3,
+                       dpi_x=dpi[0], dpi_y=dpi[1])
 
 
 _SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
@@ -137,8 +152,10 @@ def _jpeg(data: bytes, name: str) -> ImageHeader:
             if len(seg) < 5:
                 break
             depth, height, width = struct.unpack(">BHH", seg[:5])
+            components = seg[5] if len(seg) > 5 else 3
             return ImageHeader(format="jpeg", width_px=width, height_px=height,
-                               bit_depth=depth, dpi_x=dpi_x, dpi_y=dpi_y)
+                               bit_depth=depth, channels=1 if components == 1 else 3,
+                               dpi_x=dpi_x, dpi_y=dpi_y)
         elif marker == 0xD9:
             break
         pos += 2 + length
@@ -146,6 +163,9 @@ def _jpeg(data: bytes, name: str) -> ImageHeader:
 
 
 _TIFF_SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 8, 6: 1, 7: 1, 8: 2, 9: 4, 10: 8, 11: 4, 12: 8}
+_TIFF_USED = {256: "ImageWidth", 257: "ImageLength", 258: "BitsPerSample",
+              262: "PhotometricInterpretation", 277: "SamplesPerPixel", 282: "XResolution",
+              283: "YResolution", 296: "ResolutionUnit"}
 
 
 def _tiff(data: bytes, name: str) -> ImageHeader:
@@ -177,7 +197,11 @@ def _tiff(data: bytes, name: str) -> ImageHeader:
             vals = (num / den if den else 0.0,)
         else:
             continue
-        tags[tag] = vals[:n] if typ in (3, 4) else vals
+        vals = vals[:n] if typ in (3, 4) else vals
+        if tag in _TIFF_USED and (n == 0 or not vals):
+            raise InputError(f"{name}: TIFF tag {tag} ({_TIFF_USED[tag]}) in entry {k + 1} has "
+                             f"no value (count {n}); the file is damaged")
+        tags[tag] = vals
     if 256 not in tags or 257 not in tags:
         raise InputError(f"{name}: TIFF without ImageWidth/ImageLength tags")
     bits = int(tags.get(258, (1,))[0])
@@ -186,8 +210,10 @@ def _tiff(data: bytes, name: str) -> ImageHeader:
     if unit in (2, 3) and tags.get(282, (0,))[0] > 0 and tags.get(283, (0,))[0] > 0:
         f = 1.0 if unit == 2 else 2.54
         dpi_x, dpi_y = tags[282][0] * f, tags[283][0] * f
+    samples = int(tags.get(277, (1,))[0])
+    channels = 3 if int(tags.get(262, (1,))[0]) == 3 else (1 if samples <= 1 else max(samples, 3))
     return ImageHeader(format="tiff", width_px=int(tags[256][0]), height_px=int(tags[257][0]),
-                       bit_depth=bits, dpi_x=dpi_x, dpi_y=dpi_y)
+                       bit_depth=bits, channels=channels, dpi_x=dpi_x, dpi_y=dpi_y)
 
 
 def parse_header(data: bytes, *, name: str = "<bytes>") -> ImageHeader:
@@ -226,7 +252,9 @@ def read_header(path: str | os.PathLike) -> ImageHeader:
 
 
 def check_size(header: ImageHeader, max_pixels: int, *, name: str) -> None:
-    """Raise InputError when the image has more than ``max_pixels`` pixels (or none)."""
+    """Raise InputError when the image has more than ``max_pixels`` pixels (or none), or
+    when decoding it would take more than ``max_pixels *`` :data:`BYTES_PER_ALLOWED_PIXEL`
+    bytes (pixels x channels x bytes per sample)."""
     if header.width_px <= 0 or header.height_px <= 0:
         raise InputError(f"{name}: image has no pixels ({header.width_px}x{header.height_px})")
     if header.pixels > max_pixels:
@@ -234,6 +262,13 @@ def check_size(header: ImageHeader, max_pixels: int, *, name: str) -> None:
             f"{name}: image is {header.width_px}x{header.height_px} = {header.pixels} pixels, "
             f"more than the limit of {max_pixels}; downscale it or raise the limit "
             "(--max-pixels)")
+    limit = max_pixels * BYTES_PER_ALLOWED_PIXEL
+    if header.decoded_bytes > limit:
+        raise InputError(
+            f"{name}: image is {header.width_px}x{header.height_px} with {header.channels} "
+            f"channels of {header.bit_depth} bit = {header.decoded_bytes} bytes decoded, more "
+            f"than the limit of {limit} ({BYTES_PER_ALLOWED_PIXEL} bytes per allowed pixel); "
+            "save it as 8-bit or grey, downscale it, or raise the limit (--max-pixels)")
 
 
 def _darkest(bgr: NDArray[Any]) -> NDArray[Any]:
@@ -241,6 +276,16 @@ def _darkest(bgr: NDArray[Any]) -> NDArray[Any]:
 
     b, g, r = cv2.split(bgr)
     return cv2.min(cv2.min(b, g), r)
+
+
+def _grey_strip(img: NDArray[Any]) -> NDArray[Any]:
+    if img.shape[2] == 3:
+        return _darkest(np.ascontiguousarray(img))
+    full = 255 if img.dtype == np.uint8 else 65535
+    grey = _darkest(np.ascontiguousarray(img[:, :, :3])).astype(np.float32)
+    alpha = img[:, :, 3].astype(np.float32) / full
+    out = grey * alpha + full * (1.0 - alpha)
+    return np.round(out).astype(img.dtype)
 
 
 def to_grey(img: NDArray[Any]) -> NDArray[Any]:
@@ -262,19 +307,53 @@ def to_grey(img: NDArray[Any]) -> NDArray[Any]:
         return img
     if img.ndim == 3 and img.shape[2] == 1:
         return img[:, :, 0]
-    if img.ndim == 3 and img.shape[2] == 4:
-        full = 255 if img.dtype == np.uint8 else 65535
-        grey = _darkest(img[:, :, :3]).astype(np.float32)
-        alpha = img[:, :, 3].astype(np.float32) / full
-        out = grey * alpha + full * (1.0 - alpha)
-        return np.round(out).astype(img.dtype)
-    if img.ndim == 3 and img.shape[2] == 3:
-        return _darkest(img)
+    if img.ndim == 3 and img.shape[2] in (3, 4):
+        # in strips of rows: the temporaries stay small next to the decoded image
+        out = np.empty(img.shape[:2], img.dtype)
+        step = max(1, (1 << 22) // max(1, img.shape[1]))
+        for r in range(0, img.shape[0], step):
+            out[r:r + step] = _grey_strip(img[r:r + step])
+        return out
     raise InputError(f"unsupported image layout {img.shape}")
 
 
-def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
-              ) -> tuple[NDArray[Any], ImageHeader]:
+@dataclass(frozen=True, kw_only=True, eq=False)
+class DecodedImage:
+    """One grey channel, the header, and what the decoder reported while decoding.
+
+    ``decoder_messages`` holds the lines libpng, libtiff, libjpeg or OpenCV wrote on stderr
+    (caught, never shown): a corruption the decoder noticed and worked around.
+    """
+
+    grey: NDArray[Any]
+    header: ImageHeader
+    decoder_messages: tuple[str, ...] = ()
+
+
+def _decode_quietly(data: NDArray[Any], flags: int) -> tuple[Any, tuple[str, ...]]:
+    """``cv2.imdecode`` with file descriptor 2 redirected: the decoders' lines are returned."""
+    import sys
+    import tempfile
+
+    import cv2
+
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            img = cv2.imdecode(data, flags)
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        tmp.seek(0)
+        text = tmp.read(1 << 16).decode("utf-8", "replace")
+    lines = dict.fromkeys(" ".join(ln.split()) for ln in text.splitlines())
+    return img, tuple(ln for ln in lines if ln)
+
+
+def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
+                ) -> DecodedImage:
     """Check the header against ``max_pixels``, then decode one grey channel.
 
     Parameters
@@ -282,17 +361,21 @@ def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
     path : path-like
         PNG, TIFF (first page), JPEG or BMP file.
     max_pixels : int
-        Largest width x height accepted; larger images are refused before decoding.
+        Largest width x height accepted; larger images, or images whose decoded size is more
+        than ``max_pixels *`` :data:`BYTES_PER_ALLOWED_PIXEL` bytes, are refused before
+        decoding.
 
     Returns
     -------
-    grey : ndarray of uint8 or uint16, shape (rows, cols)
-    header : ImageHeader
+    DecodedImage
+        ``grey`` (uint8 or uint16, shape (rows, cols)), ``header`` and the decoder's
+        messages.
 
     Raises
     ------
     InputError
-        Unreadable or unknown file, too many pixels, or OpenCV cannot decode it.
+        Unreadable or unknown file, too large, or the decoder cannot decode it (its message
+        is in ours).
     """
     import cv2
 
@@ -300,9 +383,12 @@ def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
     header = read_header(path)
     check_size(header, max_pixels, name=name)
     data = np.fromfile(name, dtype=np.uint8)
-    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+    img, messages = _decode_quietly(data, cv2.IMREAD_UNCHANGED)
+    del data
     if img is None:
-        raise InputError(f"{name}: OpenCV could not decode this {header.format.upper()} file")
+        said = f" ({'; '.join(messages)})" if messages else ""
+        raise InputError(f"{name}: OpenCV could not decode this {header.format.upper()} "
+                         f"file{said}")
     if img.shape[0] != header.height_px or img.shape[1] != header.width_px:
         raise InputError(f"{name}: decoded size {img.shape[1]}x{img.shape[0]} differs from the "
                          f"header's {header.width_px}x{header.height_px}")
@@ -310,4 +396,21 @@ def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
         grey = to_grey(img)
     except InputError as exc:
         raise InputError(f"{name}: {exc}") from None
-    return grey, header
+    return DecodedImage(grey=grey, header=header, decoder_messages=messages)
+
+
+def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
+              ) -> tuple[NDArray[Any], ImageHeader]:
+    """:func:`decode_grey` as ``(grey, header)``; the decoder's messages are logged.
+
+    Raises
+    ------
+    InputError
+        As :func:`decode_grey`.
+    """
+    import logging
+
+    got = decode_grey(path, max_pixels=max_pixels)
+    for message in got.decoder_messages:
+        logging.getLogger(__name__).warning("%s: decoder reported: %s", os.fspath(path), message)
+    return got.grey, got.header

@@ -69,6 +69,7 @@ Example
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from typing import Any
@@ -79,7 +80,7 @@ from shapely.geometry import box
 
 from nesting.errors import InputError
 from nesting.plan import Plan, Problem, Sheet
-from nesting.read.imageio import DEFAULT_MAX_PIXELS, ImageHeader, check_size, read_grey
+from nesting.read.imageio import DEFAULT_MAX_PIXELS, ImageHeader, check_size, decode_grey
 from nesting.read.raster_geometry import _ignored, _parts, _region_polygon, _Transform
 from nesting.read.raster_mask import STYLES, prepare
 from nesting.read.raster_scale import _choose_scale, _scale_from_sheet, _sheet_size_px, parse_sheet
@@ -274,10 +275,16 @@ def read_plan_image(path: str | os.PathLike, *, px_per_mm: float | None = None,
     name = os.fspath(path)
     if not isinstance(max_pixels, int) or max_pixels <= 0:
         raise InputError(f"max_pixels: expected an integer > 0, got {max_pixels!r}")
-    grey, header = read_grey(path, max_pixels=max_pixels)
-    return plan_from_grey(grey, px_per_mm=px_per_mm, reference=reference, sheet_mm=sheet_mm,
-                          dpi_scale=dpi_scale, style=style, min_blob_mm2=min_blob_mm2,
-                          name=name, header=header)
+    decoded = decode_grey(path, max_pixels=max_pixels)
+    plan = plan_from_grey(decoded.grey, px_per_mm=px_per_mm, reference=reference,
+                          sheet_mm=sheet_mm, dpi_scale=dpi_scale, style=style,
+                          min_blob_mm2=min_blob_mm2, name=name, header=decoded.header)
+    if not decoded.decoder_messages:
+        return plan
+    said = tuple(Problem(code="decoder_warning", message=f"the image decoder reported: {m}; "
+                         "the file may be damaged and the result wrong (check the overlay)",
+                         where=name) for m in decoded.decoder_messages)
+    return dataclasses.replace(plan, problems=said + plan.problems)
 
 
 def plot_overlay(plan: Plan, *, ax: Any = None, image: Any = None) -> Any:

@@ -82,3 +82,33 @@ def test_pixel_limit_message_names_the_option(tmp_path):
     assert res.stderr == (f"nesting: error: {f}: image is 100000x100000 = 10000000000 "
                           "pixels, more than the limit of 1000000; downscale it or raise the "
                           "limit (--max-pixels)\n")
+
+
+@pytest.mark.parametrize("suffix", [".jpg", ".png"])
+def test_decoder_messages_are_ours(tmp_path, suffix):
+    # issue #18: libjpeg/libpng printed their own lines on stderr ("Corrupt JPEG data",
+    # "libpng error"); a flipped byte must be named by one line of ours
+    import subprocess
+    import sys
+
+    import cv2
+
+    from metro.resources import data_path
+
+    img = cv2.imread(str(data_path("samples/thesis-plan.png")), cv2.IMREAD_UNCHANGED)
+    path = tmp_path / f"plan{suffix}"
+    assert cv2.imwrite(str(path), img)
+    data = bytearray(path.read_bytes())
+    pos = len(data) - 10 if suffix == ".jpg" else data.find(b"IDAT") + 200
+    data[pos] ^= 0xFF
+    path.write_bytes(bytes(data))
+    from pathlib import Path
+
+    exe = Path(sys.executable).with_name("nesting")
+    res = subprocess.run([str(exe), "analyze", str(path),
+                          "--px-per-mm", "1.5"], capture_output=True, text=True, timeout=120)
+    lines = res.stderr.splitlines()
+    assert lines and all(line.startswith("nesting:") for line in lines), res.stderr
+    named = [line for line in lines if str(path) in line and "decod" in line]
+    assert named, res.stderr
+    assert res.returncode in (0, 3)

@@ -151,3 +151,24 @@ def test_corner_measures_are_invariant_under_rigid_motion(angle, dx, dy):
     for key in ("bisector_deviation_um", "inscribed_d4_deviation_um", "angle_deg"):
         assert getattr(b, key) == pytest.approx(getattr(a, key), abs=1e-4)
     assert b.rounding_radius_mm == pytest.approx(a.rounding_radius_mm, abs=1e-7)
+
+
+@pytest.mark.parametrize("value", [1e308, -1e308, float("inf"), float("nan"), 2e6])
+def test_extreme_coordinates_are_a_located_input_error(value):
+    # issue #18: 1e308 coordinates raised IndexError inside the fit (overflowing norms)
+    from metro.fit.corner import find_corners
+
+    t = np.linspace(0, 10, 50)
+    p = np.r_[np.c_[t[::-1], np.zeros(50)], np.c_[np.zeros(50), t][1:]]
+    p[17, 1] = value
+    with pytest.raises(InputError, match=r"point 18: coordinate .* outside ±1e\+06 mm"):
+        measure_corner(p)
+    with pytest.raises(InputError, match=r"point 18: "):
+        measure_corner(p, corner=(0, 0))
+    with pytest.raises(InputError, match=r"point 18: "):
+        find_corners(p)
+    big = np.r_[np.c_[t[::-1], np.zeros(50)], np.c_[np.zeros(50), t][1:]] * 1e307
+    with pytest.raises(InputError, match=r"point 1: "):
+        measure_corner(big)
+    with pytest.raises(InputError, match=r"corner: "):
+        measure_corner(p[:17], corner=(1e308, 0))

@@ -156,3 +156,70 @@ def test_header_agrees_with_opencv(tmp_path_factory, w, h, suffix):
     cv2.imwrite(str(path), np.zeros((h, w), np.uint8))
     head = read_header(path)
     assert (head.width_px, head.height_px) == (w, h)
+
+
+def _patch_tiff_entry(data: bytes, tag: int, *, count: int) -> bytes:
+    """Set the value count of ``tag`` in the first IFD of a little-endian TIFF."""
+    assert data[:2] == b"II"
+    (ifd,) = struct.unpack("<I", data[4:8])
+    (n,) = struct.unpack("<H", data[ifd:ifd + 2])
+    out = bytearray(data)
+    for k in range(n):
+        pos = ifd + 2 + 12 * k
+        if struct.unpack("<H", data[pos:pos + 2])[0] == tag:
+            out[pos + 4:pos + 8] = struct.pack("<I", count)
+            return bytes(out)
+    raise AssertionError(f"tag {tag} not found")
+
+
+@pytest.mark.parametrize("tag", [256, 257, 258, 277, 296])
+def test_tiff_zero_tag_count_is_an_input_error(tmp_path, tag):
+    # issue #18: a TIFF whose tag has a count of 0 raised IndexError (exit 70)
+    good = tmp_path / "good.tif"
+    cv2.imwrite(str(good), _ramp(), [cv2.IMWRITE_TIFF_XDPI, 300, cv2.IMWRITE_TIFF_YDPI, 300,
+                                     cv2.IMWRITE_TIFF_RESUNIT, 2])
+    bad = tmp_path / "zero.tif"
+    bad.write_bytes(_patch_tiff_entry(good.read_bytes(), tag, count=0))
+    with pytest.raises(InputError, match=rf"^{bad}: TIFF tag {tag} .*has no value"):
+        read_header(bad)
+
+
+def test_tiff_zero_entry_count_is_an_input_error(tmp_path):
+    good = tmp_path / "good.tif"
+    cv2.imwrite(str(good), _ramp())
+    data = bytearray(good.read_bytes())
+    (ifd,) = struct.unpack("<I", data[4:8])
+    data[ifd:ifd + 2] = b"\x00\x00"  # the IFD's entry count
+    bad = tmp_path / "empty.tif"
+    bad.write_bytes(bytes(data))
+    with pytest.raises(InputError, match=rf"^{bad}: TIFF without ImageWidth"):
+        read_grey(bad)
+
+
+def test_decoder_warning_is_returned_not_printed(tmp_path, capfd):
+    # issue #18: libjpeg printed "Corrupt JPEG data: ..." on stderr; it becomes our message
+    from nesting.read.imageio import decode_grey
+
+    path = tmp_path / "x.jpg"
+    cv2.imwrite(str(path), np.tile(_ramp(60, 80), (4, 4)))
+    data = bytearray(path.read_bytes())
+    data[-10] ^= 0xFF
+    path.write_bytes(bytes(data))
+    capfd.readouterr()
+    img = decode_grey(path)
+    out, err = capfd.readouterr()
+    assert err == "" and out == ""
+    assert img.grey.shape == (240, 320)
+    assert any("Corrupt JPEG data" in m for m in img.decoder_messages)
+
+
+def test_decoder_error_names_the_file(tmp_path, capfd):
+    path = tmp_path / "x.png"
+    cv2.imwrite(str(path), np.tile(_ramp(60, 80), (4, 4)))
+    data = bytearray(path.read_bytes())
+    data[data.find(b"IDAT") + 30] ^= 0xFF
+    path.write_bytes(bytes(data))
+    capfd.readouterr()
+    with pytest.raises(InputError, match=rf"^{path}: .*could not decode this PNG file"):
+        read_grey(path)
+    assert capfd.readouterr().err == ""
