@@ -6,8 +6,8 @@ chooses (``--port 0``; the address comes back through ``--scheduler-file``), wai
 bounded time for them, and kills them by process id in its teardown, whether the tests
 pass or not. The CLIs run against it and their numbers are compared with a serial run.
 
-``metro batch --scheduler`` (the shop-ready issue) does not exist yet: when it does, add
-its serial-vs-cluster comparison here, as for ``nesting batch``.
+``feeddrive tune``, ``nesting batch`` and ``metro batch`` each run on the cluster and are
+compared with their serial run.
 """
 
 import csv
@@ -132,6 +132,8 @@ def cluster(tmp_path_factory):
 def invoke(cli_module: str, args: list[str]):
     if cli_module == "feeddrive":
         from feeddrive.cli import cli
+    elif cli_module == "metro":
+        from metro.cli import cli
     else:
         from nesting.cli import cli
     return CliRunner().invoke(cli, args, obj=CliState(cli_module))
@@ -232,3 +234,24 @@ def test_worker_killed_mid_run(cluster, tmp_path):
     assert rows == _rows(serial.stdout)
     assert f"nesting: {n_files} of {n_files} plan(s) analysed" in stderr.decode()
     assert victim_addr not in cluster.client.scheduler_info()["workers"]
+
+
+def test_metro_batch_on_the_cluster_equals_serial(cluster, tmp_path):
+    # metro batch (issue 16) on the same cluster: five measured holes of known diameters
+    import numpy as np
+
+    from metro.samples import HoleSample
+
+    for i, d in enumerate((44.00, 44.01, 44.02, 44.03, 44.04), start=1):
+        s = HoleSample(diameter_mm=d, center_mm=(0.0, 0.0), radius_error_um=0.0, noise_um=0.5,
+                       lag_difference_ms=0.0, spike_um=0.0, angle_jitter_deg=0.0)
+        np.savetxt(tmp_path / f"part{i}.csv", s.points(), delimiter=",", fmt="%.6f")
+    (tmp_path / "broken.csv").write_text("hello\n", encoding="utf-8")
+    args = ["batch", str(tmp_path / "*.csv"), "--circle", "D44", "--diameter-tol-um", "50",
+            "--json"]
+    serial = invoke("metro", [*args, "--backend", "serial"])
+    dask = invoke("metro", [*args, "--scheduler", cluster.address])
+    assert serial.exit_code == dask.exit_code == 1, dask.output  # the broken file
+    a, b = json.loads(serial.stdout), json.loads(dask.stdout)
+    assert a["statistics"] == b["statistics"] and a["parts"] == b["parts"]
+    assert "Traceback" not in dask.stderr and "broken.csv" in dask.stderr
