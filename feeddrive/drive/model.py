@@ -299,6 +299,32 @@ def _dominant(poles: NDArray[np.complex128]) -> tuple[float, float]:
     return (float(-p.real / wn) if wn > 0 else math.nan), wn
 
 
+def _margins(loop: Any) -> tuple[float, float, float, float, float]:
+    """Gain margin, its dB, phase crossover, phase margin and gain crossover of ``loop``."""
+    import control
+
+    try:
+        gms, pms, _sms, wpcs, wgcs, _wms = control.stability_margins(loop, returnall=True)
+    except Exception as exc:  # noqa: BLE001 - python-control raises several kinds
+        raise ComputationError(f"stability margins failed: {exc}") from exc
+    gm, wpc = _smallest(gms, wpcs)
+    pm, wgc = _smallest(pms, wgcs)
+    gm_db = 20 * math.log10(gm) if math.isfinite(gm) and gm > 0 else math.inf
+    return gm, gm_db, wpc, pm, wgc
+
+
+def _responses(loop: Any, cl: Any, omega: NDArray[np.float64]) -> tuple[NDArray, NDArray,
+                                                                          NDArray]:
+    """Open-loop magnitude and unwrapped phase [deg], closed-loop magnitude at ``omega``."""
+    import control
+
+    resp = control.frequency_response(loop, omega)
+    mag = np.asarray(resp.magnitude, dtype=float).ravel()
+    phase = np.degrees(np.unwrap(np.asarray(resp.phase, dtype=float).ravel()))
+    cl_mag = np.asarray(control.frequency_response(cl, omega).magnitude, dtype=float).ravel()
+    return mag, phase, cl_mag
+
+
 def analyze(model: DriveModel) -> LoopAnalysis:
     """Analyse the position loop of ``model`` with python-control.
 
@@ -327,20 +353,11 @@ def analyze(model: DriveModel) -> LoopAnalysis:
     poles = np.sort_complex(np.asarray(cl.poles(), dtype=complex))
     stable = bool(np.all(poles.real < 0))
     zeta, wn = _dominant(poles)
-    try:
-        gms, pms, _sms, wpcs, wgcs, _wms = control.stability_margins(loop, returnall=True)
-    except Exception as exc:  # noqa: BLE001 - python-control raises several kinds
-        raise ComputationError(f"stability margins failed: {exc}") from exc
-    gm, wpc = _smallest(gms, wpcs)
-    pm, wgc = _smallest(pms, wgcs)
-    gm_db = 20 * math.log10(gm) if math.isfinite(gm) and gm > 0 else math.inf
+    gm, gm_db, wpc, pm, wgc = _margins(loop)
 
     scale = max(wn if math.isfinite(wn) else 1.0, 1.0)
     omega = np.logspace(math.log10(scale) - 3, math.log10(scale) + 2.5, 600)
-    resp = control.frequency_response(loop, omega)
-    mag = np.asarray(resp.magnitude, dtype=float).ravel()
-    phase = np.degrees(np.unwrap(np.asarray(resp.phase, dtype=float).ravel()))
-    cl_mag = np.asarray(control.frequency_response(cl, omega).magnitude, dtype=float).ravel()
+    mag, phase, cl_mag = _responses(loop, cl, omega)
 
     if stable:
         bw = float(control.bandwidth(cl))
@@ -395,20 +412,11 @@ def _sampled_figures(model: DriveModel) -> LoopAnalysis:
         sp = np.sort_complex(np.log(zp.astype(complex)) / ts)
     zp = zp[np.argsort(np.abs(zp))[::-1]]
     zeta, wn = _dominant(sp[np.isfinite(sp)])
-    try:
-        gms, pms, _sms, wpcs, wgcs, _wms = control.stability_margins(loop, returnall=True)
-    except Exception as exc:  # noqa: BLE001 - python-control raises several kinds
-        raise ComputationError(f"stability margins failed: {exc}") from exc
-    gm, wpc = _smallest(gms, wpcs)
-    pm, wgc = _smallest(pms, wgcs)
-    gm_db = 20 * math.log10(gm) if math.isfinite(gm) and gm > 0 else math.inf
+    gm, gm_db, wpc, pm, wgc = _margins(loop)
     nyquist = math.pi / ts
     scale = max(wn if math.isfinite(wn) else 1.0, 1.0)
     omega = np.logspace(math.log10(scale) - 3, math.log10(nyquist * 0.999), 600)
-    resp = control.frequency_response(loop, omega)
-    mag = np.asarray(resp.magnitude, dtype=float).ravel()
-    phase = np.degrees(np.unwrap(np.asarray(resp.phase, dtype=float).ravel()))
-    cl_mag = np.asarray(control.frequency_response(cl, omega).magnitude, dtype=float).ravel()
+    mag, phase, cl_mag = _responses(loop, cl, omega)
     if stable:
         slowest = float(np.max(np.abs(zp)))
         n = int(min(max(12.0 / max(-math.log(slowest), 1e-9), 50), 20000))
