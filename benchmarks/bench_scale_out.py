@@ -23,9 +23,8 @@ import argparse
 import time
 
 import numpy as np
+from bench_tune import sweep  # the same sweep as the serial benchmark (run from benchmarks/)
 
-from feeddrive.machine.params import load_machine
-from feeddrive.tune.objective import TuneTest, build_problem
 from feeddrive.tune.search import evaluate_sets
 from metro.executor import DaskExecutor
 
@@ -49,14 +48,8 @@ def main() -> None:
     ap.add_argument("--chunk", type=int, default=256)
     args = ap.parse_args()
 
-    machine = load_machine("mazak-stx48")
-    test = TuneTest(kind="circle", radius_mm=22.0, feed_mm_min=2000.0)
-    problem = build_problem(machine, (test,), kv_min_per_s=20.0)
-    rng = np.random.default_rng(1234)
+    _machine, problem, sets = sweep(args.sets)
     n = args.sets
-    sets = np.column_stack([rng.uniform(20, 200, n), rng.uniform(20, 200, n),
-                            rng.uniform(0, 0.003, n), rng.uniform(0, 0.003, n),
-                            rng.uniform(0, 100, n), rng.uniform(0, 100, n)])
     n_chunks = -(-n // args.chunk)
 
     t1, ev1 = _sweep(problem, sets, args.chunk, 1)

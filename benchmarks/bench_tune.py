@@ -31,6 +31,20 @@ from feeddrive.tune.objective import TuneTest, build_problem
 from feeddrive.tune.search import evaluate_sets
 from metro.executor import make_executor
 
+#: the benchmark's test
+CIRCLE = TuneTest(kind="circle", radius_mm=22.0, feed_mm_min=2000.0)
+
+
+def sweep(n: int):  # noqa: ANN201 - (Machine, problem, (n, 6) sets)
+    """The benchmark's sweep: n random (Kv, Td, ff %) sets per axis on the circle test."""
+    machine = load_machine("mazak-stx48")
+    problem = build_problem(machine, (CIRCLE,), kv_min_per_s=20.0)
+    rng = np.random.default_rng(1234)
+    sets = np.column_stack([rng.uniform(20, 200, n), rng.uniform(20, 200, n),
+                            rng.uniform(0, 0.003, n), rng.uniform(0, 0.003, n),
+                            rng.uniform(0, 100, n), rng.uniform(0, 100, n)])
+    return machine, problem, sets
+
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -41,14 +55,8 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=None)
     args = ap.parse_args()
 
-    machine = load_machine("mazak-stx48")
-    test = TuneTest(kind="circle", radius_mm=22.0, feed_mm_min=2000.0)
-    problem = build_problem(machine, (test,), kv_min_per_s=20.0)
-    rng = np.random.default_rng(1234)
+    machine, problem, sets = sweep(args.sets)
     n = args.sets
-    sets = np.column_stack([rng.uniform(20, 200, n), rng.uniform(20, 200, n),
-                            rng.uniform(0, 0.003, n), rng.uniform(0, 0.003, n),
-                            rng.uniform(0, 100, n), rng.uniform(0, 100, n)])
     ref = problem.references[0]
     k = ref.position_mm.shape[1]
 
@@ -60,7 +68,7 @@ def main() -> None:
         res = simulate(problem.drives(sets[i:i + 1]), ref.position_mm,
                        velocity_mm_s=ref.velocity_mm_s, ts_s=problem.ts_s, on_diverge="mark")
         pos = res.position_mm[0][:, ref.measured]
-        single.append(np.max(np.abs(np.hypot(pos[0], pos[1]) - test.radius_mm)) * 1000.0)
+        single.append(np.max(np.abs(np.hypot(pos[0], pos[1]) - CIRCLE.radius_mm)) * 1000.0)
     t_single = (time.perf_counter() - t0) / m
 
     # the sweep, chunked
