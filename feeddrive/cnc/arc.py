@@ -23,7 +23,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from feeddrive.cnc.points import _point, _rotate
+from feeddrive.cnc.points import _point, _rotate, trusted
 from feeddrive.errors import InputError
 
 DIRECTIONS = ("ccw", "cw")
@@ -146,6 +146,20 @@ class Arc:
             direction=direction,
             source_line=source_line,
         )
+
+    @classmethod
+    def trusted_from_centre(cls, start_mm: tuple[float, float], end_mm: tuple[float, float],
+                            centre_mm: tuple[float, float], radius_mm: float, direction: str,
+                            source_line: int | None) -> Arc:
+        """:meth:`from_centre` for values checked already (the reader's hot path): points
+        that are tuples of finite floats, ``radius_mm`` the start's distance from the centre
+        (> 0), the end on the circle within the reader's tolerance, a valid direction."""
+        s, e, c = start_mm, end_mm, centre_mm
+        a0 = math.atan2(s[1] - c[1], s[0] - c[0])
+        a1 = a0 if s == e else math.atan2(e[1] - c[1], e[0] - c[0])
+        return trusted(cls, {"centre_mm": c, "radius_mm": radius_mm, "start_angle_rad": a0,
+                             "end_angle_rad": a1, "direction": direction,
+                             "source_line": source_line})
 
     @classmethod
     def from_radius(

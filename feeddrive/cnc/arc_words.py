@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 
+from feeddrive.cnc.limits import MAX_COORDINATE_MM
 from feeddrive.cnc.path import Arc, Line
 from feeddrive.cnc.tokens import Block
 
@@ -31,21 +32,21 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         arcw.pop("K")
         motion.ignored("K (G17 arc)", b.line)
     if "R" in arcw and ("I" in arcw or "J" in arcw):
-        raise modal.err(b, arcw["R"][1].pos, "R together with I/J; give one arc form")
+        raise modal.err(b, _pos(b, arcw, "R"), "R together with I/J; give one arc form")
     full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
     if "R" in arcw:
-        v, w = arcw["R"]
+        v = arcw["R"][0]
         r = modal.mm(v)
         if full:
-            raise modal.err(b, w.pos, "R-form arc with end point = start point (a full "
-                            "circle) is undefined; use I/J")
+            raise modal.err(b, _pos(b, arcw, "R"), "R-form arc with end point = start "
+                            "point (a full circle) is undefined; use I/J")
         if r == 0:
-            raise modal.err(b, w.pos, "R0 is not a radius")
+            raise modal.err(b, _pos(b, arcw, "R"), "R0 is not a radius")
         half = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) / 2
         if abs(r) < half:
             if half - abs(r) > tol:
-                raise modal.err(b, w.pos, f"R{v:g}: |R| = {abs(r):.6g} mm is smaller than "
-                                f"half the chord ({half:.6g} mm)")
+                raise modal.err(b, _pos(b, arcw, "R"), f"R{v:g}: |R| = {abs(r):.6g} mm is "
+                                f"smaller than half the chord ({half:.6g} mm)")
             motion.warn("arc-radius", f"R is {half - abs(r):.3g} mm short of half the chord: "
                         "taken as a half circle", b.line)
             r = math.copysign(half, r)
@@ -62,10 +63,13 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
     else:  # G90.1: absolute centre in program coordinates
         off = modal.offset()
         c = (base[0] if i is None else i + off[0], base[1] if j is None else j + off[1])
-    pos = (arcw.get("I") or arcw.get("J"))[1].pos
+    ij = "I" if "I" in arcw else "J"
+    if not (abs(c[0]) <= MAX_COORDINATE_MM and abs(c[1]) <= MAX_COORDINATE_MM):
+        raise modal.err(b, _pos(b, arcw, ij), f"arc centre at X {c[0]:g} Y {c[1]:g} mm: "
+                        "beyond 1000 m, not a machine coordinate; check I/J and the units")
     r0 = math.hypot(p0[0] - c[0], p0[1] - c[1])
     if r0 <= 1e-9:
-        raise modal.err(b, pos, "arc centre at the start point (radius 0)")
+        raise modal.err(b, _pos(b, arcw, ij), "arc centre at the start point (radius 0)")
     if full:
         a0 = math.atan2(p0[1] - c[1], p0[0] - c[0])
         circle = Arc(centre_mm=c, radius_mm=r0, start_angle_rad=a0, end_angle_rad=a0,
@@ -73,19 +77,25 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         return [circle] * turns
     r1 = math.hypot(p1[0] - c[0], p1[1] - c[1])
     if abs(r1 - r0) > tol:
-        raise modal.err(b, pos, f"arc end point is {r1:.6g} mm from the centre, the start "
-                        f"point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm > {tol:g} mm); "
-                        "check I/J and G90.1/G91.1")
-    arc = Arc.from_centre(start_mm=p0, end_mm=p1, centre_mm=c, direction=direction,
-                          radius_tol_mm=tol + 1e-9, source_line=b.line)
+        raise modal.err(b, _pos(b, arcw, ij), f"arc end point is {r1:.6g} mm from the "
+                        f"centre, the start point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm"
+                        f" > {tol:g} mm); check I/J and G90.1/G91.1")
+    arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
     segs = _with_turns(arc, turns, b.line)
     gap = math.dist(arc.end_mm, p1)
     if gap > 1e-9:
         motion.warn("arc-radius", "arc end point off its circle (up to "
-                    f"{abs(r1 - r0) * 1e3:.3g} um): closed by a chord to the programmed end "
+                    f"{abs(r1 - r0) * 1e3:.3g} µm): closed by a chord to the programmed end "
                     "(the controller cuts a spiral)", b.line)
         segs.append(Line(start_mm=arc.end_mm, end_mm=p1, source_line=b.line))
     return segs
+
+
+def _pos(b: Block, arcw: dict, letter: str) -> int:
+    """Index of the word ``letter`` in the block's code, for messages (the fast path of
+    :mod:`feeddrive.cnc.plain` passes no words)."""
+    w = arcw[letter][1]
+    return w.pos if w is not None else next(x.pos for x in b.words if x.letter == letter)
 
 
 def _with_turns(arc: Arc, turns: int, line: int) -> list[Arc]:

@@ -81,7 +81,7 @@ def detect_dialect(blocks) -> tuple[str, str]:  # noqa: ANN001 - sequence of tok
         if b.controller is not None:
             note("grbl", f"controller line {b.controller!r} at line {b.line}")
             continue
-        if not b.code:
+        if not b.code or b.plain is not None:  # a plain motion block: no dialect's own words
             continue
         if b.oword is not None:
             note("linuxcnc", f"o-word 'o{b.oword.label} {b.oword.keyword}' at line {b.line}")
@@ -192,6 +192,10 @@ def detect_beam(blocks) -> tuple[BeamRule, str]:  # noqa: ANN001 - sequence of t
     z_below = None
     for b in blocks:
         if not b.code or b.controller is not None:
+            continue
+        if b.plain is not None:  # no M words: only its Z counts
+            if z_below is None and b.plain.get("Z", 0.0) < 0:
+                z_below = b.line
             continue
         letters = {w.letter: w for w in b.words}
         for w in b.words:

@@ -62,7 +62,10 @@ class FlowIndex:
         for i, b in enumerate(blocks):
             if b.program_number is not None and b.program_number not in self.programs:
                 self.programs[b.program_number] = i
-            if b.words and b.words[0].letter == "N":
+            if b.plain is not None:
+                if "N" in b.plain:
+                    self.n_numbers.setdefault(int(b.plain["N"]), i)
+            elif b.words and b.words[0].letter == "N":
                 n = int(b.words[0].constant or 0)
                 self.n_numbers.setdefault(n, i)
             if b.fanuc is not None:

@@ -86,7 +86,8 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
             if _evaluate(b.fanuc.condition, lookup, b, source) == 0:
                 pc += 1
                 continue
-        if not dialect.parameters and (b.assignments or "[" in b.code or _has_expressions(b)):
+        if not dialect.parameters and b.plain is None and (
+                b.assignments or "[" in b.code or _has_expressions(b)):
             raise _dialect_err(source, b, "parameters and expressions", dialect, "linuxcnc")
         jump = modal.block(b)
         if modal.ended:

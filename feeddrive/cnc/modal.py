@@ -16,19 +16,16 @@ from collections.abc import Mapping
 
 from feeddrive.cnc import parameters as P
 from feeddrive.cnc.dialect import BeamRule, Dialect
+from feeddrive.cnc.limits import MIN_FEED, MM_PER_INCH
 from feeddrive.cnc.modal_words import Words
 from feeddrive.cnc.motion import Motion
 from feeddrive.cnc.parameters import Parameters
+from feeddrive.cnc.plain import run_plain
 from feeddrive.cnc.tokens import Block, Word
 from feeddrive.errors import InputError
 
 __all__ = ["Modal", "MM_PER_INCH"]
 
-MM_PER_INCH = 25.4
-#: smallest feed taken as a feed (program units/min); limits of a coordinate and a dwell
-MIN_FEED = 1e-3
-MAX_COORDINATE_MM = 1e6
-MAX_DWELL_S = 86400.0
 
 # G codes by modal group (LinuxCNC manual, "Modal groups"); Fanuc's G9 and G52 added.
 _G_GROUP = {
@@ -187,6 +184,8 @@ class Modal(Words):
 
     # ---------------------------------------------------------------- one block
     def block(self, b: Block) -> tuple | None:
+        if b.plain is not None and run_plain(self, b):
+            return None
         if b.controller is not None:
             key = "grbl $ line" if b.controller.startswith("$") else f"grbl {b.controller!r}"
             self.ignore(key, b)

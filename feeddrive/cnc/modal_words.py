@@ -9,6 +9,7 @@ G65 argument specification I); Marlin "G4" (P ms, S s).
 
 from __future__ import annotations
 
+from feeddrive.cnc.limits import MAX_DWELL_S
 from feeddrive.cnc.tokens import Block
 
 __all__ = ["Words"]
@@ -83,7 +84,7 @@ class Words:
         if v < 0:
             raise self.err(b, w.pos, f"G4 {k}{v:g}: dwell must be >= 0")
         seconds = v / 1000.0 if (k == "P" and self.dwell_p_units == "ms") else v
-        if seconds > 86400.0:
+        if seconds > MAX_DWELL_S:
             raise self.err(b, w.pos, f"G4 {k}{v:g}: a dwell of {seconds:.6g} s is longer "
                            "than a day; check the number and its unit (--dwell-p-units)")
         if k == "P" and self.dwell_p_note:

@@ -13,7 +13,9 @@ from __future__ import annotations
 import math
 
 from feeddrive.cnc.arc_words import arc_from_words
+from feeddrive.cnc.limits import MAX_COORDINATE_MM
 from feeddrive.cnc.path import Line
+from feeddrive.cnc.points import trusted
 from feeddrive.cnc.program import Dwell, Move, Problem, element_extent
 from feeddrive.cnc.tokens import Block
 
@@ -104,12 +106,13 @@ class Motion:
                           offset_mm=(off[0], off[1]), comp_radius_mm=self.comp_radius)
             self.span.append(("move", seg, fields, end_mm))
             return
-        self.items.append(Move(segment=seg, feed_mm_min=feed, rapid=rapid, beam_on=beam,
-                               exact_stop=exact or exact_once,
-                               tolerance_mm=None if exact else modal.tolerance_mm,
-                               power=modal.power, line=line, n_number=n_number,
-                               z_mm=self.position[2] if self.z_given else None,
-                               offset_mm=(off[0], off[1]), comp_radius_mm=0.0))
+        self.items.append(trusted(Move, {  # the fields as the reader checked them
+            "segment": seg, "feed_mm_min": feed, "rapid": rapid, "beam_on": beam,
+            "exact_stop": exact or exact_once,
+            "tolerance_mm": None if exact else modal.tolerance_mm, "power": modal.power,
+            "line": line, "n_number": n_number,
+            "z_mm": self.position[2] if self.z_given else None,
+            "offset_mm": (off[0], off[1]), "comp_radius_mm": 0.0}))
         if self.travel is not None:
             self._check_travel(seg, line)
         self.tool = seg.end_mm
@@ -208,7 +211,7 @@ class Motion:
                 target[i] = modal.mm(v) + off[i]
         if "Z" in axes:
             self.z_given = True
-        if max(abs(target[0]), abs(target[1]), abs(target[2])) > 1e6:
+        if max(abs(target[0]), abs(target[1]), abs(target[2])) > MAX_COORDINATE_MM:
             k, (v, w) = next(iter(axes.items()))
             raise modal.err(b, w.pos, f"{k}{v:g}: a position beyond 1000 m is not a machine "
                             "coordinate; check the number and the units (G20/G21)")
@@ -218,7 +221,7 @@ class Motion:
             raise modal.err(b, w.pos, f"{w.letter} word with {code}; arc words need G2/G3")
         feed = modal.feed
         if not rapid and not feed:
-            w = gs["motion"][1] if "motion" in gs else next(iter(axes.values()))[1]
+            w = gs["motion"][1] if "motion" in gs else next(iter({**axes, **arcw}.values()))[1]
             raise modal.err(b, w.pos, f"{code} with no feed rate: give F (mm/min or inch/min)"
                             " before the first feed move")
         # in a compensated span the programmed path is kept; the tool path comes at G40

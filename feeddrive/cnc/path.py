@@ -48,7 +48,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from feeddrive.cnc.arc import Arc  # re-exported for feeddrive.cnc.gcode
-from feeddrive.cnc.points import _point, _rotate
+from feeddrive.cnc.points import _point, _rotate, trusted
 from feeddrive.errors import InputError
 
 
@@ -80,6 +80,14 @@ class Line:
             raise InputError(f"Line: zero-length segment at {self.start_mm}")
 
     kind = "line"
+
+    @classmethod
+    def trusted(cls, start_mm: tuple[float, float], end_mm: tuple[float, float],
+                source_line: int | None) -> Line:
+        """The line between two distinct points that are tuples of finite floats already
+        (the reader's hot path: no checks, see :func:`~feeddrive.cnc.points.trusted`)."""
+        return trusted(cls, {"start_mm": start_mm, "end_mm": end_mm,
+                             "source_line": source_line})
 
     @property
     def length_mm(self) -> float:

@@ -30,6 +30,15 @@ def _point(value: object, name: str) -> tuple[float, float]:
     return (float(arr[0]), float(arr[1]))
 
 
+def trusted(cls: type, fields: dict) -> object:
+    """An instance of the frozen dataclass ``cls`` holding ``fields`` (every field), made
+    without its ``__init__`` and checks: for the G-code reader's hot path, whose values are
+    checked before (millions of records; the checks would double the reading time)."""
+    obj = object.__new__(cls)
+    obj.__dict__.update(fields)
+    return obj
+
+
 def _rotate(p: tuple[float, float], angle_rad: float, origin: ArrayLike) -> tuple[float, float]:
     ox, oy = _point(origin, "origin_mm")
     c, s = math.cos(angle_rad), math.sin(angle_rad)

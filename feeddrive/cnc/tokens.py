@@ -35,9 +35,11 @@ _CONTROLLER = re.compile(r"\$(?:\$|[A-Z#]|\d+=|$)|[?!~]$")
 _CHECKSUM = re.compile(r"\*\d+$")
 _MESSAGE_M = re.compile(r"(?:N\d+)?M11[78](?!\d)")
 _LETTERS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZ$")
-#: a block of plain words (no parameters, expressions, statements): read by one regex
-_SIMPLE = re.compile(r"(?:[A-NP-Z$][+-]?(?:\d+\.?\d*|\.\d+))+")
+#: a word of a block of plain words (no parameters, expressions, statements): one regex
 _SIMPLE_WORD = re.compile(r"([A-NP-Z$])([+-]?(?:\d+\.?\d*|\.\d+))")
+#: the letters of a plain motion block (:attr:`Block.plain`) and its G codes
+_PLAIN_LETTERS = frozenset("NGXYZIJRF")
+_PLAIN_G = (0.0, 1.0, 2.0, 3.0)
 
 
 class Word:
@@ -81,26 +83,58 @@ class FanucStatement:
     pos: int
 
 
-@dataclasses.dataclass(kw_only=True, slots=True)
 class Block:
     """One tokenized source line (see the module docstring).
 
     ``code`` is the line without comments and blanks, upper case: the text the ``pos``
     indices of words refer to; :meth:`column` maps them back to the source line.
+
+    ``plain`` is set for the common block of CAM output, a *plain motion block*: constant
+    words of the letters N, G (0-3), X, Y, Z, I, J, R and F only, each at most once. It maps
+    each letter to its value, and the modal machine runs such a block on its fast path
+    (:mod:`feeddrive.cnc.plain`). Its :attr:`words` are made when first asked for. (A plain
+    slotted class: programs have millions of blocks.)
     """
 
-    line: int
-    raw: str
-    code: str = ""
-    words: tuple[Word, ...] = ()
-    assignments: tuple[tuple[Param, Node, int], ...] = ()
-    oword: OWord | None = None
-    fanuc: FanucStatement | None = None
-    comments: tuple[str, ...] = ()
-    percent: bool = False
-    block_delete: bool = False
-    controller: str | None = None
-    program_number: int | None = None
+    __slots__ = ("line", "raw", "code", "_words", "_pairs", "plain", "assignments", "oword",
+                 "fanuc", "comments", "percent", "block_delete", "controller",
+                 "program_number")
+
+    def __init__(self, *, line: int, raw: str, code: str = "", words: tuple[Word, ...] = (),
+                 assignments: tuple[tuple[Param, Node, int], ...] = (),
+                 oword: OWord | None = None, fanuc: FanucStatement | None = None,
+                 comments: tuple[str, ...] = (), percent: bool = False,
+                 block_delete: bool = False, controller: str | None = None,
+                 program_number: int | None = None) -> None:
+        self.line, self.raw, self.code = line, raw, code
+        self._words, self._pairs, self.plain = words, None, None
+        self.assignments, self.oword, self.fanuc = assignments, oword, fanuc
+        self.comments, self.percent, self.block_delete = comments, percent, block_delete
+        self.controller, self.program_number = controller, program_number
+
+    @classmethod
+    def plain_block(cls, line: int, raw: str, code: str, pairs: list[tuple[str, str]],
+                    values: dict[str, float]) -> Block:
+        """A plain motion block (see the class docstring): ``pairs`` are the (letter,
+        number text) of its words in order, ``values`` the letters' values."""
+        b = cls.__new__(cls)
+        b.line, b.raw, b.code = line, raw, code
+        b._words, b._pairs, b.plain = None, pairs, values
+        b.assignments, b.oword, b.fanuc, b.comments = (), None, None, ()
+        b.percent = b.block_delete = False
+        b.controller = b.program_number = None
+        return b
+
+    @property
+    def words(self) -> tuple[Word, ...]:
+        """The block's words in order."""
+        words = self._words
+        if words is None:
+            words = self._words = _words(self._pairs)
+        return words
+
+    def __repr__(self) -> str:
+        return f"Block(line={self.line}, code={self.code!r})"
 
     @property
     def empty(self) -> bool:
@@ -126,6 +160,15 @@ class Block:
                     return i + 1
             i += 1
         return max(1, n)
+
+
+def _words(pairs: list[tuple[str, str]]) -> tuple[Word, ...]:
+    out = []
+    at = 0  # the code is exactly its words: each starts where the last one ended
+    for letter, number in pairs:
+        out.append(Word(letter, float(number), at))
+        at += 1 + len(number)
+    return tuple(out)
 
 
 def _where(source: str, line: int, column: int | None) -> str:
@@ -182,19 +225,27 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
     raw = text.rstrip("\r\n") if text.endswith(("\r", "\n")) else text
     if "(" not in raw and ";" not in raw and ")" not in raw:  # the common case: fast path
         code = raw.replace(" ", "").replace("\t", "").upper()
-        if code and _SIMPLE.fullmatch(code) and not code.startswith(
-                ("NIF", "NWHILE", "NGOTO", "NEND")):
-            words = []
-            at = 0  # the code is exactly its words: each starts where the last one ended
-            for letter, number in _SIMPLE_WORD.findall(code):
-                words.append(Word(letter, float(number), at))
-                at += 1 + len(number)
-            if len(code) > 300 and not all(math.isfinite(w.value) for w in words):
-                b = Block(line=line, raw=raw, code=code)
-                w = next(w for w in words if not math.isfinite(w.value))
-                raise InputError(f"{_where(source, line, b.column(w.pos))}: {w.letter} has more "
-                                 "digits than a float can hold")
-            return Block(line=line, raw=raw, code=code, words=tuple(words))
+        pairs = _SIMPLE_WORD.findall(code) if code else None
+        if pairs:
+            values = {}
+            covered = len(pairs)
+            for letter, number in pairs:
+                values[letter] = float(number)
+                covered += len(number)
+            # the words cover the code: nothing else is on the line (no gap between them)
+            if covered == len(code) and not code.startswith(("NIF", "NWHILE", "NGOTO",
+                                                              "NEND")):
+                if len(code) > 300 and not all(math.isfinite(v) for v in values.values()):
+                    b = Block(line=line, raw=raw, code=code)
+                    letter = next(k for k, v in values.items() if not math.isfinite(v))
+                    w = next(w for w in _words(pairs) if w.letter == letter)
+                    raise InputError(f"{_where(source, line, b.column(w.pos))}: {w.letter} has "
+                                     "more digits than a float can hold")
+                if len(values) == len(pairs) and _PLAIN_LETTERS.issuperset(values) and \
+                        values.get("G", 0.0) in _PLAIN_G and ("N" not in values
+                                                              or pairs[0][0] == "N"):
+                    return Block.plain_block(line, raw, code, pairs, values)
+                return Block(line=line, raw=raw, code=code, words=_words(pairs))
     stripped, comments = _strip(raw, source, line)
     code = stripped.upper()
     if not code:

@@ -1,0 +1,103 @@
+"""The fast path of the modal machine: plain motion blocks straight to moves.
+
+Nine blocks in ten of CAM output are plain motion blocks (:attr:`~feeddrive.cnc.tokens.Block.plain`:
+constant N, G0-G3, X, Y, Z, I, J, R and F words, each at most once), such as
+``G1 X40.538 Y97.8251`` or ``G3 X38.6741 Y100.845 I-0.4953 J0.0682``. :func:`run_plain` runs
+such a block as :meth:`Modal.block <feeddrive.cnc.modal.Modal.block>` would, without its
+general dispatch over every modal group, and builds the same records through the same
+:class:`~feeddrive.cnc.motion.Motion` (beam rule, travel check, arcs of
+:mod:`feeddrive.cnc.arc_words`).
+
+It runs a block only in the common state (units known, G94 feed, no cutter compensation,
+G17), and only when the block is valid and moves or sets the feed plainly; everything else,
+errors and warnings included, is left to the general path by returning False before any
+state has changed. ``tests/feeddrive/cnc/test_plain.py`` checks that both paths give equal
+records, warnings and state on random programs.
+"""
+
+from __future__ import annotations
+
+import math
+
+from feeddrive.cnc.arc_words import arc_from_words
+from feeddrive.cnc.limits import MAX_COORDINATE_MM, MIN_FEED, MM_PER_INCH
+from feeddrive.cnc.path import Line
+
+__all__ = ["run_plain"]
+
+_G = {0.0: "G0", 1.0: "G1", 2.0: "G2", 3.0: "G3"}
+
+
+def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports this module)
+    """Run the plain motion block ``b`` on ``modal``; False (nothing changed) when the
+    general path must run it."""
+    mo = modal.mo
+    inch = modal.inch
+    if inch is None or modal.inverse_time or mo.comp_side is not None:
+        return False
+    v = b.plain
+    g = v.get("G")
+    code = _G[g] if g is not None else modal.motion_code
+    f = v.get("F")
+    if f is not None:
+        if f < 0 or 0 < f < MIN_FEED:
+            return False
+        feed = f * MM_PER_INCH if inch else f
+    else:
+        feed = modal.feed
+    x, y, z = v.get("X"), v.get("Y"), v.get("Z")
+    if x is None and y is None and z is None:
+        if "I" in v or "J" in v or "R" in v:
+            return False
+        modal.feed = feed
+        if g is not None:
+            modal.motion_code = code
+        return True
+    if code is None:
+        return False
+    arc = code == "G2" or code == "G3"
+    if arc:
+        if modal.plane != "G17":
+            return False
+    elif "I" in v or "J" in v or "R" in v:
+        return False
+    rapid = code == "G0"
+    if not rapid and not feed:
+        return False
+    unit = MM_PER_INCH if inch else 1.0
+    pos = mo.position
+    if modal.incremental:
+        tx = pos[0] if x is None else pos[0] + x * unit
+        ty = pos[1] if y is None else pos[1] + y * unit
+        tz = pos[2] if z is None else pos[2] + z * unit
+    else:
+        off = modal.offset()
+        tx = pos[0] if x is None else x * unit + off[0]
+        ty = pos[1] if y is None else y * unit + off[1]
+        tz = pos[2] if z is None else z * unit + off[2]
+    if max(abs(tx), abs(ty), abs(tz)) > MAX_COORDINATE_MM:
+        return False
+    # the block runs here: from now on as the general path does
+    modal.feed = feed
+    modal.motion_code = code
+    if z is not None:
+        mo.z_given = True
+    start = mo.tool
+    end = (tx, ty)
+    if arc:
+        arcw = {k: (v[k], None) for k in ("I", "J", "R") if k in v}
+        segs = arc_from_words(modal, b, code, start, end, pos, arcw, 1, mo.arc_tol, mo)
+    else:
+        if math.hypot(tx - start[0], ty - start[1]) <= 1e-9:
+            mo.position = [tx, ty, tz]
+            if x is not None or y is not None:
+                mo.warn("zero-length", "zero-length XY moves dropped", b.line)
+            return True
+        segs = (Line.trusted(start, end, b.line),)
+    mo.position = [tx, ty, tz]
+    n = v.get("N")
+    n_number = None if n is None else int(n)
+    for seg in segs:
+        mo._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=feed or 0.0,
+                 exact_once=False)
+    return True
