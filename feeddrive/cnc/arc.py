@@ -23,7 +23,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from feeddrive.cnc.points import _point, _rotate, trusted
+from feeddrive.cnc.points import _point, _rotate, slot_setters
 from feeddrive.errors import InputError
 
 DIRECTIONS = ("ccw", "cw")
@@ -49,7 +49,7 @@ def _check_direction(direction: str) -> str:
     return direction
 
 
-@dataclass(frozen=True, kw_only=True)
+@dataclass(frozen=True, kw_only=True, slots=True)
 class Arc:
     """A circular arc about ``centre_mm`` (G2 = ``"cw"``, G3 = ``"ccw"``).
 
@@ -157,9 +157,15 @@ class Arc:
         s, e, c = start_mm, end_mm, centre_mm
         a0 = math.atan2(s[1] - c[1], s[0] - c[0])
         a1 = a0 if s == e else math.atan2(e[1] - c[1], e[0] - c[0])
-        return trusted(cls, {"centre_mm": c, "radius_mm": radius_mm, "start_angle_rad": a0,
-                             "end_angle_rad": a1, "direction": direction,
-                             "source_line": source_line})
+        arc = object.__new__(cls)
+        set_c, set_r, set_a0, set_a1, set_dir, set_line = _ARC_SLOTS
+        set_c(arc, c)
+        set_r(arc, radius_mm)
+        set_a0(arc, a0)
+        set_a1(arc, a1)
+        set_dir(arc, direction)
+        set_line(arc, source_line)
+        return arc
 
     @classmethod
     def from_radius(
@@ -315,3 +321,7 @@ class Arc:
             "length_mm": self.length_mm,
             "source_line": self.source_line,
         }
+
+
+_ARC_SLOTS = slot_setters(Arc, ("centre_mm", "radius_mm", "start_angle_rad", "end_angle_rad",
+                                "direction", "source_line"))

@@ -82,12 +82,13 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
                         f" > {tol:g} mm); check I/J and G90.1/G91.1")
     arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
     segs = _with_turns(arc, turns, b.line)
-    gap = math.dist(arc.end_mm, p1)
-    if gap > 1e-9:
-        motion.warn("arc-radius", "arc end point off its circle (up to "
-                    f"{abs(r1 - r0) * 1e3:.3g} µm): closed by a chord to the programmed end "
-                    "(the controller cuts a spiral)", b.line)
-        segs.append(Line(start_mm=arc.end_mm, end_mm=p1, source_line=b.line))
+    arc_end = arc.end_mm
+    if math.dist(arc_end, p1) > 1e-9:
+        if not motion.repeated("arc-radius"):
+            motion.warn("arc-radius", "arc end point off its circle (up to "
+                        f"{abs(r1 - r0) * 1e3:.3g} µm): closed by a chord to the programmed "
+                        "end (the controller cuts a spiral)", b.line)
+        segs.append(Line.trusted(arc_end, p1, b.line))
     return segs
 
 

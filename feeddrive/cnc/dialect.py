@@ -194,7 +194,8 @@ def detect_beam(blocks) -> tuple[BeamRule, str]:  # noqa: ANN001 - sequence of t
         if not b.code or b.controller is not None:
             continue
         if b.plain is not None:  # no M words: only its Z counts
-            if z_below is None and b.plain.get("Z", 0.0) < 0:
+            z = b.plain[4]
+            if z_below is None and z is not None and z < 0:
                 z_below = b.line
             continue
         letters = {w.letter: w for w in b.words}

@@ -63,8 +63,8 @@ class FlowIndex:
             if b.program_number is not None and b.program_number not in self.programs:
                 self.programs[b.program_number] = i
             if b.plain is not None:
-                if "N" in b.plain:
-                    self.n_numbers.setdefault(int(b.plain["N"]), i)
+                if b.plain[0] is not None:  # its N
+                    self.n_numbers.setdefault(int(b.plain[0]), i)
             elif b.words and b.words[0].letter == "N":
                 n = int(b.words[0].constant or 0)
                 self.n_numbers.setdefault(n, i)

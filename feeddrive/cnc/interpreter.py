@@ -16,6 +16,7 @@ from feeddrive.cnc.dialect import Dialect
 from feeddrive.cnc.flow import FlowIndex
 from feeddrive.cnc.modal import Modal
 from feeddrive.cnc.parameters import Parameters
+from feeddrive.cnc.plain import run_plain
 from feeddrive.cnc.tokens import Block, FanucStatement, OWord
 from feeddrive.errors import InputError
 
@@ -62,6 +63,9 @@ def run_blocks(blocks: Sequence[Block], modal: Modal, *, dialect: Dialect, sourc
             raise InputError(f"{source} line {b.line}: more than {max_blocks} blocks executed "
                              "- an endless loop? (check the loop's condition)")
         params.line = b.line
+        if b.plain is not None and run_plain(modal, b):  # the common block: its fast path
+            pc += 1
+            continue
         if b.percent:
             if seen_percent and percent_open:
                 modal.end(b, "%")

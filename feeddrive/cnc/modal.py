@@ -20,7 +20,6 @@ from feeddrive.cnc.limits import MIN_FEED, MM_PER_INCH
 from feeddrive.cnc.modal_words import Words
 from feeddrive.cnc.motion import Motion
 from feeddrive.cnc.parameters import Parameters
-from feeddrive.cnc.plain import run_plain
 from feeddrive.cnc.tokens import Block, Word
 from feeddrive.errors import InputError
 
@@ -184,8 +183,6 @@ class Modal(Words):
 
     # ---------------------------------------------------------------- one block
     def block(self, b: Block) -> tuple | None:
-        if b.plain is not None and run_plain(self, b):
-            return None
         if b.controller is not None:
             key = "grbl $ line" if b.controller.startswith("$") else f"grbl {b.controller!r}"
             self.ignore(key, b)

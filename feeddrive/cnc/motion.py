@@ -15,7 +15,6 @@ import math
 from feeddrive.cnc.arc_words import arc_from_words
 from feeddrive.cnc.limits import MAX_COORDINATE_MM
 from feeddrive.cnc.path import Line
-from feeddrive.cnc.points import trusted
 from feeddrive.cnc.program import Dwell, Move, Problem, element_extent
 from feeddrive.cnc.tokens import Block
 
@@ -52,6 +51,15 @@ class Motion:
             self.problems[code] = [message, line, column, 1]
         else:
             entry[3] += 1
+
+    def repeated(self, code: str) -> bool:
+        """Count one more of the warning ``code`` if it was given before (then True): hot
+        paths call this first and format a new warning's message only when it is new."""
+        entry = self.problems.get(code)
+        if entry is None:
+            return False
+        entry[3] += 1
+        return True
 
     def ignored(self, key: str, line: int) -> None:
         entry = self.ignored_words.get(key)
@@ -106,13 +114,10 @@ class Motion:
                           offset_mm=(off[0], off[1]), comp_radius_mm=self.comp_radius)
             self.span.append(("move", seg, fields, end_mm))
             return
-        self.items.append(trusted(Move, {  # the fields as the reader checked them
-            "segment": seg, "feed_mm_min": feed, "rapid": rapid, "beam_on": beam,
-            "exact_stop": exact or exact_once,
-            "tolerance_mm": None if exact else modal.tolerance_mm, "power": modal.power,
-            "line": line, "n_number": n_number,
-            "z_mm": self.position[2] if self.z_given else None,
-            "offset_mm": (off[0], off[1]), "comp_radius_mm": 0.0}))
+        self.items.append(Move.trusted(  # the fields as the reader checked them
+            seg, feed, rapid, beam, exact or exact_once, None if exact else modal.tolerance_mm,
+            modal.power, line, n_number, self.position[2] if self.z_given else None,
+            (off[0], off[1]), 0.0))
         if self.travel is not None:
             self._check_travel(seg, line)
         self.tool = seg.end_mm

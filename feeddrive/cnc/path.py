@@ -48,11 +48,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from feeddrive.cnc.arc import Arc  # re-exported for feeddrive.cnc.gcode
-from feeddrive.cnc.points import _point, _rotate, trusted
+from feeddrive.cnc.points import _point, _rotate, slot_setters
 from feeddrive.errors import InputError
 
 
-@dataclass(frozen=True, kw_only=True)
+@dataclass(frozen=True, kw_only=True, slots=True)
 class Line:
     """A straight segment from ``start_mm`` to ``end_mm`` (G0/G1).
 
@@ -85,9 +85,13 @@ class Line:
     def trusted(cls, start_mm: tuple[float, float], end_mm: tuple[float, float],
                 source_line: int | None) -> Line:
         """The line between two distinct points that are tuples of finite floats already
-        (the reader's hot path: no checks, see :func:`~feeddrive.cnc.points.trusted`)."""
-        return trusted(cls, {"start_mm": start_mm, "end_mm": end_mm,
-                             "source_line": source_line})
+        (the reader's hot path: no checks, see :func:`~feeddrive.cnc.points.slot_setters`)."""
+        line = object.__new__(cls)
+        set_start, set_end, set_line = _LINE_SLOTS
+        set_start(line, start_mm)
+        set_end(line, end_mm)
+        set_line(line, source_line)
+        return line
 
     @property
     def length_mm(self) -> float:
@@ -145,6 +149,9 @@ class Line:
 
 
 Element = Union[Line, Arc]  # noqa: UP007 - a runtime alias usable in isinstance()
+
+
+_LINE_SLOTS = slot_setters(Line, ("start_mm", "end_mm", "source_line"))
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -3,8 +3,9 @@
 Nine blocks in ten of CAM output are plain motion blocks (:attr:`~feeddrive.cnc.tokens.Block.plain`:
 constant N, G0-G3, X, Y, Z, I, J, R and F words, each at most once), such as
 ``G1 X40.538 Y97.8251`` or ``G3 X38.6741 Y100.845 I-0.4953 J0.0682``. :func:`run_plain` runs
-such a block as :meth:`Modal.block <feeddrive.cnc.modal.Modal.block>` would, without its
-general dispatch over every modal group, and builds the same records through the same
+such a block as :meth:`Modal.block <feeddrive.cnc.modal.Modal.block>` would (the program
+driver, :mod:`feeddrive.cnc.interpreter`, tries it first), without its general dispatch
+over every modal group, and builds the same records through the same
 :class:`~feeddrive.cnc.motion.Motion` (beam rule, travel check, arcs of
 :mod:`feeddrive.cnc.arc_words`).
 
@@ -28,26 +29,24 @@ __all__ = ["run_plain"]
 _G = {0.0: "G0", 1.0: "G1", 2.0: "G2", 3.0: "G3"}
 
 
-def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports this module)
+def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
     """Run the plain motion block ``b`` on ``modal``; False (nothing changed) when the
     general path must run it."""
     mo = modal.mo
     inch = modal.inch
     if inch is None or modal.inverse_time or mo.comp_side is not None:
         return False
-    v = b.plain
-    g = v.get("G")
+    n, g, x, y, z, i, j, r, f = b.plain
     code = _G[g] if g is not None else modal.motion_code
-    f = v.get("F")
     if f is not None:
         if f < 0 or 0 < f < MIN_FEED:
             return False
         feed = f * MM_PER_INCH if inch else f
     else:
         feed = modal.feed
-    x, y, z = v.get("X"), v.get("Y"), v.get("Z")
+    arc_words = i is not None or j is not None or r is not None
     if x is None and y is None and z is None:
-        if "I" in v or "J" in v or "R" in v:
+        if arc_words:
             return False
         modal.feed = feed
         if g is not None:
@@ -59,7 +58,7 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports t
     if arc:
         if modal.plane != "G17":
             return False
-    elif "I" in v or "J" in v or "R" in v:
+    elif arc_words:
         return False
     rapid = code == "G0"
     if not rapid and not feed:
@@ -75,7 +74,8 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports t
         tx = pos[0] if x is None else x * unit + off[0]
         ty = pos[1] if y is None else y * unit + off[1]
         tz = pos[2] if z is None else z * unit + off[2]
-    if max(abs(tx), abs(ty), abs(tz)) > MAX_COORDINATE_MM:
+    if not (-MAX_COORDINATE_MM <= tx <= MAX_COORDINATE_MM and -MAX_COORDINATE_MM <= ty
+            <= MAX_COORDINATE_MM and -MAX_COORDINATE_MM <= tz <= MAX_COORDINATE_MM):
         return False
     # the block runs here: from now on as the general path does
     modal.feed = feed
@@ -85,7 +85,13 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports t
     start = mo.tool
     end = (tx, ty)
     if arc:
-        arcw = {k: (v[k], None) for k in ("I", "J", "R") if k in v}
+        arcw = {}
+        if i is not None:
+            arcw["I"] = (i, None)
+        if j is not None:
+            arcw["J"] = (j, None)
+        if r is not None:
+            arcw["R"] = (r, None)
         segs = arc_from_words(modal, b, code, start, end, pos, arcw, 1, mo.arc_tol, mo)
     else:
         if math.hypot(tx - start[0], ty - start[1]) <= 1e-9:
@@ -95,7 +101,6 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - Modal, Block (modal imports t
             return True
         segs = (Line.trusted(start, end, b.line),)
     mo.position = [tx, ty, tz]
-    n = v.get("N")
     n_number = None if n is None else int(n)
     for seg in segs:
         mo._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=feed or 0.0,

@@ -30,13 +30,12 @@ def _point(value: object, name: str) -> tuple[float, float]:
     return (float(arr[0]), float(arr[1]))
 
 
-def trusted(cls: type, fields: dict) -> object:
-    """An instance of the frozen dataclass ``cls`` holding ``fields`` (every field), made
-    without its ``__init__`` and checks: for the G-code reader's hot path, whose values are
-    checked before (millions of records; the checks would double the reading time)."""
-    obj = object.__new__(cls)
-    obj.__dict__.update(fields)
-    return obj
+def slot_setters(cls: type, names: tuple[str, ...]) -> tuple:
+    """The setters of the slots ``names`` of the frozen slotted dataclass ``cls``: to build
+    a record without its ``__init__`` and checks, for the G-code reader's hot path, whose
+    values are checked before (millions of records: the checks and the frozen ``__init__``
+    would double the reading time). Every field must be set."""
+    return tuple(cls.__dict__[name].__set__ for name in names)
 
 
 def _rotate(p: tuple[float, float], angle_rad: float, origin: ArrayLike) -> tuple[float, float]:

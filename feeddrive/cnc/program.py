@@ -12,6 +12,7 @@ import math
 from collections.abc import Sequence
 
 from feeddrive.cnc.path import Arc, Line
+from feeddrive.cnc.points import slot_setters
 
 __all__ = ["Dwell", "Move", "Problem", "Program", "element_extent"]
 
@@ -61,7 +62,7 @@ class Problem:
                 "column": self.column, "source": self.source, "count": self.count}
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True)
+@dataclasses.dataclass(frozen=True, kw_only=True, slots=True)
 class Move:
     """One XY move of the program: a path element and how it is travelled.
 
@@ -110,6 +111,29 @@ class Move:
     offset_mm: tuple[float, float] = (0.0, 0.0)
     comp_radius_mm: float = 0.0
 
+    @classmethod
+    def trusted(cls, segment: Line | Arc, feed_mm_min: float, rapid: bool, beam_on: bool,
+                exact_stop: bool, tolerance_mm: float | None, power: float | None, line: int,
+                n_number: int | None, z_mm: float | None, offset_mm: tuple[float, float],
+                comp_radius_mm: float) -> Move:
+        """A move from the reader's checked values, every field in order, without the
+        frozen ``__init__`` (the hot path: see :func:`~feeddrive.cnc.points.slot_setters`)."""
+        m = object.__new__(cls)
+        s = _MOVE_SLOTS
+        s[0](m, segment)
+        s[1](m, feed_mm_min)
+        s[2](m, rapid)
+        s[3](m, beam_on)
+        s[4](m, exact_stop)
+        s[5](m, tolerance_mm)
+        s[6](m, power)
+        s[7](m, line)
+        s[8](m, n_number)
+        s[9](m, z_mm)
+        s[10](m, offset_mm)
+        s[11](m, comp_radius_mm)
+        return m
+
     @property
     def length_mm(self) -> float:
         """Length of the XY path element [mm]."""
@@ -127,6 +151,9 @@ class Move:
                 "tolerance_mm": self.tolerance_mm, "power": self.power, "line": self.line,
                 "n_number": self.n_number, "z_mm": self.z_mm,
                 "offset_mm": list(self.offset_mm), "comp_radius_mm": self.comp_radius_mm}
+
+
+_MOVE_SLOTS = slot_setters(Move, tuple(f.name for f in dataclasses.fields(Move)))
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)

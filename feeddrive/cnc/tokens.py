@@ -37,9 +37,14 @@ _MESSAGE_M = re.compile(r"(?:N\d+)?M11[78](?!\d)")
 _LETTERS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZ$")
 #: a word of a block of plain words (no parameters, expressions, statements): one regex
 _SIMPLE_WORD = re.compile(r"([A-NP-Z$])([+-]?(?:\d+\.?\d*|\.\d+))")
-#: the letters of a plain motion block (:attr:`Block.plain`) and its G codes
-_PLAIN_LETTERS = frozenset("NGXYZIJRF")
+#: the letters of a plain motion block, in the order of :attr:`Block.plain`, and its G codes
+PLAIN_LETTERS = "NGXYZIJRF"
+_PLAIN_SET = frozenset(PLAIN_LETTERS)
 _PLAIN_G = (0.0, 1.0, 2.0, 3.0)
+_NUMBER = r"([+-]?(?:\d+\.?\d*|\.\d+))"
+#: a plain motion block with its words in the usual order (N G X Y Z I J R F): one match
+_PLAIN_BLOCK = re.compile(r"(?:N(\d+))?(?:G(0*[0-3](?:\.0*)?))?"
+                          + "".join(f"(?:{k}{_NUMBER})?" for k in PLAIN_LETTERS[2:]))
 
 
 class Word:
@@ -90,13 +95,14 @@ class Block:
     indices of words refer to; :meth:`column` maps them back to the source line.
 
     ``plain`` is set for the common block of CAM output, a *plain motion block*: constant
-    words of the letters N, G (0-3), X, Y, Z, I, J, R and F only, each at most once. It maps
-    each letter to its value, and the modal machine runs such a block on its fast path
+    words of the letters N, G (0-3), X, Y, Z, I, J, R and F only, each at most once, N
+    first. It holds their values in the order of :data:`PLAIN_LETTERS` (None for a letter
+    not given), and the program driver runs such a block on its fast path
     (:mod:`feeddrive.cnc.plain`). Its :attr:`words` are made when first asked for. (A plain
     slotted class: programs have millions of blocks.)
     """
 
-    __slots__ = ("line", "raw", "code", "_words", "_pairs", "plain", "assignments", "oword",
+    __slots__ = ("line", "raw", "code", "_words", "plain", "assignments", "oword",
                  "fanuc", "comments", "percent", "block_delete", "controller",
                  "program_number")
 
@@ -107,19 +113,17 @@ class Block:
                  block_delete: bool = False, controller: str | None = None,
                  program_number: int | None = None) -> None:
         self.line, self.raw, self.code = line, raw, code
-        self._words, self._pairs, self.plain = words, None, None
+        self._words, self.plain = words, None
         self.assignments, self.oword, self.fanuc = assignments, oword, fanuc
         self.comments, self.percent, self.block_delete = comments, percent, block_delete
         self.controller, self.program_number = controller, program_number
 
     @classmethod
-    def plain_block(cls, line: int, raw: str, code: str, pairs: list[tuple[str, str]],
-                    values: dict[str, float]) -> Block:
-        """A plain motion block (see the class docstring): ``pairs`` are the (letter,
-        number text) of its words in order, ``values`` the letters' values."""
+    def plain_block(cls, line: int, raw: str, code: str, values: tuple) -> Block:
+        """A plain motion block (see the class docstring) with its ``values``."""
         b = cls.__new__(cls)
         b.line, b.raw, b.code = line, raw, code
-        b._words, b._pairs, b.plain = None, pairs, values
+        b._words, b.plain = None, values
         b.assignments, b.oword, b.fanuc, b.comments = (), None, None, ()
         b.percent = b.block_delete = False
         b.controller = b.program_number = None
@@ -130,7 +134,7 @@ class Block:
         """The block's words in order."""
         words = self._words
         if words is None:
-            words = self._words = _words(self._pairs)
+            words = self._words = _words(_SIMPLE_WORD.findall(self.code))
         return words
 
     def __repr__(self) -> str:
@@ -225,6 +229,13 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
     raw = text.rstrip("\r\n") if text.endswith(("\r", "\n")) else text
     if "(" not in raw and ";" not in raw and ")" not in raw:  # the common case: fast path
         code = raw.replace(" ", "").replace("\t", "").upper()
+        m = _PLAIN_BLOCK.fullmatch(code) if code and len(code) <= 300 else None
+        if m:  # numbers of at most 300 digits: finite
+            n, g, x, y, z, i, j, r, f = m.groups()
+            return Block.plain_block(line, raw, code, (
+                n and float(n), g and float(g), x and float(x), y and float(y),
+                z and float(z), i and float(i), j and float(j), r and float(r),
+                f and float(f)))
         pairs = _SIMPLE_WORD.findall(code) if code else None
         if pairs:
             values = {}
@@ -241,10 +252,11 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
                     w = next(w for w in _words(pairs) if w.letter == letter)
                     raise InputError(f"{_where(source, line, b.column(w.pos))}: {w.letter} has "
                                      "more digits than a float can hold")
-                if len(values) == len(pairs) and _PLAIN_LETTERS.issuperset(values) and \
+                if len(values) == len(pairs) and _PLAIN_SET.issuperset(values) and \
                         values.get("G", 0.0) in _PLAIN_G and ("N" not in values
                                                               or pairs[0][0] == "N"):
-                    return Block.plain_block(line, raw, code, pairs, values)
+                    return Block.plain_block(line, raw, code,
+                                             tuple(values.get(k) for k in PLAIN_LETTERS))
                 return Block(line=line, raw=raw, code=code, words=_words(pairs))
     stripped, comments = _strip(raw, source, line)
     code = stripped.upper()

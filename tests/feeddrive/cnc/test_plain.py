@@ -13,9 +13,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import feeddrive.cnc.modal as modal_module
+import feeddrive.cnc.interpreter as interpreter
 from feeddrive.cnc.gcode import parse_gcode
-from feeddrive.cnc.tokens import tokenize_line
+from feeddrive.cnc.tokens import PLAIN_LETTERS, tokenize_line
 from feeddrive.errors import InputError
 
 CORPUS = Path(__file__).resolve().parents[2] / "data" / "gcode" / "programs"
@@ -36,7 +36,7 @@ def outcome(text: str, **options):
 def both(text: str, **options):
     fast = outcome(text, **options)
     with pytest.MonkeyPatch.context() as m:
-        m.setattr(modal_module, "run_plain", lambda modal, b: False)
+        m.setattr(interpreter, "run_plain", lambda modal, b: False)
         general = outcome(text, **options)
     return fast, general
 
@@ -45,11 +45,17 @@ def both(text: str, **options):
 
 @pytest.mark.parametrize("line", ["G1 X40.538 Y97.8251", "G3 X38.6741 Y100.845 I-0.4953 J0.0682",
                                   "N10 G0 X1 Y2 Z3", "F800.0", "x1 y2", "G02 X1 Y1 R5",
-                                  "G1 F300.0 Z-1.0", "N5"])
+                                  "G1 F300.0 Z-1.0", "N5", "G01.0 X1", "N7 F100 X1 G1",
+                                  "G3 I-1 X2 J0"])
 def test_plain_blocks(line):
     b = tokenize_line(line)
     assert b.plain is not None
-    assert {w.letter: w.value for w in b.words} == b.plain
+    given = {k: v for k, v in zip(PLAIN_LETTERS, b.plain, strict=True) if v is not None}
+    assert {w.letter: w.value for w in b.words} == given
+    # the words, made later from the code, are those of the general tokenizer
+    general = tokenize_line(line + " (comment)")
+    assert [(w.letter, w.value, w.pos) for w in b.words] == [
+        (w.letter, w.value, w.pos) for w in general.words]
 
 
 @pytest.mark.parametrize("line", ["G1 X1 X2", "G1 G0 X1", "G4 P1", "G90 X1", "M3 S100",
@@ -187,7 +193,7 @@ def test_the_fast_path_takes_the_common_blocks():
     """Not a speed test: that the fast path is taken at all (else the equality above would
     hold trivially). Counted on a CamBam program of the corpus."""
     calls = {"plain": 0, "taken": 0}
-    real = modal_module.run_plain
+    real = interpreter.run_plain
 
     def counting(modal, b):
         calls["plain"] += 1
@@ -197,7 +203,7 @@ def test_the_fast_path_takes_the_common_blocks():
 
     text = (CORPUS / "cambam_gates_combined.nc").read_text()
     with pytest.MonkeyPatch.context() as m:
-        m.setattr(modal_module, "run_plain", counting)
+        m.setattr(interpreter, "run_plain", counting)
         parse_gcode(text)
     n_lines = text.count("\n")
     assert calls["taken"] > 0.9 * n_lines
