@@ -46,7 +46,7 @@ def _umask() -> int:
     return mask
 
 
-def _chmod_default(path: str | os.PathLike, *, folder: bool = False) -> None:
+def chmod_default(path: str | os.PathLike, *, folder: bool = False) -> None:
     """Give a ``mkstemp``/``mkdtemp`` file (0600) or folder (0700) the usual umask mode."""
     os.chmod(path, (0o777 if folder else 0o666) & ~_umask())
 
@@ -168,7 +168,7 @@ def atomic_write(path: str | os.PathLike, data: str | bytes, *, exclusive: bool 
         text_args = {} if mode == "wb" else {"encoding": "utf-8", "newline": ""}
         with os.fdopen(fd, mode, **text_args) as fh:
             fh.write(data)
-        _chmod_default(tmp)
+        chmod_default(tmp)
         if exclusive:
             try:
                 rename_exclusive(tmp, path)
@@ -215,7 +215,7 @@ def report_folder(out_dir: str | os.PathLike, *, overwrite: bool = False) -> Ite
     except OSError as exc:
         raise _named(exc, out_dir) from None
     try:
-        _chmod_default(tmp, folder=True)
+        chmod_default(tmp, folder=True)
         yield tmp
         _finish_folder(tmp, target, out_dir, overwrite=overwrite)
     except BaseException:
@@ -259,7 +259,7 @@ def save_figure(fig: Any, path: str | os.PathLike, *, dpi: int = 150) -> Path:
     os.close(fd)
     try:
         fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
-        _chmod_default(tmp)
+        chmod_default(tmp)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -35,7 +35,7 @@ import logging
 import os
 import pkgutil
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -346,6 +346,15 @@ def run(group: click.Group, prog: str) -> None:
     group.main(prog_name=prog, obj=CliState(prog))
 
 
+def batch_exit_code(failed: Iterable[int], *, verdict_failed: bool = False) -> int:
+    """The exit code of a batch command at its end, one rule for ``metro batch`` and
+    ``nesting batch``: the most severe code of the items that failed (3 input, 4
+    computation, 70 internal), else 1 when an item ran but failed its verdict (out of
+    tolerance), else 0. The batch goes on past every failed item first."""
+    codes = list(failed)
+    return max(codes) if codes else (EXIT_VERDICT if verdict_failed else 0)
+
+
 # ----------------------------------------------------------------------------- options
 
 def json_option(func: Callable) -> Callable:
@@ -361,6 +370,37 @@ def out_options(func: Callable) -> Callable:
     return click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path),
                         default=None,
                         help="Write the report (Markdown, JSON, plots) to this folder.")(func)
+
+
+def pdf_options(*, machine: bool = True) -> Callable[[Callable], Callable]:
+    """``--pdf`` (needs ``--out``) and the PDF header's ``--part``, ``--operator`` and, with
+    ``machine``, ``--machine``: the complete report to sign and file
+    (:func:`metro.report.pdf.write_pdf_document`). Check the pairing with
+    :func:`check_pdf_target`."""
+
+    def decorate(func: Callable) -> Callable:
+        if machine:
+            func = click.option("--machine", default="", metavar="NAME",
+                                help="Machine for the PDF header (default: a line to fill "
+                                     "in).")(func)
+        func = click.option("--operator", default="", metavar="NAME",
+                            help="Operator for the PDF header (default: a line to fill "
+                                 "in).")(func)
+        func = click.option("--part", "part_name", default=None, metavar="NAME",
+                            help="Part name or number for the PDF header (default: the "
+                                 "file's name).")(func)
+        return click.option("--pdf", is_flag=True,
+                            help="Also write report.pdf (needs --out): the complete report to "
+                                 "sign and file (header, tables, verdict, then the "
+                                 "plots).")(func)
+
+    return decorate
+
+
+def check_pdf_target(pdf: bool, out_dir: Path | None) -> None:
+    """``--pdf`` without ``--out``: a usage error (exit 2)."""
+    if pdf and out_dir is None:
+        raise click.UsageError("--pdf needs --out DIR")
 
 
 def executor_options(default: str = "auto") -> Callable[[Callable], Callable]:

@@ -71,6 +71,30 @@ def echo_json(payload: dict[str, Any], *, schema: str, units: dict[str, str]) ->
     click.echo(json_document(payload, schema=schema, units=units), nl=False)
 
 
+# ----------------------------------------------------------------------------- numbers
+
+def fmt_number(value: float | None, *, resolution: float, digits: int = 4) -> str:
+    """``value`` with ``digits`` significant digits (trailing zeros dropped, like ``g``), in
+    fixed point and never finer than ``resolution``: below half of it, ``0`` (float
+    round-off of an exact zero prints as 0, not as ``4.89e-16``). None or non-finite: ``-``.
+
+    >>> fmt_number(4.89e-16, resolution=1e-3), fmt_number(-245.04, resolution=1e-3)
+    ('0', '-245')
+    >>> fmt_number(-3.277e-05, resolution=1e-6), fmt_number(12345.6, resolution=1e-3)
+    ('-0.000033', '12346')
+    """
+    if value is None or not math.isfinite(value):
+        return "-"
+    if abs(value) < resolution / 2:
+        return "0"
+    finest = max(0, -math.floor(math.log10(resolution)))
+    decimals = max(0, min(finest, digits - 1 - math.floor(math.log10(abs(value)))))
+    text = f"{value:.{decimals}f}"
+    if "." in text:
+        text = text.rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "0") else text
+
+
 # ----------------------------------------------------------------------------- output
 
 class ReportWriter:

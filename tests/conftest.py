@@ -31,3 +31,30 @@ def _close_figures():
     import matplotlib.pyplot as plt
 
     plt.close("all")
+
+
+def _pdf_text(path):
+    """The text of a PDF written by matplotlib with the core fonts (metro.report.pdf): every
+    string shown by Tj in the (zlib-compressed) content streams, one string a line, page by
+    page. No PDF library needed; a test-only reader of what the toolkit writes."""
+    import re
+    import zlib
+
+    data = path.read_bytes()
+    pages = []
+    for stream in re.findall(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S):
+        try:
+            content = zlib.decompress(stream)
+        except zlib.error:
+            continue
+        strings = re.findall(rb"\(((?:\\.|[^\\)])*)\)\s*Tj", content)
+        if strings:
+            text = [re.sub(rb"\\(.)", rb"\1", s).decode("latin-1") for s in strings]
+            pages.append("\n".join(text))
+    return pages
+
+
+@pytest.fixture
+def pdf_text():
+    """``pdf_text(path)``: the pages' text of a PDF report, one shown string a line."""
+    return _pdf_text

@@ -12,6 +12,14 @@ linked in, nothing written into the repository). ``after: COMMAND`` (repeatable,
 separated by ``;``) runs a command of the guide first in the same folder, e.g. the
 ``feeddrive study circle --out ...`` whose ``predicted.csv`` the block reads. A block that
 is not meant to run is fenced as ```text (output) or ```pycon (an interactive session).
+
+Every shell example (```bash/```sh lines, ```console lines after ``$ ``) runs too, as a user
+runs it after cloning: each block in its own temporary folder that looks like the clone's
+root (its top-level entries linked in), one ``bash -c`` per command, in order. A command
+exits 0 unless its comment says ``# exit N``, or the example shows the code (``echo $?``
+after it, or ``; echo $?`` on its line). A block that cannot run here (it installs packages,
+starts a cluster, rewrites the repository, runs the benchmarks or names your own files) is
+marked ``<!-- snippet: skip: WHY -->``.
 """
 
 from __future__ import annotations
@@ -45,6 +53,7 @@ class Snippet:
     code: str
     root: bool = False
     after: list[str] = field(default_factory=list)
+    skip: str | None = None
 
     @property
     def name(self) -> str:
@@ -57,9 +66,11 @@ def _parse_mark(text: str, snippet: Snippet) -> None:
             snippet.root = True
         elif part.startswith("after:"):
             snippet.after.append(part[len("after:"):].strip())
+        elif part.startswith("skip:") and part[len("skip:"):].strip():
+            snippet.skip = part[len("skip:"):].strip()
         else:
             raise ValueError(f"{snippet.name}: unknown snippet mark {part!r} "
-                             "(expected 'root' or 'after: COMMAND')")
+                             "(expected 'root', 'after: COMMAND' or 'skip: WHY')")
 
 
 def fenced_blocks(path: Path) -> list[Snippet]:
@@ -136,6 +147,8 @@ def test_every_fence_names_a_known_language(path):
 
 @pytest.mark.parametrize("snippet", SNIPPETS, ids=lambda s: s.name)
 def test_python_snippet_runs_as_written(snippet, tmp_path):
+    if snippet.skip:
+        pytest.skip(snippet.skip)
     _prepare(snippet, tmp_path)
     script = tmp_path / "snippet.py"
     script.write_text(snippet.code, encoding="utf-8")
@@ -263,3 +276,105 @@ def test_every_example_has_its_own_output():
                     seen.setdefault(name, where)
     assert clashes == []
     assert len(seen) >= 15  # the examples were found
+
+
+# ------------------------------------------ every shell example runs after cloning (#16)
+
+SHELL_FENCES = ("bash", "sh", "console")
+_EXIT = re.compile(r"#.*?\bexit (\d+)\b")
+
+
+@dataclass
+class ShellCommand:
+    line: int  # 1-based line in the document
+    text: str  # as bash runs it (continuation lines joined)
+    shown: list[str]  # the output lines the example shows after it (console blocks)
+
+
+def _complete(text: str) -> bool:
+    if text.endswith("\\"):
+        return False
+    try:
+        shlex.split(text, comments=True)
+    except ValueError:  # an open quote: the command goes on on the next line
+        return False
+    return True
+
+
+def shell_commands(snippet: Snippet) -> list[ShellCommand]:
+    """The commands of a shell block, each with the output lines shown after it."""
+    out: list[ShellCommand] = []
+    lines = snippet.code.splitlines()
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        start = line[2:] if snippet.language == "console" and line.startswith("$ ") else (
+            line if snippet.language != "console" else None)
+        if start is None or not start.strip() or start.lstrip().startswith("#"):
+            if start is None and out:
+                out[-1].shown.append(line)
+            i += 1
+            continue
+        text, first = start, i
+        while not _complete(text) and i + 1 < len(lines):
+            i += 1
+            text += "\n" + lines[i]
+        out.append(ShellCommand(line=snippet.line + 1 + first, text=text, shown=[]))
+        i += 1
+    return out
+
+
+def expected_exit(cmd: ShellCommand, following: ShellCommand | None) -> int:
+    """0, or what the example says: ``# exit N``, or the code ``echo $?`` shows after it."""
+    if following is not None and following.text.strip() == "echo $?" and following.shown:
+        return int(following.shown[0])
+    m = _EXIT.search(cmd.text)
+    return int(m.group(1)) if m else 0
+
+
+def shell_snippets() -> list[Snippet]:
+    return [s for p in DOCS for s in fenced_blocks(p) if s.language in SHELL_FENCES]
+
+
+SHELL_SNIPPETS = shell_snippets()
+
+
+def _clone_root(folder: Path) -> None:
+    """``folder`` as the root of a fresh clone: the repository's top-level entries linked in
+    (outputs go into ``folder`` itself, nothing into the repository)."""
+    for entry in ROOT.iterdir():
+        if entry.name.startswith(".") or entry.name in _SKIP_DIRS or entry.suffix == ".egg-info":
+            continue
+        (folder / entry.name).symlink_to(entry, target_is_directory=entry.is_dir())
+
+
+def test_shell_examples_are_found():
+    commands = [c for s in SHELL_SNIPPETS if not s.skip for c in shell_commands(s)]
+    assert len(commands) >= 80
+    # continuation lines belong to their command
+    [tune] = [c for c in commands if "--ff-range 0 0 \\" in c.text]
+    assert tune.text.endswith("| jq '.recommended.x.kv_per_s, .constraints.binding'")
+
+
+@pytest.mark.parametrize("snippet", SHELL_SNIPPETS, ids=lambda s: s.name)
+def test_shell_example_runs_as_written(snippet, tmp_path):
+    if snippet.skip:
+        pytest.skip(snippet.skip)
+    _clone_root(tmp_path)
+    env = _env()
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    commands = shell_commands(snippet)
+    for k, cmd in enumerate(commands):
+        if cmd.text.strip() == "echo $?":
+            continue  # checked as the exit code of the command before it
+        following = commands[k + 1] if k + 1 < len(commands) else None
+        proc = subprocess.run(["bash", "-c", cmd.text], cwd=tmp_path, capture_output=True,
+                              text=True, timeout=TIMEOUT_S, check=False, env=env)
+        where = f"{snippet.path.relative_to(ROOT)}:{cmd.line}: {cmd.text}"
+        if cmd.text.rstrip().endswith("; echo $?") and cmd.shown:
+            shown = [x for x in cmd.shown if x.strip() and x.strip() != "..."]
+            assert proc.stdout.split()[-1:] == shown[-1:], f"{where}\n{proc.stderr}"
+            continue
+        want = expected_exit(cmd, following)
+        assert proc.returncode == want, (f"{where}\nexited {proc.returncode}, the example "
+                                         f"says {want}\n{proc.stderr[-3000:]}")

@@ -23,7 +23,13 @@ from feeddrive.commands.program import (
     with_lookahead,
 )
 from metro.atomic import check_new_output
-from metro.clikit import json_option, out_options, progress_wanted
+from metro.clikit import (
+    check_pdf_target,
+    json_option,
+    out_options,
+    pdf_options,
+    progress_wanted,
+)
 from metro.output import emit
 
 SCHEMA = "feeddrive.simulate.program/1"
@@ -34,7 +40,10 @@ SPLITS = ("auto", "none")  # = feeddrive.studies.program.SPLITS (kept light)
 
 
 def _f(v: Any, fmt: str = ".2f") -> str:
-    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, fmt)
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "-"
+    text = format(v, fmt)
+    return text[1:] if text.startswith("-") and float(text) == 0 else text  # no "-0.00"
 
 
 def feature_summary(features: list[dict[str, Any]]) -> dict[str, Any]:
@@ -156,7 +165,8 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
     "and Y, compute the contour error of the cut (beam-on feed moves) and report each "
     "feature: arcs (radius error, roundness), corners (deviation), straights (largest "
     "deviation). --out writes report.md, report.json, predicted.csv (t, x_ref, y_ref, x, "
-    "y, segment, contour_error) and deviation_map.png / path.png."))
+    "y, segment, contour_error) and deviation_map.png / path.png; --pdf adds report.pdf "
+    "(header, verdict, the feature table, then the plots) to sign and file."))
 @click.argument("program_file", metavar="PART.nc")
 @preset_options
 @controller_options
@@ -184,6 +194,7 @@ def feature_rows(features: list[dict[str, Any]]) -> list[str]:
 @click.option("--in-position-um", type=click.FloatRange(min=0.0, min_open=True), default=None,
               help="In-position check after each rapid move before a feed move: wait until "
                    "both axes are within this band [µm] (found by simulation, two passes).")
+@pdf_options(machine=False)
 @json_option
 @out_options
 @click.pass_context
@@ -194,12 +205,13 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
             tolerance_um: float | None,
             dialect: str, beam: Any, params: dict, kerf_mm: float | None,
             dwell_p_units: str | None, lookahead: str, in_position_s: float,
-            in_position_um: float | None,
+            in_position_um: float | None, pdf: bool, part_name: str | None, operator: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
     from feeddrive.cnc.plan import plan_program
     from feeddrive.cnc.reference import sample_plan
     from feeddrive.studies.program import feature_table, simulate_program
 
+    check_pdf_target(pdf, out_dir)
     check_new_output(out_dir, overwrite)  # fail before the simulation runs
     machine = with_lookahead(load(preset, overrides), lookahead)
     program = read_program(program_file, machine, dialect=dialect, beam=beam, params=params,
@@ -251,13 +263,51 @@ def command(ctx: click.Context, program_file: str, preset: str, overrides: tuple
                           "beam": doc["program"]["beam"], "out_of_tolerance": []}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite,
-         write=lambda rep: _write_report(rep, sim, doc, magnification, sample_every))
+         write=lambda rep: _write_report(rep, sim, doc, magnification, sample_every,
+                                         pdf=_pdf_header(doc, part_name, operator)
+                                         if pdf else None))
     if "verdict" in doc and not doc["verdict"]["pass"]:
         ctx.exit(1)
 
 
+def _pdf_header(doc: dict[str, Any], part_name: str | None, operator: str) -> dict[str, str]:
+    from pathlib import Path
+
+    from metro.report.pdf import pdf_header
+
+    prog, c = doc["program"], doc["controller"]
+    source = Path(prog["source"])
+    gains = ", ".join(f"{a.upper()} Kp {c[a]['kp']:g} Kd {c[a]['kd']:g} Kff {c[a]['kff']:g}"
+                      for a in ("x", "y"))
+    return pdf_header(part=part_name or source.stem,
+                      file=f"{source.name} ({prog['n_moves']} moves, dialect "
+                           f"{prog['dialect']}, {prog['units']})",
+                      operator=operator, machine=doc["machine"],
+                      command="feeddrive simulate program", controller=gains)
+
+
+def _pdf_verdict(doc: dict[str, Any]) -> str | None:
+    v = doc.get("verdict")
+    if v is None:
+        return None
+    return "NOTHING CUT" if v.get("nothing_cut") else ("PASS" if v["pass"] else "FAIL")
+
+
+def _pdf_sections(doc: dict[str, Any]) -> list[Any]:
+    """The body of report.pdf: the summary, the feature table, the reader warnings."""
+    from metro.report.pdf import PdfTable, PdfText
+
+    rows = [[c.strip() for c in r.strip("|").split("|")] for r in feature_rows(doc["features"])]
+    problems = [f"{'line ' + str(p['line']) if p['line'] is not None else 'program'}: "
+                f"{p['message']} [{p['code']}]" for p in doc["program"]["problems"]]
+    return [PdfText(title="Simulation", lines=[ln.strip() for ln in summary_lines(doc)]),
+            PdfTable(title="Features of the cut", columns=rows[0], rows=rows[2:],
+                     widths=[0.05, 0.07, 0.1, 0.4, 0.19, 0.19]),
+            PdfText(title="Reader warnings", lines=problems)]
+
+
 def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float | None,
-                  sample_every: int = 1) -> None:
+                  sample_every: int = 1, pdf: dict[str, str] | None = None) -> None:
     import matplotlib.pyplot as plt
 
     from feeddrive.plot.program import plot_deviation_map, plot_program_path
@@ -270,10 +320,16 @@ def _write_report(rep: Any, sim: Any, doc: dict[str, Any], magnification: float 
         every=sample_every)
     fig, ax = plt.subplots(figsize=(9, 7))
     plot_deviation_map(sim, magnification=magnification, ax=ax)
-    rep.figure(fig, "deviation_map.png")
-    fig, ax = plt.subplots(figsize=(9, 7))
+    fig2, ax = plt.subplots(figsize=(9, 7))
     plot_program_path(sim.plan.program, ax=ax)
-    rep.figure(fig, "path.png")
+    if pdf is not None:
+        from metro.report.pdf import write_pdf_document
+
+        write_pdf_document(rep.folder / "report.pdf", title="Program simulation", header=pdf,
+                           sections=_pdf_sections(doc), figures=[fig, fig2],
+                           verdict=_pdf_verdict(doc))
+    rep.figure(fig, "deviation_map.png")
+    rep.figure(fig2, "path.png")
     md = [f"# Program simulation: {doc['program']['source']}", "", "```",
           *summary_lines(doc), "```", "",
           "Contour error: signed distance of the simulated tool position to the nearest "

@@ -57,7 +57,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--method", type=click.Choice(METHOD_CHOICES), default="all", show_default=True,
               help="Approximation of A and B.")
 @click.option("--blu-um", type=float, default=None,
-              help="Basic length unit [um]; default: the --preset's coarsest axis, else 4 "
+              help="Basic length unit [µm]; default: the --preset's coarsest axis, else 4 "
                    "(the thesis machine: 10 mm pitch / 2500 pulses).")
 @click.option("--preset", default=None, metavar="NAME|FILE",
               help="Machine preset to take the BLU from (optional).")

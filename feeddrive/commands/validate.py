@@ -33,6 +33,11 @@ def _fmt(x: Any) -> str:
     return str(x)
 
 
+def _unit(unit: str) -> str:
+    """A row's unit as printed: the data files and the JSON spell µm ``um``."""
+    return "µm" if unit == "um" else unit
+
+
 def summary_lines(doc: dict[str, Any]) -> list[str]:
     """Plain-text table of a validation document."""
     lines = [f"{doc['machine']}: the thesis reproduced"
@@ -43,7 +48,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
     for r in doc["rows"]:
         def val(x: Any, r: dict = r) -> str:
             num = isinstance(x, int | float) and r["unit"]
-            return _fmt(x) + (f" {r['unit']}" if num else "")
+            return _fmt(x) + (f" {_unit(r['unit'])}" if num else "")
 
         origin = "derived" if r.get("thesis_origin") == "derived" else "thesis"
         lines.append(f"{r['verdict']:8s} {r['id']:22s} {origin} {val(r['thesis'])}; ours "
@@ -86,7 +91,7 @@ def markdown(doc: dict[str, Any]) -> str:
                 "| id | quantity | source | thesis | ours | unit | difference | verdict | "
                 "reason |", "|---|---|---|---|---|---|---|---|---|"]
         out += [f"| {r['id']} | {_md_cell(r['quantity'])} | {r['source']} | "
-                f"{_thesis_cell(r)} | {_md_cell(r['ours'])} | {r['unit']} | "
+                f"{_thesis_cell(r)} | {_md_cell(r['ours'])} | {_unit(r['unit'])} | "
                 f"{_md_cell(r['difference'])} | {r['verdict']} | {_md_cell(r['reason'])} |"
                 for r in rows]
         out.append("")

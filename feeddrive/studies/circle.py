@@ -424,31 +424,31 @@ def thesis_comparison(doc: dict[str, Any], st: CircleSettings) -> list[dict[str,
                 f"is on and the text's circle has none; {text}")
 
     if equal and kd == 0 and kff == 0:
-        out.append(_entry("path deviation max [um]", ce, "about 10", verdict(7.0 <= ce <= 13.0),
+        out.append(_entry("path deviation max [µm]", ce, "about 10", verdict(7.0 <= ce <= 13.0),
                           note("max |contour error|; agree within +-30 %")))
-        out.append(_entry("X deviation max [um]", dev["x_max"], "10 (following error X)",
+        out.append(_entry("X deviation max [µm]", dev["x_max"], "10 (following error X)",
                           verdict(7.0 <= dev["x_max"] <= 13.0),
                           note("the text's 'following error' read as the per-axis path "
                                "deviation; the lag v/Kv is "
-                               f"{doc['closed_form']['steady_following_error_um']['x']:.0f} um")))
-        out.append(_entry("Y deviation max [um]", dev["y_max"], "over 27 (following error Y)",
+                               f"{doc['closed_form']['steady_following_error_um']['x']:.0f} µm")))
+        out.append(_entry("Y deviation max [µm]", dev["y_max"], "over 27 (following error Y)",
                           verdict(dev["y_max"] > 27.0),
                           note("the axes differ only in their resistance moments (friction)")))
         ours = doc["radial_error_um"]["mean"]
         sampled = doc["closed_form"]["radius_loss_um"]
-        out.append(_entry("steady radius change [um]", ours,
+        out.append(_entry("steady radius change [µm]", ours,
                           f"about {THESIS_RADIUS_CHANGE_UM:g} (docs/thesis.md closed form, "
                           "continuous loop, no acc/dec)",
                           verdict(abs(ours - THESIS_RADIUS_CHANGE_UM)
                                   <= 0.2 * abs(THESIS_RADIUS_CHANGE_UM)),
-                          note(f"agree within 20 % of {THESIS_RADIUS_CHANGE_UM:g} um; closed "
+                          note(f"agree within 20 % of {THESIS_RADIUS_CHANGE_UM:g} µm; closed "
                                "forms of these settings: the continuous P loop loses "
-                               f"{doc['closed_form']['radius_loss_continuous_um']:.3g} um, "
-                               f"the sampled loop (as a dead time Ts/2) {sampled:.3g} um")))
+                               f"{doc['closed_form']['radius_loss_continuous_um']:.3g} µm, "
+                               f"the sampled loop (as a dead time Ts/2) {sampled:.3g} µm")))
     if kpy is not None and abs(kpy / (st.kp or THESIS_KP) - 1.5) < 0.01 and kd == 0:
-        out.append(_entry("Y deviation max [um]", dev["y_max"], "below 22 (following error Y)",
+        out.append(_entry("Y deviation max [µm]", dev["y_max"], "below 22 (following error Y)",
                           verdict(dev["y_max"] < 22.0), note("Kpy = 1.5 Kpx")))
-        out.append(_entry("path deviation max [um]", ce, "about 7", verdict(4.9 <= ce <= 9.1),
+        out.append(_entry("path deviation max [µm]", ce, "about 7", verdict(4.9 <= ce <= 9.1),
                           note("Kpy = 1.5 Kpx; agree within +-30 %")))
     if abs(kd - 1.0) < 1e-9:
         peak = max(doc["peak_current_a"].values())

@@ -36,20 +36,20 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
     outer = st.corner == "outer"
     want_x, want_y = ("undercut", "overcut") if outer else ("overcut", "undercut")
     out = [
-        _entry("corner deviation, Kd = Kff = 0 [um]", base["corner_deviation_um"], "under 1",
+        _entry("corner deviation, Kd = Kff = 0 [µm]", base["corner_deviation_um"], "under 1",
                base["corner_deviation_um"] < 1.0,
                "exact stop, max abs contour error at the corner (the thesis's initial setting)"),
         _entry("oscillation at the corner (reversals), Kd = 0", base["oscillation_count"],
                "an oscillation overlaps the deviation", base["oscillation_count"] >= 2,
-               f"count of sign reversals beyond +-{base['oscillation_threshold_um']:.3g} um; "
+               f"count of sign reversals beyond +-{base['oscillation_threshold_um']:.3g} µm; "
                "agree if >= 2"),
         _entry(f"X deviation sense ({st.corner} corner)", base["axis_deviation_um"]["x"]["sense"],
                want_x, base["axis_deviation_um"]["x"]["sense"] == want_x,
-               f"extreme {base['axis_deviation_um']['x']['extreme']:.3g} um (+ away from the "
+               f"extreme {base['axis_deviation_um']['x']['extreme']:.3g} µm (+ away from the "
                "material = undercut)"),
         _entry(f"Y deviation sense ({st.corner} corner)", base["axis_deviation_um"]["y"]["sense"],
                want_y, base["axis_deviation_um"]["y"]["sense"] == want_y,
-               f"extreme {base['axis_deviation_um']['y']['extreme']:.3g} um; the path is the "
+               f"extreme {base['axis_deviation_um']['y']['extreme']:.3g} µm; the path is the "
                "same for inner and outer corners, only the material side flips"),
         _entry("oscillation (reversals), Kd = 10", kd10["oscillation_count"],
                "oscillation removed",
@@ -57,14 +57,14 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
                ("" if base["oscillation_count"] >= 2 else "no oscillation with Kd = 0 to "
                 "remove; ") + "Kd = 10 is a derivative time Td = 10 ms * Kd / Kp = "
                f"{0.01 * 10.0 / kpx * 1e6:.3g} us (feeddrive.machine.units)"),
-        _entry("corner deviation, Kd = 10 vs 0 [um]", kd10["corner_deviation_um"],
+        _entry("corner deviation, Kd = 10 vs 0 [µm]", kd10["corner_deviation_um"],
                f"unchanged (Kd = 0: {base['corner_deviation_um']:.3g})",
                abs(kd10["corner_deviation_um"] - base["corner_deviation_um"])
                <= 0.1 * base["corner_deviation_um"] + 1e-9, "agree within 10 %"),
-        _entry("Y deviation, Kd 10 + Kff 0.1 [um]", y1, f"reduced (Kff 0: {y0:.3g})",
+        _entry("Y deviation, Kd 10 + Kff 0.1 [µm]", y1, f"reduced (Kff 0: {y0:.3g})",
                y1 < 0.99 * y0 if has_y else None,
                "agree if 1 % lower" + ("" if has_y else "; no Y deviation with Kff 0")),
-        _entry("Y deviation, Kd 10 + Kff 0.08 [um]", y08, f"lowest (Kff 0.1: {y1:.3g})",
+        _entry("Y deviation, Kd 10 + Kff 0.08 [µm]", y08, f"lowest (Kff 0.1: {y1:.3g})",
                y08 < 0.99 * min(y1, y0) if has_y else None,
                "agree if 1 % below both Kff 0 and 0.1; Kff is a % of F Umax/Fmax (3.23): "
                f"Kff = 0.08 is {ff08_pct:.2g} % of the ideal feed-forward"),
@@ -86,8 +86,8 @@ def _kff_entries(what: str, by_kff: dict[str, float]) -> list[dict]:
     """The two Kff statements of sec. 4.7 judged on one measure (Kd = 10 throughout)."""
     y0, y1, y08 = by_kff["0"], by_kff["0.1"], by_kff["0.08"]
     return [
-        _entry(f"{what}, Kd 10 + Kff 0.1 [um]", y1, f"reduced (Kff 0: {y0:.4g})",
+        _entry(f"{what}, Kd 10 + Kff 0.1 [µm]", y1, f"reduced (Kff 0: {y0:.4g})",
                y1 < 0.99 * y0, "agree if 1 % lower"),
-        _entry(f"{what}, Kd 10 + Kff 0.08 [um]", y08, f"lowest (Kff 0.1: {y1:.4g})",
+        _entry(f"{what}, Kd 10 + Kff 0.08 [µm]", y08, f"lowest (Kff 0.1: {y1:.4g})",
                y08 < 0.99 * min(y1, y0), "agree if 1 % below both Kff 0 and 0.1"),
     ]

@@ -15,7 +15,14 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, executor_options, json_option, out_options
+from metro.clikit import (
+    EXIT_CODES_HELP,
+    batch_exit_code,
+    executor_options,
+    json_option,
+    out_options,
+)
+from metro.commands._batch_report import csv_text, markdown, plot_trend, stat_line
 
 SCHEMA = "metro.batch/1"
 UNITS = {"diameter_mm": "mm", "ront_um": "µm", "profile_um": "µm", "center_offset_um": "µm",
@@ -254,82 +261,6 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
             "error": ""}
 
 
-def _fmt(v: Any, digits: int = 4) -> str:
-    return "–" if v is None else f"{v:.{digits}f}" if isinstance(v, float) else str(v)
-
-
-def _csv(rows: list[dict[str, Any]], columns: tuple[str, ...]) -> str:
-    import csv
-    import io
-
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n", extrasaction="ignore")
-    w.writeheader()
-    for r in rows:
-        w.writerow({k: ("" if r.get(k) is None else
-                        ";".join(r[k]) if isinstance(r.get(k), list) else r.get(k))
-                    for k in columns})
-    return buf.getvalue()
-
-
-def _stat_line(s: dict[str, Any]) -> str:
-    return (f"{s['feature']} {s['characteristic']} [{s['unit']}]: n {s['n']}, mean "
-            f"{_fmt(s['mean'])}, σ {_fmt(s['std'])}, min {_fmt(s['min'])}, max {_fmt(s['max'])}"
-            f", LSL {_fmt(s['lsl'])}, USL {_fmt(s['usl'])}, Cp {_fmt(s['cp'], 2)}, "
-            f"Cpk {_fmt(s['cpk'], 2)}")
-
-
-def _markdown(doc: dict[str, Any], plot: str | None) -> str:
-    lines = ["# Batch of measured parts", "", f"{doc['n_files']} file(s): {doc['n_ok']} in "
-             f"tolerance, {doc['n_out_of_tolerance']} out of tolerance, {doc['n_failed']} "
-             "failed.", "", "## Statistics across the parts", "", "σ: sample standard "
-             "deviation (n − 1); Cp = (USL − LSL) / (6σ), Cpk = min(USL − μ, μ − LSL) / (3σ).", "",
-             "| feature | characteristic | unit | n | mean | σ | min | max | nominal | LSL | "
-             "USL | Cp | Cpk |", "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for s in doc["statistics"]:
-        lines.append(f"| {s['feature']} | {s['characteristic']} | {s['unit']} | {s['n']} | "
-                     + " | ".join(_fmt(s[k]) for k in ("mean", "std", "min", "max", "nominal",
-                                                        "lsl", "usl"))
-                     + f" | {_fmt(s['cp'], 2)} | {_fmt(s['cpk'], 2)} |")
-    lines += ["", "## Parts", "",
-              "| part | file | status | D [mm] | RONt [µm] | profile [µm] | centre [µm] | "
-              "failed | error |", "|---|---|---|---:|---:|---:|---:|---|---|"]
-    for p in doc["parts"]:
-        lines.append(f"| {p['part']} | {Path(p['file']).name} | {p['status']} | "
-                     f"{_fmt(p.get('diameter_mm'), 5)} | {_fmt(p.get('ront_um'), 2)} | "
-                     f"{_fmt(p.get('profile_um'), 2)} | {_fmt(p.get('center_offset_um'), 2)} | "
-                     f"{', '.join(p.get('failed_checks') or []) or '–'} | "
-                     f"{p.get('error') or ''} |")
-    if plot:
-        lines += ["", "## Trend", "", f"![Trend of each characteristic over the parts]({plot})"]
-    return "\n".join(lines) + "\n"
-
-
-def plot_trend(doc: dict[str, Any]) -> Any:
-    """One panel per statistics row: the value of each part in order, the mean and the limits."""
-    import matplotlib.pyplot as plt
-
-    stats = [s for s in doc["statistics"] if s["n"] > 0]
-    fig, axes = plt.subplots(max(len(stats), 1), 1, figsize=(8, 2.4 * max(len(stats), 1)),
-                             squeeze=False, constrained_layout=True)
-    names = [p["part"] for p in doc["parts"]]
-    for ax, s in zip(axes[:, 0], stats, strict=False):
-        pts = [(i, p[s["characteristic"]]) for i, p in enumerate(doc["parts"])
-               if p["status"] != "failed" and p.get(s["characteristic"]) is not None
-               and p["feature"] == s["feature"]]
-        ax.plot(*zip(*pts, strict=True), "o-", label=s["characteristic"])
-        ax.axhline(s["mean"], color="k", lw=0.8, ls=":", label="mean")
-        for lim, name in ((s["lsl"], "LSL"), (s["usl"], "USL")):
-            if lim is not None:
-                ax.axhline(lim, color="r", lw=1, ls="--", label=name)
-        ax.set(ylabel=f"{s['characteristic']} [{s['unit']}]", xticks=range(len(names)))
-        ax.set_title(f"{s['feature']}: {s['characteristic']}", fontsize=9)
-        ax.legend(fontsize=7, loc="best")
-        ax.set_xticklabels(names, rotation=45, ha="right", fontsize=7)
-    axes[-1, 0].set_xlabel("part")
-    return fig
-
-
 @click.command(name="batch", epilog=EXIT_CODES_HELP, help=(
     "Evaluate many measured parts as metro report does (their circle: LSCI diameter, MZCI "
     "RONt, deviation from the nominal, centre offset) and summarise each characteristic "
@@ -339,7 +270,8 @@ def plot_trend(doc: dict[str, Any]) -> Any:
     + ", ".join(MANIFEST_COLUMNS) + " (file required; empty cells take the options' "
     "values). --tolerance-um T: MZCI RONt <= T and |deviation| <= T/2 (as metro report); "
     "--diameter-tol-um T: LSCI diameter within nominal ± T. Goes on past a failed file "
-    "(named on stderr) and exits 1 at the end if any failed or is out of tolerance.\n\n"
+    "(named on stderr) and exits at the end with its code (3 input, 4 computation; the "
+    "worst one), else 1 if a part is out of tolerance.\n\n"
     "Example: metro batch 'parts/*.csv' --circle D44@0,0 --tolerance-um 30 "
     "--diameter-tol-um 20 --out parts-batch"))
 @click.argument("pattern", metavar="DIR_OR_GLOB", required=False)
@@ -372,7 +304,7 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
             feed_mm_min: float | None, units: str | None, csv_path: Path | None,
             backend: str, workers: int | None, scheduler: str | None, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
-    """Evaluate every part, summarise, exit 1 if any failed or is out of tolerance."""
+    """Evaluate every part, summarise, exit as :func:`metro.clikit.batch_exit_code` says."""
     import sys
 
     from tqdm import tqdm
@@ -422,13 +354,13 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
            "n_files": len(parts), "n_ok": len(parts) - n_failed - n_out,
            "n_out_of_tolerance": n_out, "n_failed": n_failed,
            "ok": n_failed == 0 and n_out == 0, "statistics": stats, "parts": public}
-    stats_csv = _csv(stats, STAT_COLUMNS)
+    stats_csv = csv_text(stats, STAT_COLUMNS)
     if out_dir is not None:
         def write(w: Any) -> None:
             plot = w.figure(plot_trend(doc), "trend.png") if stats else None
             w.text("summary.csv", stats_csv)
-            w.text("parts.csv", _csv(public, PART_COLUMNS))
-            w.markdown(_markdown(doc, plot))
+            w.text("parts.csv", csv_text(public, PART_COLUMNS))
+            w.markdown(markdown(doc, plot))
 
         write_report(out_dir, doc, schema=SCHEMA, units=UNITS, overwrite=overwrite,
                      write=write)
@@ -447,11 +379,13 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
                                if p["status"] == "out_of_tolerance" else ""))
         click.echo("")
         for row in stats:
-            click.echo(_stat_line(row))
+            click.echo(stat_line(row))
         click.echo(f"{doc['n_ok']} of {len(parts)} part(s) in tolerance"
                    + (f", {n_out} out of tolerance" if n_out else "")
                    + (f", {n_failed} failed" if n_failed else ""))
         if out_dir is not None:
             click.echo(f"report written to {out_dir}")
-    if not doc["ok"]:
-        ctx.exit(EXIT_VERDICT)
+    code = batch_exit_code([p["exit_code"] for p in parts if p["status"] == "failed"],
+                           verdict_failed=n_out > 0)
+    if code:
+        ctx.exit(code)

@@ -7,7 +7,13 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, json_option, out_options
+from metro.clikit import (
+    EXIT_CODES_HELP,
+    check_pdf_target,
+    json_option,
+    out_options,
+    pdf_options,
+)
 from metro.cliparams import InputFile
 
 SCHEMA = "metro.compare/1"
@@ -23,8 +29,11 @@ ALIGN_CHOICES = ("best-fit", "nominal")
 ALIGN_TO_CHOICES = ("reference", "predicted")
 
 
-def _fmt(v: Any) -> str:
-    return "-" if v is None else f"{v:.4g}"
+def _fmt(v: Any, resolution: float = 1e-4) -> str:
+    """4 significant digits, fixed point, to ``resolution`` (µm and deg: 0.0001)."""
+    from metro.output import fmt_number
+
+    return fmt_number(v, resolution=resolution)
 
 
 def table_rows(doc: dict[str, Any]) -> list[tuple[str, str, str, str, str]]:
@@ -56,18 +65,20 @@ def table_rows(doc: dict[str, Any]) -> list[tuple[str, str, str, str, str]]:
 def summary_lines(doc: dict[str, Any]) -> list[str]:
     """Plain-text summary: alignment, then the side-by-side table."""
     a = doc["alignment"]
+    def moved(al: dict[str, Any], held: bool = True) -> str:  # translation to 1 nm
+        t = al["translation_mm"]
+        return (f"rotation {_fmt(al['rotation_deg'])} deg"
+                + ("" if al["rotation_determined"] or al["method"] == "nominal" or not held
+                   else " (not determined by the geometry: held)")
+                + f", translation ({_fmt(t[0], 1e-6)}, {_fmt(t[1], 1e-6)}) mm, "
+                  f"RMS {_fmt(al['rms_um'])} µm")
+
     lines = [f"{doc['measured']['source']} against {doc['predicted']['source']}",
-             f"alignment {a['method']} to the {a['target']} path: rotation "
-             f"{a['rotation_deg']:.4g} deg"
-             + ("" if a["rotation_determined"] or a["method"] == "nominal"
-                else " (not determined by the geometry: held)")
-             + f", translation ({a['translation_mm'][0]:.4g}, {a['translation_mm'][1]:.4g}) mm, "
-               f"RMS {a['rms_um']:.4g} µm over {a['n_used']}/{a['n_points']} points"]
+             f"alignment {a['method']} to the {a['target']} path: {moved(a)} over "
+             f"{a['n_used']}/{a['n_points']} points"]
     pa = doc.get("predicted_alignment")
     if pa is not None:
-        lines.append(f"simulated contour, best fit to the same path: rotation "
-                     f"{pa['rotation_deg']:.4g} deg, translation ({pa['translation_mm'][0]:.4g}, "
-                     f"{pa['translation_mm'][1]:.4g}) mm, RMS {pa['rms_um']:.4g} µm")
+        lines.append(f"simulated contour, best fit to the same path: {moved(pa, False)}")
     if doc.get("rapid_segments"):
         lines.append("rapid moves left out (segments): "
                      + ", ".join(str(s) for s in doc["rapid_segments"]))
@@ -94,7 +105,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
          "segments (or --feature circle:D44@X,Y / corner:X,Y) and evaluates each twice with "
          "metro's measured-part functions: radius error, RONt (LSCI, MZCI), 2-lobe ellipse, "
          "corner deviation, straightness, measured beside predicted. --out writes report.md, "
-         "report.json, overlay.png and per-feature plots (a polar plot per circle).\n\n"
+         "report.json, overlay.png and per-feature plots (a polar plot per circle); --pdf adds "
+         "report.pdf, the side-by-side table and the plots to sign and file.\n\n"
          "Example: metro compare hole.csv run/predicted.csv --out cmp\n\n" + EXIT_CODES_HELP)
 @click.argument("measured_file", metavar="MEASURED",
                 type=InputFile())
@@ -115,14 +127,20 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
               help="Projection plane for 3-D measured points (default: best fit).")
 @click.option("--magnification", type=float, default=None,
               help="Magnification of the deviations in the overlay plots (default: auto).")
+@pdf_options()
 @json_option
 @out_options
 @click.pass_context
 def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align: str,
             align_to: str, features: tuple[str, ...], band_mm: float, units: str | None,
-            plane: str | None, magnification: float | None, as_json: bool,
+            plane: str | None, magnification: float | None, pdf: bool,
+            part_name: str | None, operator: str, machine: str, as_json: bool,
             out_dir: Path | None, overwrite: bool) -> None:
     """Compare and report."""
+    from metro.cliparams import check_output_target
+
+    check_pdf_target(pdf, out_dir)
+    check_output_target(out_dir, overwrite)
     from metro.commands._report_common import read_cloud
     from metro.compare.compare import compare
     from metro.io.predicted import read_predicted_csv
@@ -137,7 +155,18 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
     doc = {"measured": cloud.to_dict(), **result.to_dict()}
     doc["predicted"]["source"] = str(predicted_file)
     if out_dir is not None:
-        _write_report(result, doc, out_dir, overwrite, magnification)
+        header = None
+        if pdf:
+            from metro.report.pdf import pdf_header
+
+            m = doc["measured"]
+            header = pdf_header(
+                part=part_name or measured_file.stem,
+                file=f"{measured_file.name} ({m['format']}, {m['n_points']} points, "
+                     f"{len(m['skipped'])} skipped)",
+                operator=operator, machine=machine, command="metro compare",
+                predicted=f"{predicted_file} ({doc['predicted']['n_samples']} samples)")
+        _write_report(result, doc, out_dir, overwrite, magnification, pdf_header=header)
     if as_json:
         echo_json(doc, schema=SCHEMA, units=UNITS)
         return
@@ -147,8 +176,24 @@ def command(ctx: click.Context, measured_file: Path, predicted_file: Path, align
         click.echo(f"report written to {out_dir}")
 
 
+def _pdf_sections(doc: dict[str, Any]) -> list[Any]:
+    """The body of report.pdf: the alignment, the side-by-side table, the notes."""
+    from metro.report.pdf import PdfTable, PdfText
+
+    lines = summary_lines(doc)
+    head = [ln for ln in lines[1:] if not ln.startswith(("feature ", "note:")) and "  " not in ln]
+    return [PdfText(title="Alignment", lines=head),
+            PdfTable(title="Measured beside predicted",
+                     columns=["feature", "quantity", "measured", "predicted",
+                              "measured - predicted"],
+                     rows=table_rows(doc), widths=[0.2, 0.3, 0.16, 0.16, 0.18]),
+            PdfText(title="Notes", lines=[ln[len("note: "):] for ln in lines
+                                          if ln.startswith("note:")])]
+
+
 def _write_report(result: Any, doc: dict[str, Any], out_dir: Path, overwrite: bool,
-                  magnification: float | None) -> None:
+                  magnification: float | None, *,
+                  pdf_header: dict[str, str] | None = None) -> None:
     from metro.atomic import atomic_write, report_folder, save_figure, use_agg
     from metro.output import json_document
 
@@ -162,21 +207,28 @@ def _write_report(result: Any, doc: dict[str, Any], out_dir: Path, overwrite: bo
     )
 
     with report_folder(out_dir, overwrite=overwrite) as tmp:
-        plots = []
+        plots, figs = [], []
         fig, ax = plt.subplots(figsize=(8, 7))
         plot_compare_overlay(result, magnification=magnification, ax=ax)
-        save_figure(fig, tmp / "overlay.png")
+        figs.append(fig)
         plots.append(("overlay", "overlay.png"))
         for i, fc in enumerate(result.features, start=1):
             fig, ax = plt.subplots(figsize=(6, 6))
             plot_compare_feature(result, i - 1, magnification=magnification, ax=ax)
-            save_figure(fig, tmp / f"feature{i}-overlay.png")
+            figs.append(fig)
             plots.append((fc.feature.name, f"feature{i}-overlay.png"))
             if fc.feature.kind == "circle":
                 fig = plt.figure(figsize=(6, 6.5))
                 plot_compare_polar(fc, ax=fig.add_subplot(projection="polar"))
-                save_figure(fig, tmp / f"feature{i}-polar.png")
+                figs.append(fig)
                 plots.append((f"{fc.feature.name}, polar", f"feature{i}-polar.png"))
+        if pdf_header is not None:
+            from metro.report.pdf import write_pdf_document
+
+            write_pdf_document(tmp / "report.pdf", title="Measured against predicted",
+                               header=pdf_header, sections=_pdf_sections(doc), figures=figs)
+        for fig, (_, name) in zip(figs, plots, strict=True):
+            save_figure(fig, tmp / name)
         atomic_write(tmp / "report.json", json_document(doc, schema=SCHEMA, units=UNITS))
         lines = summary_lines(doc)
         head = [ln for ln in lines[1:] if not ln.startswith(("feature ", "note:"))

@@ -7,7 +7,14 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, EXIT_VERDICT, json_option, out_options
+from metro.clikit import (
+    EXIT_CODES_HELP,
+    EXIT_VERDICT,
+    check_pdf_target,
+    json_option,
+    out_options,
+    pdf_options,
+)
 from metro.cliparams import InputFile
 from metro.commands._points_options import check_points_file
 from metro.commands._report_common import (
@@ -86,15 +93,7 @@ def _evaluation_line(doc: dict[str, Any], filter_text: str | None, on: str,
               type=InputFile(),
               help="The same circle cut in the opposite direction (needs --direction): "
                    "tells servo mismatch from squareness.")
-@click.option("--pdf", is_flag=True,
-              help="Also write report.pdf (needs --out): the complete report to sign and file "
-                   "(header, feature table with PASS/FAIL, diagnosis, then the plots).")
-@click.option("--part", "part_name", default=None, metavar="NAME",
-              help="Part name or number for the PDF header (default: the file's name).")
-@click.option("--operator", default="", metavar="NAME",
-              help="Operator for the PDF header (default: a line to fill in).")
-@click.option("--machine", default="", metavar="NAME",
-              help="Machine for the PDF header (default: a line to fill in).")
+@pdf_options()
 @json_option
 @out_options
 @click.pass_context
@@ -108,8 +107,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     from metro.cliparams import check_output_target
     from metro.output import json_document
 
-    if pdf and out_dir is None:
-        raise click.UsageError("--pdf needs --out DIR")
+    check_pdf_target(pdf, out_dir)
     check_output_target(out_dir, overwrite)
     from metro.errors import InputError
     from metro.evaluate.filter import parse_filter
@@ -162,22 +160,17 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
             for label, name, _ in figs:
                 plots.setdefault(label, {})[name.rsplit(".", 1)[0]] = name
             if pdf:
-                import datetime as dt
                 import json
 
-                from metro.clikit import toolkit_version
-                from metro.report.pdf import write_pdf_report
+                from metro.report.pdf import pdf_header, write_pdf_report
 
-                header = {
-                    "part": part_name or points_file.stem,
-                    "file": f"{points_file.name} ({cloud.format}, {cloud.n_points} points, "
-                            f"{len(cloud.skipped)} skipped)",
-                    "date": dt.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
-                    "operator": operator, "machine": machine,
-                    "toolkit": f"laserkit {toolkit_version()} (metro report)",
-                    "evaluation": _evaluation_line(doc, filter_text, on, direction,
-                                                   feed_mm_min),
-                }
+                header = pdf_header(
+                    part=part_name or points_file.stem,
+                    file=f"{points_file.name} ({cloud.format}, {cloud.n_points} points, "
+                         f"{len(cloud.skipped)} skipped)",
+                    operator=operator, machine=machine, command="metro report",
+                    evaluation=_evaluation_line(doc, filter_text, on, direction,
+                                                feed_mm_min))
                 write_pdf_report(tmp / "report.pdf", json.loads(text), header=header,
                                  figures=[fig for _, _, fig in figs])
             for _, name, fig in figs:

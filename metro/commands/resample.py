@@ -21,7 +21,7 @@ SUFFIXES = {".csv": "csv", ".txt": "csv", ".igs": "iges", ".iges": "iges"}
 @click.option("--n-points", type=click.IntRange(min=2), default=None,
               help="Number of resampled points (instead of --step).")
 @click.option("--noise-um", type=float, default=None,
-              help="Measurement noise sigma in um for the smoothing (default: "
+              help="Measurement noise sigma in µm for the smoothing (default: "
                    "cross-validated).")
 @click.option("--closed/--open", "closed", default=None,
               help="Closed or open contour (default: decided from the points).")
@@ -55,8 +55,9 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
     check_output_target(out_path, overwrite)  # before the fit, not after it
     import logging
 
+    from metro.atomic import atomic_write
     from metro.errors import InputError
-    from metro.io import read_points, write_csv, write_iges
+    from metro.io import csv_text, read_points
     from metro.points.spline import fit_contour
 
     cloud = read_points(points, units=units, plane=plane, curve_points=curve_points)
@@ -71,17 +72,21 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
         raise InputError(f"{cloud.source}: {exc}") from None
     out = contour.outliers
     if out.n_outliers:
-        shown = ", ".join(f"#{i} ({r:+.1f} um)" for i, r in
+        shown = ", ".join(f"#{i} ({r:+.1f} µm)" for i, r in
                           zip(out.index[:5], out.residual_um[:5], strict=True))
         logging.getLogger("metro").warning(
-            "%d outlier(s) %s the spline (threshold %.1f um): %s", out.n_outliers,
+            "%d outlier(s) %s the spline (threshold %.1f µm): %s", out.n_outliers,
             "kept in" if keep_outliers else "left out of", out.threshold_um, shown)
     dense = contour.resample(step_mm=step_mm, n_points=n_points)
     fmt = SUFFIXES[suffix]
     if fmt == "csv":
-        write_csv(out_path, dense)
+        text = csv_text(dense)
     else:
-        write_iges(out_path, dense, kind="polyline")
+        from metro.io.iges_write import iges_text
+
+        text = iges_text(dense, kind="polyline", units="mm", name=out_path.name, author="metro")
+    # the final rename refuses a file another run wrote since the check above (exit 2)
+    atomic_write(out_path, text, exclusive=not overwrite)
     seg = len(dense) if contour.closed else len(dense) - 1
     actual_step = contour.length_mm / max(seg, 1)
     payload = {"input": cloud.to_dict(), "contour": contour.to_dict(),
@@ -93,5 +98,5 @@ def command(points: str, units: str | None, plane: str | None, curve_points: int
     click.echo(f"{cloud.source}: {cloud.n_points} points -> "
                f"{'closed' if contour.closed else 'open'} spline, length "
                f"{contour.length_mm:.4f} mm, smoothing {contour.smoothing} "
-               f"(sigma {contour.noise_um:.2f} um), {out.n_outliers} outlier(s)")
+               f"(sigma {contour.noise_um:.2f} µm), {out.n_outliers} outlier(s)")
     click.echo(f"wrote {out_path}: {len(dense)} points, step {actual_step:.6g} mm ({fmt})")

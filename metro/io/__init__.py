@@ -57,7 +57,7 @@ from metro.errors import InputError
 from metro.io.cloud import UNITS_TO_MM, EntityRecord, PointCloud, Problem
 
 __all__ = ["UNITS_TO_MM", "EntityRecord", "PointCloud", "Problem", "read_points",
-           "write_csv", "write_iges", "is_iges", "read_file_bytes", "MAX_CSV_BYTES"]
+           "csv_text", "write_csv", "write_iges", "is_iges", "read_file_bytes", "MAX_CSV_BYTES"]
 
 #: Largest CSV/TXT point file read, in bytes (64 MiB: about two million points).
 MAX_CSV_BYTES = 64 * 2**20
@@ -173,11 +173,11 @@ def read_points(path: str | PathLike, *, units: str | None = None, plane: str | 
     return read_csv(path, units=units, plane=plane)
 
 
-def write_csv(path: str | PathLike, points, *, units: str = "mm", header: bool = True) -> Path:
-    """Write points (N, 2) or (N, 3) in mm as CSV (comma, ``x,y[,z]`` header, ``# units``)."""
+def csv_text(points, *, units: str = "mm", header: bool = True) -> str:
+    """The CSV text :func:`write_csv` writes: points (N, 2) or (N, 3) in mm, comma separated,
+    ``x,y[,z]`` header, ``# units`` line."""
     import numpy as np
 
-    from metro.atomic import atomic_write
     from metro.io.cloud import check_units
 
     units = check_units(units)
@@ -191,7 +191,14 @@ def write_csv(path: str | PathLike, points, *, units: str = "mm", header: bool =
     if header:
         lines.append(",".join("xyz"[: p.shape[1]]))
     lines.extend(",".join(f"{v:.9g}" for v in row) for row in p)
-    return atomic_write(path, "\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
+
+
+def write_csv(path: str | PathLike, points, *, units: str = "mm", header: bool = True) -> Path:
+    """Write points (N, 2) or (N, 3) in mm as CSV (:func:`csv_text`), atomically."""
+    from metro.atomic import atomic_write
+
+    return atomic_write(path, csv_text(points, units=units, header=header))
 
 
 def write_iges(path: str | PathLike, points, *, kind: str = "points", units: str = "mm",

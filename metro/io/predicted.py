@@ -308,14 +308,14 @@ def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedCont
     import contextlib
     import tempfile
 
-    from metro.atomic import _chmod_default
+    from metro.atomic import chmod_default
 
     target = Path(target)
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
             _write_rows(fh, path, rows)
-        _chmod_default(tmp)
+        chmod_default(tmp)
         os.replace(tmp, target)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -36,7 +36,9 @@ def summary_lines(u: Any) -> list[str]:
         lines.append(f"  scale {d['scale_px_per_mm']:.4f} px/mm ({d['scale']['method']})")
         if d["utilisation_pixel_ratio_percent"] is not None:
             lines.append(f"  pixel ratio (P - G) / S in pixels: "
-                         f"{d['utilisation_pixel_ratio_percent']:.3f} % (headline: scaled)")
+                         f"{d['utilisation_pixel_ratio_percent']:.3f} %, scaled g "
+                         f"{d['utilisation_scaled_percent']:.3f} % (headline: "
+                         f"{d['headline'].replace('_', ' ')}: {d['headline_reason']})")
     fr = d["largest_free_rectangle"]
     if fr:
         lines.append(f"  largest free rectangle {fr['width_mm']:.1f} x {fr['height_mm']:.1f} mm")
@@ -57,8 +59,10 @@ def warn_problems(plan: Any) -> None:
 
 
 def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
-                 schema: str, quote: Any = None) -> None:
-    """Write report.md, report.json and the plots into ``out_dir``."""
+                 schema: str, quote: Any = None, pdf: tuple[str, dict[str, str], list[Any]]
+                 | None = None) -> None:
+    """Write report.md, report.json and the plots into ``out_dir``; ``pdf``: the title,
+    header and sections of report.pdf (:func:`metro.report.pdf.write_pdf_document`)."""
     from metro.atomic import atomic_write, report_folder, save_figure, use_agg
     from metro.output import json_document
 
@@ -72,17 +76,17 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
     if quote is not None:
         units["money"] = quote.currency
     with report_folder(out_dir, overwrite=overwrite) as tmp:
-        images = {}
+        images, figs = {}, []
         fig, ax = plt.subplots(figsize=(9, 6.5))
         plot_utilisation(u, ax=ax)
-        save_figure(fig, tmp / "plan.png")
+        figs.append(fig)
         images["plan, parts and free rectangle"] = "plan.png"
         if u.plan.kind == "image":
             from nesting.read.raster import plot_overlay
 
             fig, ax = plt.subplots(figsize=(9, 6.5))
             plot_overlay(u.plan, ax=ax)
-            save_figure(fig, tmp / "overlay.png")
+            figs.append(fig)
             images["segmentation overlay: sheet, parts (numbered), holes, ignored blobs"] = \
                 "overlay.png"
         if quote is not None:
@@ -90,8 +94,16 @@ def write_report(out_dir: Path, overwrite: bool, u: Any, doc: dict[str, Any],
 
             fig, ax = plt.subplots(figsize=(7, 4))
             plot_quote(quote, ax=ax)
-            save_figure(fig, tmp / "quote.png")
+            figs.append(fig)
             images["price split"] = "quote.png"
+        if pdf is not None:
+            from metro.report.pdf import write_pdf_document
+
+            title, header, sections = pdf
+            write_pdf_document(tmp / "report.pdf", title=title, header=header,
+                               sections=sections, figures=figs)
+        for fig, name in zip(figs, images.values(), strict=True):
+            save_figure(fig, tmp / name)
         atomic_write(tmp / "report.json", json_document(doc, schema=schema, units=units))
         atomic_write(tmp / "report.md", report_markdown(doc, images=images))
 

@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, EXIT_INTERNAL, executor_options
+from metro.clikit import EXIT_CODES_HELP, EXIT_INTERNAL, batch_exit_code, executor_options
 from nesting.commands._options import DXF_SUFFIXES, IMAGE_SUFFIXES, load_plan, plan_options
 
 COLUMNS = ("file", "status", "utilisation_percent", "sheet_width_mm", "sheet_height_mm",
@@ -53,6 +53,60 @@ def _row(path: Path, u: Any) -> dict[str, Any]:
             "ignored_count": d["ignored_count"], "error": ""}
 
 
+MANIFEST_COLUMNS = ("file", "sheet", "units")
+
+
+def read_manifest(path: Path, opts: Any) -> list[tuple[str, Any]]:
+    """The plans of a manifest CSV: one row per file (a path relative to the manifest's
+    folder) with its own ``sheet`` (WxH in mm) and DXF ``units``; an empty cell takes the
+    option's value. Returns ``(file, PlanOptions)`` pairs; errors name the line."""
+    import csv
+    import dataclasses
+
+    from nesting.commands._options import UNITS, SheetSize
+    from nesting.errors import InputError
+
+    if not path.is_file():
+        raise InputError(f"{path}: no such manifest file")
+    text = path.read_text(encoding="utf-8-sig")
+    rows = [(n, r) for n, r in enumerate(csv.reader(text.splitlines()), start=1)
+            if any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    header = [h.strip().lower() for h in rows[0][1]] if rows else []
+    unknown = [h for h in header if h not in MANIFEST_COLUMNS]
+    if not rows or unknown or "file" not in header:
+        why = (f"unknown column(s) {', '.join(map(repr, unknown))}" if unknown
+               else "no 'file' column" if rows else "empty manifest")
+        raise InputError(f"{path.name} line 1: {why}; expected columns "
+                         f"{', '.join(MANIFEST_COLUMNS)} (file required)")
+    plans = []
+    for n, row in rows[1:]:
+        where = f"{path.name} line {n}"
+        if len(row) > len(header):
+            raise InputError(f"{where}: {len(row)} cells, the header has {len(header)}")
+        cells = {h: c.strip() for h, c in zip(header, row, strict=False) if c.strip()}
+        if "file" not in cells:
+            raise InputError(f"{where}: no file named")
+        f = Path(cells["file"])
+        f = f if f.is_absolute() else path.parent / f
+        change: dict[str, Any] = {}
+        if "sheet" in cells:
+            try:
+                change["sheet"] = SheetSize().convert(cells["sheet"], None, None)
+            except click.BadParameter as exc:
+                raise InputError(f"{where}: sheet: {exc.message}") from None
+        if "units" in cells:
+            if cells["units"].lower() not in UNITS:
+                raise InputError(f"{where}: units: expected one of {', '.join(UNITS)}, got "
+                                 f"{cells['units']!r}")
+            if f.suffix.lower() not in DXF_SUFFIXES:
+                raise InputError(f"{where}: units: for DXF plans only, {f.name} is an image")
+            change["units"] = cells["units"].lower()
+        plans.append((str(f), dataclasses.replace(opts, **change)))
+    if not plans:
+        raise InputError(f"{path.name}: no plans listed (only a header)")
+    return plans
+
+
 def analyse_one(item: tuple[str, Any, bool]) -> tuple[dict[str, Any], int | None]:
     """One plan of a batch: its CSV row, and the exit code of its failure (None if ok).
 
@@ -77,7 +131,12 @@ def analyse_one(item: tuple[str, Any, bool]) -> tuple[dict[str, Any], int | None
 
 
 @click.command(name="batch", epilog=EXIT_CODES_HELP)
-@click.argument("pattern", metavar="DIR_OR_GLOB")
+@click.argument("pattern", metavar="DIR_OR_GLOB", required=False)
+@click.option("--manifest", default=None, metavar="CSV",
+              type=click.Path(dir_okay=False, path_type=Path),
+              help="Plans listed one per row, each with its own sheet and units: columns "
+                   + ", ".join(MANIFEST_COLUMNS) + " (file required, relative to the "
+                   "manifest; an empty cell takes the option's value).")
 @plan_options
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Write the summary CSV here (default: stdout).")
@@ -85,13 +144,16 @@ def analyse_one(item: tuple[str, Any, bool]) -> tuple[dict[str, Any], int | None
 @click.option("--no-remnant", is_flag=True, help="Skip the largest-free-rectangle search.")
 @executor_options(default="auto")
 @click.pass_context
-def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | None,
+def command(ctx: click.Context, pattern: str | None, manifest: Path | None, plan_opts: Any,
+            csv_path: Path | None,
             overwrite: bool, no_remnant: bool, backend: str, workers: int | None,
             scheduler: str | None) -> None:
     """Utilisation of every plan in a folder or matching a glob (DXF and images).
 
+    Or the plans a --manifest CSV lists, each with its own sheet size and DXF units.
     Goes on past a plan that fails (its row says why) and exits with the failure's code at
-    the end (3 input, 4 computation). Example: nesting batch 'plans/*.dxf' --csv summary.csv
+    the end (3 input, 4 computation; the worst one), as metro batch does.
+    Example: nesting batch 'plans/*.dxf' --csv summary.csv
     """
     import csv
     import io
@@ -103,12 +165,18 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
     from metro.cliparams import check_output_target
     from metro.executor import make_executor
 
+    if (pattern is None) == (manifest is None):
+        raise click.UsageError("give either DIR_OR_GLOB or --manifest CSV (one of them)")
     check_output_target(csv_path, overwrite, option="--csv")
-    files = find_plans(pattern)
-    if not files:
-        raise click.UsageError(f"no DXF or image plans found in {pattern!r}")
+    if manifest is not None:
+        plans = read_manifest(manifest, plan_opts)
+    else:
+        plans = [(str(path), plan_opts) for path in find_plans(pattern)]
+        if not plans:
+            raise click.UsageError(f"no DXF or image plans found in {pattern!r}")
+    files = [Path(name) for name, _ in plans]
     quiet = getattr(ctx.obj, "verbosity", 0) < 0
-    items = [(str(path), plan_opts, not no_remnant) for path in files]
+    items = [(name, opts, not no_remnant) for name, opts in plans]
     bar = tqdm(total=len(items), unit="plan", file=sys.stderr,
                disable=quiet or not sys.stderr.isatty())
     with make_executor("dask" if scheduler else backend, n_chunks=len(items),
@@ -135,5 +203,6 @@ def command(ctx: click.Context, pattern: str, plan_opts: Any, csv_path: Path | N
     ok = len(rows) - len(codes)
     click.echo(f"nesting: {ok} of {len(rows)} plan(s) analysed"
                + (f", {len(codes)} failed" if codes else ""), err=True)
-    if codes:
-        ctx.exit(max(codes))
+    code = batch_exit_code(codes)
+    if code:
+        ctx.exit(code)

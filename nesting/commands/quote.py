@@ -7,7 +7,13 @@ from typing import Any
 
 import click
 
-from metro.clikit import EXIT_CODES_HELP, json_option, out_options
+from metro.clikit import (
+    EXIT_CODES_HELP,
+    check_pdf_target,
+    json_option,
+    out_options,
+    pdf_options,
+)
 from metro.cliparams import InputFile, check_output_target
 from metro.output import echo_json
 from nesting.commands._options import load_plan, plan_options
@@ -47,12 +53,16 @@ def is_example_config(config_path: Path | None) -> bool:
                                  "data/samples/shop-example.toml, example values).")
 @click.option("--pricing", type=click.Choice(["auto", "per_kg", "per_sheet"]), default="auto",
               show_default=True, help="Material price per kg of the full sheet or per sheet.")
+@pdf_options()
 @json_option
 @out_options
 def command(plan: Path, plan_opts: Any, material: str | None, thickness: float | None,
-            config_path: Path | None, pricing: str, as_json: bool, out_dir: Path | None,
+            config_path: Path | None, pricing: str, pdf: bool, part_name: str | None,
+            operator: str, machine: str, as_json: bool, out_dir: Path | None,
             overwrite: bool) -> None:
     """Price quote for cutting PLAN (a DXF or an image): material, machine time, setup, margin.
+    --out writes report.md, report.json and the plots; --pdf adds report.pdf, the quote to
+    sign and file.
 
     Example: nesting quote plan.dxf --material steel --thickness 2 --json
     """
@@ -61,6 +71,7 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
     from nesting.report.report import SCHEMA_QUOTE, UNITS, report_payload
     from nesting.utilisation import utilisation
 
+    check_pdf_target(pdf, out_dir)
     check_output_target(out_dir, overwrite)
     config = load_shop_config(config_path)
     p = load_plan(plan, plan_opts)
@@ -71,7 +82,18 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
     doc["example_prices"] = example
     warn_problems(p)
     if out_dir is not None:
-        write_report(out_dir, overwrite, u, doc, SCHEMA_QUOTE, quote=q)
+        pdf_doc = None
+        if pdf:
+            from metro.report.pdf import pdf_header
+
+            header = pdf_header(part=part_name or plan.stem,
+                                file=f"{plan.name} ({doc['kind']})", operator=operator,
+                                machine=machine or config.machine_name,
+                                command="nesting quote",
+                                **{"shop file": ("EXAMPLE PRICES (bundled example values) "
+                                                 if example else "") + str(q.config)})
+            pdf_doc = ("Price quote", header, pdf_sections(doc))
+        write_report(out_dir, overwrite, u, doc, SCHEMA_QUOTE, quote=q, pdf=pdf_doc)
     if as_json:
         if example:
             click.echo(f"nesting: warning: {EXAMPLE_NOTICE}", err=True)
@@ -87,3 +109,40 @@ def command(plan: Path, plan_opts: Any, material: str | None, thickness: float |
                f"margin {q.margin} -> total {q.total} {q.currency}")
     if out_dir is not None:
         click.echo(f"  report written to {out_dir}")
+
+
+def pdf_sections(doc: dict[str, Any]) -> list[Any]:
+    """The body of the quote's report.pdf: utilisation, the quote, the per-part split."""
+    from metro.report.pdf import PdfTable, PdfText
+
+    q, s, cur = doc["quote"], doc["sheet"], doc["quote"]["currency"]
+    t = q["time"]
+    plan = [("utilisation g", f"{doc['utilisation_percent']:.3f} %"),
+            ("sheet S", f"{s['width_mm']:g} x {s['height_mm']:g} mm = {s['area_mm2']:.1f} mm² "
+                        f"({s['source']})"),
+            ("parts P (outer areas)", f"{doc['parts_area_mm2']:.1f} mm²"),
+            ("holes G", f"{doc['holes_area_mm2']:.1f} mm²"),
+            ("used AP = P - G", f"{doc['used_area_mm2']:.1f} mm²"),
+            ("parts / holes / pierces",
+             f"{doc['part_count']} / {doc['hole_count']} / {doc['pierce_count']}"),
+            ("cut length", f"{doc['cut_length_mm']:.1f} mm")]
+    price = [("material", f"{q['material']}, {q['thickness_mm']:g} mm ({q['pricing']})"),
+             ("material cost", f"{q['material_cost']} {cur}"),
+             ("machine cost (time x rate)", f"{q['machine_cost']} {cur} "
+                                            f"({q['rate_per_hour']} {cur}/h)"),
+             ("setup", f"{q['setup_cost']} {cur}"), ("subtotal", f"{q['subtotal']} {cur}"),
+             (f"margin ({q['margin_percent']} %)", f"{q['margin']} {cur}"),
+             ("TOTAL", f"{q['total']} {cur}"),
+             ("cutting time", f"{t['cutting_s']:.1f} s at {q['cutting_speed_mm_min']:g} mm/min"),
+             ("pierce time", f"{t['pierce_s']:.1f} s ({q['pierce_count']} x "
+                             f"{q['pierce_time_s']:g} s)"),
+             ("rapid moves", f"{t['rapid_s']:.1f} s ({q['rapid_length_mm']:.1f} mm)"),
+             ("machine time", f"{t['total_s'] / 60:.2f} min")]
+    notes = ([EXAMPLE_NOTICE] if doc.get("example_prices") else []) + list(q.get("notes", []))
+    return [PdfTable(title="Plan", columns=["quantity", "value"], rows=plan, widths=[0.4, 0.6]),
+            PdfTable(title="Quote", columns=["item", "value"], rows=price, widths=[0.4, 0.6]),
+            PdfTable(title="Per part", columns=["part", f"by net area [{cur}]",
+                                                f"by cut length [{cur}]"],
+                     rows=[(str(p["id"]), p["price_by_area"], p["price_by_cut_length"])
+                           for p in q["parts"]]),
+            PdfText(title="Notes", lines=notes)]

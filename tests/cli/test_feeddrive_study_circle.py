@@ -17,7 +17,7 @@ def run(*args):
 
 
 def _radius_entry(doc):
-    [entry] = [e for e in doc["thesis"] if e["quantity"] == "steady radius change [um]"]
+    [entry] = [e for e in doc["thesis"] if e["quantity"] == "steady radius change [µm]"]
     return entry
 
 
@@ -52,3 +52,5 @@ def test_text_output_says_not_compared():
     assert res.exit_code == 0, res.output
     line = [x for x in res.output.splitlines() if "steady radius change" in x][0]
     assert "-> -" in line and "agree" not in line.split("->")[1].split("(")[0]
+    # the thesis lines in µm, as the rest of the output (#16 item 7)
+    assert "steady radius change [µm]" in line and " um" not in res.output

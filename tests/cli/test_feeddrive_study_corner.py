@@ -47,7 +47,7 @@ def test_json_document_both_modes():
     assert len(doc["thesis"]) == 12 and all(e["agree"] in (True, False, None)
                                             for e in doc["thesis"])
     q = [e["quantity"] for e in doc["thesis"]]
-    assert "corner contour error (continuous), Kd 10 + Kff 0.1 [um]" in q
+    assert "corner contour error (continuous), Kd 10 + Kff 0.1 [µm]" in q
 
 
 def test_closed_form_through_the_cli():

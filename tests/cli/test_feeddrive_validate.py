@@ -37,6 +37,7 @@ def test_json_and_report_folder(tmp_path):
     assert json.loads((out / "report.json").read_text())["rows"] == doc["rows"]
     md = (out / "report.md").read_text()
     assert "| Ub |" in md and "## Claims" in md
+    assert "| µm |" in md and "| um |" not in md  # the unit column as printed (#16 item 7)
     # the same folder again without --overwrite: refused before anything runs
     again = run("--quick", "--out", str(out))
     assert again.exit_code == 2
@@ -54,6 +55,9 @@ def test_a_differing_constant_exits_1_and_the_text_says_so(monkeypatch):
     assert re.search(r"constant: \d+ agree, [1-9]\d* differ", res.stdout)
     assert "differs  Ub" in res.stdout
     assert "note: claim circle-deviation left out: study circle was not run" in res.stdout
+    # units as printed (#16 item 7): the data files' "um" is shown as µm
+    assert "differs  interp-eq-4-58" in res.stdout and "ours 33.33333333 µm" in res.stdout
+    assert not re.search(r"\d um\b", res.stdout)
 
 
 def test_bad_preset_is_an_input_error():

@@ -73,10 +73,12 @@ def test_folder_statistics_match_hand_computed_values(holes):
     assert [p["part"] for p in doc["parts"]] == [f"part{i}.csv" for i in range(1, 6)]
 
 
-def test_failed_file_is_named_and_batch_goes_on_exit_1(holes):
+def test_failed_file_is_named_and_batch_goes_on_exit_3(holes):
+    # one rule with nesting batch (#16): a file that cannot be read is an input error, and
+    # the batch exits with its code at the end (it was 1, the out-of-tolerance code)
     (holes / "broken.csv").write_text("hello\n", encoding="utf-8")
     res = run(holes, "--circle", "D44", "--json")
-    assert res.exit_code == 1
+    assert res.exit_code == 3
     doc = json.loads(res.stdout)
     assert doc["n_failed"] == 1 and doc["n_ok"] == 5 and doc["ok"] is False
     (bad,) = [p for p in doc["parts"] if p["status"] == "failed"]
@@ -134,3 +136,22 @@ def test_manifest_errors_and_usage(holes, tmp_path):
     out = tmp_path / "exists"
     out.mkdir()
     assert run(holes, "--out", out).exit_code == 2
+
+
+def test_a_failed_file_outranks_out_of_tolerance(holes):
+    # part5 is out of tolerance (exit 1 alone, test above); with a broken file as well the
+    # batch exits 3: the worst code of metro.clikit.batch_exit_code
+    (holes / "broken.csv").write_text("hello\n", encoding="utf-8")
+    res = run(holes, "--circle", "D44@0,0", "--tolerance-um", 30, "--json")
+    doc = json.loads(res.stdout)
+    assert doc["n_failed"] == 1 and doc["n_out_of_tolerance"] >= 1
+    assert res.exit_code == 3
+
+
+@pytest.mark.parametrize(("failed", "verdict_failed", "code"), [
+    ([], False, 0), ([], True, 1), ([3], False, 3), ([3], True, 3), ([4, 3], True, 4),
+    ([3, 70], False, 70)])
+def test_batch_exit_code_rule(failed, verdict_failed, code):
+    from metro.clikit import batch_exit_code
+
+    assert batch_exit_code(failed, verdict_failed=verdict_failed) == code

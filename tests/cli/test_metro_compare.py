@@ -10,6 +10,7 @@ not agree, and the test states by how much: the sample is not a cut of that sett
 
 import json
 
+import numpy as np
 import pytest
 from click.testing import CliRunner
 
@@ -202,3 +203,34 @@ def test_testpart1_every_corner_of_the_part_is_compared(tmp_path):
         assert f["measured"]["corner_deviation_um"] == pytest.approx(
             f["predicted"]["corner_deviation_um"], abs=4.0)
     assert [f["kind"] for f in doc["features"]].count("circle") == 1
+
+
+def test_text_prints_round_off_as_zero(tmp_path):
+    """bug (#16 item 7): a simulated corner compared with its own positions printed the
+    straightness of an exact straight as 4.89e-16 (float round-off); the text rounds to
+    0.0001 µm and never prints an exponent. The JSON keeps the full numbers."""
+    from metro.io import write_csv
+    from metro.io.predicted import read_predicted_csv
+
+    out = tmp_path / "corner"
+    r = CliRunner().invoke(feeddrive_main, ["study", "corner", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    write_csv(tmp_path / "self.csv", read_predicted_csv(out / "predicted.csv").position_mm())
+    args = ("compare", tmp_path / "self.csv", out / "predicted.csv")
+    text = _run(*args)
+    doc = json.loads(_run(*args, "--json").stdout)
+    assert text.exit_code == 0, text.output
+    assert "e-" not in text.stdout and "e+" not in text.stdout
+    rows = [ln.split() for ln in text.stdout.splitlines() if "straightness [µm]" in ln]
+    straights = [f for f in doc["features"] if f["kind"] == "straight"]
+    assert len(rows) == len(straights) >= 2
+    for row, f in zip(rows, straights, strict=True):
+        for printed, value in zip(row[-3:], (f["measured"]["straightness_um"],
+                                             f["predicted"]["straightness_um"],
+                                             f["difference"]["straightness_um"]), strict=True):
+            # 4 significant digits or 0.0001 µm, whichever is coarser
+            step = max(1e-4, 10.0 ** (np.floor(np.log10(abs(value))) - 3) if value else 0)
+            assert abs(float(printed) - value) <= step / 2 + 1e-12, (printed, value)
+    # the first leg runs along x exactly: its straightness is round-off, printed as 0
+    assert rows[0][-3:] == ["0", "0", "0"] and 0 < abs(straights[0]["measured"][
+        "straightness_um"]) < 1e-9

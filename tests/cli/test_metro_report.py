@@ -281,28 +281,7 @@ def test_report_and_diagnose_share_the_direction_rule():
 
 # ----------------------------------------------------------------- the complete PDF (#16 item 6)
 
-def pdf_text(path):
-    """The text of a PDF written by matplotlib with the core fonts: every string shown by
-    Tj/TJ in the (zlib-compressed) content streams, page by page. No PDF library needed;
-    a test-only reader of what metro.report.pdf writes."""
-    import re
-    import zlib
-
-    data = path.read_bytes()
-    pages = []
-    for stream in re.findall(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S):
-        try:
-            content = zlib.decompress(stream)
-        except zlib.error:
-            continue
-        strings = re.findall(rb"\(((?:\\.|[^\\)])*)\)\s*Tj", content)
-        if strings:
-            text = [re.sub(rb"\\(.)", rb"\1", s).decode("latin-1") for s in strings]
-            pages.append("\n".join(text))
-    return pages
-
-
-def test_report_pdf_is_the_complete_report(tmp_path):
+def test_report_pdf_is_the_complete_report(tmp_path, pdf_text):
     # bug (#16 item 6): report.pdf held only the plots; a CMM user files a report with a
     # header, the feature table with PASS/FAIL and the diagnosis, then the plots
     from metro.clikit import toolkit_version

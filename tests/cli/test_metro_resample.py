@@ -75,3 +75,36 @@ def test_errors(tmp_path, hole):
     result = _run(few, "--step", "0.1", "--out", tmp_path / "f.csv")
     assert result.exit_code == 3
     assert "fewer than 12 points (3): too few for a smoothing spline" in result.stderr
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".igs"])
+def test_file_written_meanwhile_is_not_replaced(tmp_path, hole, monkeypatch, suffix):
+    # bug (#18, report folders): the existence check ran before the fit, the final rename
+    # replaced whatever another run had written since; now the rename is exclusive and
+    # the run that finishes second fails with a usage error (exit 2)
+    import metro.points.spline as spline
+
+    out = tmp_path / f"d{suffix}"
+    fit = spline.fit_contour
+
+    def fit_while_another_run_writes(*args, **kwargs):
+        out.write_text("the other run's file")
+        return fit(*args, **kwargs)
+
+    monkeypatch.setattr(spline, "fit_contour", fit_while_another_run_writes)
+    result = _run(hole, "--step", "0.1", "--out", out)
+    assert result.exit_code == 2, result.output
+    assert f"{out} exists (written by another run meanwhile); pass --overwrite" in result.stderr
+    assert out.read_text() == "the other run's file"
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["hole.csv", out.name])
+    # asked to overwrite, it replaces the file
+    result = _run(hole, "--step", "0.1", "--out", out, "--overwrite", "--json")
+    assert result.exit_code == 0, result.output
+    assert len(read_points(out).points) == json.loads(result.stdout)["output"]["n_points"] > 1000
+
+
+def test_text_output_says_micrometre(tmp_path, hole):
+    result = _run(hole, "--step", "0.1", "--out", tmp_path / "d.csv", "--noise-um", "1")
+    assert result.exit_code == 0, result.output
+    assert "(sigma 1.00 µm)" in result.stdout and " um" not in result.output
+    assert "(threshold" in result.stderr and "µm" in result.stderr

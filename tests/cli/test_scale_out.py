@@ -251,7 +251,7 @@ def test_metro_batch_on_the_cluster_equals_serial(cluster, tmp_path):
             "--json"]
     serial = invoke("metro", [*args, "--backend", "serial"])
     dask = invoke("metro", [*args, "--scheduler", cluster.address])
-    assert serial.exit_code == dask.exit_code == 1, dask.output  # the broken file
+    assert serial.exit_code == dask.exit_code == 3, dask.output  # the broken file (exit 3)
     a, b = json.loads(serial.stdout), json.loads(dask.stdout)
     assert a["statistics"] == b["statistics"] and a["parts"] == b["parts"]
     assert "Traceback" not in dask.stderr and "broken.csv" in dask.stderr

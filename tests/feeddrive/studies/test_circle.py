@@ -162,7 +162,7 @@ def test_cli_json_contract_and_report(tmp_path):
     assert doc["ts_s"] == 0.001
     assert doc["radial_error_um"]["mean"] < 0  # a radius loss is negative
     assert doc["peak_current_a"]["x"] < doc["imax_a"]
-    assert {e["quantity"] for e in doc["thesis"]} >= {"path deviation max [um]"}
+    assert {e["quantity"] for e in doc["thesis"]} >= {"path deviation max [µm]"}
     names = sorted(p.name for p in out.iterdir())
     assert names == ["current.png", "following_error.png", "path.png", "polar.png",
                      "predicted.csv", "quadrants.png", "report.json", "report.md"]

@@ -40,13 +40,13 @@ def test_the_corner_reports_the_y_following_error_that_kff_changes(mazak):
     v = math.sqrt(250.0 * 20.0)  # mm/s, the peak of the triangular feed profile
     assert y0 == pytest.approx(v / base.summary["kv_per_s"]["y"] * 1e3, rel=0.01)
     q = {e["quantity"]: e for e in base.summary["thesis"]}
-    assert "Y following error (exact stop), Kd 10 + Kff 0.1 [um]" in q
+    assert "Y following error (exact stop), Kd 10 + Kff 0.1 [µm]" in q
 
 
 def test_both_measures_are_judged_and_need_the_continuous_run(mazak):
     st = corner_study(mazak, CornerSettings(kp=20480.0, kd=0.0, kff=0.0, mode="both"))
     q = {e["quantity"]: e for e in st.summary["thesis"]}
-    cont = q["corner contour error (continuous), Kd 10 + Kff 0.08 [um]"]
+    cont = q["corner contour error (continuous), Kd 10 + Kff 0.08 [µm]"]
     sw = {r["label"]: r for r in st.summary["sweep"]["continuous"]}
     assert cont["ours"] == sw["kd10_kff0.08"]["corner_deviation_um"]
     # 3.23 as written: Kff = 0.08 is 3e-5 % feed-forward, so nothing changes: differs
