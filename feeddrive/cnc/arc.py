@@ -232,10 +232,11 @@ class Arc:
     @property
     def sweep_rad(self) -> float:
         """Signed swept angle [rad]: in (0, 2 pi] for ccw, in [-2 pi, 0) for cw."""
-        d = (self.sign * (self.end_angle_rad - self.start_angle_rad)) % _TWO_PI
+        sign = 1.0 if self.direction == "ccw" else -1.0
+        d = (sign * (self.end_angle_rad - self.start_angle_rad)) % _TWO_PI
         if d < _FULL_TOL_RAD or _TWO_PI - d < _FULL_TOL_RAD:
             d = _TWO_PI
-        return self.sign * d
+        return sign * d
 
     @property
     def is_full_circle(self) -> bool:
@@ -255,7 +256,9 @@ class Arc:
     @property
     def end_mm(self) -> tuple[float, float]:
         """End point (x, y) [mm] (equal to the start for a full circle)."""
-        return self._at_angle(self.start_angle_rad + self.sweep_rad)
+        a = self.start_angle_rad + self.sweep_rad
+        c, r = self.centre_mm, self.radius_mm  # _at_angle, inline: the reader's hot path
+        return (c[0] + r * math.cos(a), c[1] + r * math.sin(a))
 
     def _at_angle(self, a: float) -> tuple[float, float]:
         return (

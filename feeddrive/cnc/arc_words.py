@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 
-from feeddrive.cnc.limits import MAX_COORDINATE_MM
+from feeddrive.cnc.limits import MAX_COORDINATE_MM, MM_PER_INCH
 from feeddrive.cnc.path import Arc, Line
 from feeddrive.cnc.tokens import Block
 
@@ -33,8 +33,8 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         motion.ignored("K (G17 arc)", b.line)
     if "R" in arcw and ("I" in arcw or "J" in arcw):
         raise modal.err(b, _pos(b, arcw, "R"), "R together with I/J; give one arc form")
-    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
     if "R" in arcw:
+        full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
         v = arcw["R"][0]
         r = modal.mm(v)
         if full:
@@ -55,19 +55,33 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
         return _with_turns(arc, turns, b.line)
     if "I" not in arcw and "J" not in arcw:
         raise modal.err(b, None, f"{code} without I/J or R")
-    i = modal.mm(arcw["I"][0]) if "I" in arcw else None
-    j = modal.mm(arcw["J"][0]) if "J" in arcw else None
+    return centre_arc(modal, b, direction, p0, p1, programmed,
+                      arcw["I"][0] if "I" in arcw else None,
+                      arcw["J"][0] if "J" in arcw else None, turns, tol, motion, arcw)
+
+
+def centre_arc(modal, b: Block, direction: str, p0: tuple[float, float],  # noqa: ANN001
+               p1: tuple[float, float], programmed, i_word: float | None,  # noqa: ANN001
+               j_word: float | None, turns: int, tol: float, motion,  # noqa: ANN001
+               arcw: dict | None = None) -> list[Arc]:
+    """The arc elements of a G2/G3 block in I/J form (at least one of ``i_word``,
+    ``j_word`` given, in program units); ``arcw`` holds the words for messages (None:
+    found in the block)."""
+    unit = MM_PER_INCH if modal.inch else 1.0  # modal.mm, inline: the hot path
+    i = None if i_word is None else i_word * unit
+    j = None if j_word is None else j_word * unit
     base = (programmed[0], programmed[1])
     if modal.arc_incremental:
         c = (base[0] + (i or 0.0), base[1] + (j or 0.0))
     else:  # G90.1: absolute centre in program coordinates
         off = modal.offset()
         c = (base[0] if i is None else i + off[0], base[1] if j is None else j + off[1])
-    ij = "I" if "I" in arcw else "J"
+    ij = "I" if i_word is not None else "J"
     if not (abs(c[0]) <= MAX_COORDINATE_MM and abs(c[1]) <= MAX_COORDINATE_MM):
         raise modal.err(b, _pos(b, arcw, ij), f"arc centre at X {c[0]:g} Y {c[1]:g} mm: "
                         "beyond 1000 m, not a machine coordinate; check I/J and the units")
     r0 = math.hypot(p0[0] - c[0], p0[1] - c[1])
+    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
     if r0 <= 1e-9:
         raise modal.err(b, _pos(b, arcw, ij), "arc centre at the start point (radius 0)")
     if full:
@@ -81,7 +95,7 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
                         f"centre, the start point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm"
                         f" > {tol:g} mm); check I/J and G90.1/G91.1")
     arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
-    segs = _with_turns(arc, turns, b.line)
+    segs = [arc] if turns == 1 else _with_turns(arc, turns, b.line)
     arc_end = arc.end_mm
     if math.dist(arc_end, p1) > 1e-9:
         if not motion.repeated("arc-radius"):
@@ -92,10 +106,10 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
     return segs
 
 
-def _pos(b: Block, arcw: dict, letter: str) -> int:
+def _pos(b: Block, arcw: dict | None, letter: str) -> int:
     """Index of the word ``letter`` in the block's code, for messages (the fast path of
     :mod:`feeddrive.cnc.plain` passes no words)."""
-    w = arcw[letter][1]
+    w = arcw[letter][1] if arcw is not None else None
     return w.pos if w is not None else next(x.pos for x in b.words if x.letter == letter)
 
 

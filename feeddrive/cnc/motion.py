@@ -97,13 +97,13 @@ class Motion:
         return not rapid
 
     # ---------------------------------------------------------------- records
-    def _emit(self, modal, seg, *, rapid: bool, line: int, n_number: int | None,  # noqa: ANN001
+    def _emit(self, modal, seg, rapid: bool, line: int, n_number: int | None,  # noqa: ANN001
               feed: float, exact_once: bool, end_mm: tuple[float, float] | None = None) -> None:
         beam = self.beam_on(modal, rapid, line)
         if rapid and beam:
             self.warn("rapid-beam-on", "G0 with the beam on: the rapid move cuts (grbl and "
                       "Marlin laser modes switch the beam off for G0)", line)
-        off = modal.offset()
+        off = modal._offset or modal.offset()
         exact = modal.exact_stop
         if self.comp_side is not None and self.comp_radius > 0:
             fields = dict(feed_mm_min=feed, rapid=rapid, beam_on=beam,

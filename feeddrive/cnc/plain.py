@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 
-from feeddrive.cnc.arc_words import arc_from_words
+from feeddrive.cnc.arc_words import arc_from_words, centre_arc
 from feeddrive.cnc.limits import MAX_COORDINATE_MM, MIN_FEED, MM_PER_INCH
 from feeddrive.cnc.path import Line
 
@@ -84,7 +84,10 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
         mo.z_given = True
     start = mo.tool
     end = (tx, ty)
-    if arc:
+    if arc and r is None and (i is not None or j is not None):  # the I/J form
+        segs = centre_arc(modal, b, "cw" if code == "G2" else "ccw", start, end, pos, i, j, 1,
+                          mo.arc_tol, mo)
+    elif arc:
         arcw = {}
         if i is not None:
             arcw["I"] = (i, None)
@@ -102,7 +105,8 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
         segs = (Line.trusted(start, end, b.line),)
     mo.position = [tx, ty, tz]
     n_number = None if n is None else int(n)
+    line = b.line
+    feed = feed or 0.0
     for seg in segs:
-        mo._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=feed or 0.0,
-                 exact_once=False)
+        mo._emit(modal, seg, rapid, line, n_number, feed, False)
     return True
