@@ -2,7 +2,7 @@
 
 The programs: real CAM output from the corpus (tests/data/gcode/programs: CamBam, an
 Inkscape gcodetools engraving, the QtPlasmaC parameter program), repeated to 10^4, 10^5
-and 10^6 lines with the coordinates shifted per copy. Baseline (named, measured in the same
+and 10^6 lines (every copy is run: a program that ended early would fail the benchmark). Baseline (named, measured in the same
 process): reading the text and splitting it into lines - what any reader must do. Printed:
 seconds, microseconds per line, the ratio to the baseline, and whether the per-line cost
 stays flat (linear) and the 10^6-line program reads in under 10 s.
@@ -21,21 +21,25 @@ CORPUS = Path(__file__).resolve().parents[1] / "tests" / "data" / "gcode" / "pro
 
 
 def program(lines: int, name: str) -> str:
+    """The program ``name`` repeated to ``lines`` lines: its end (M2, M30) and its '%' tape
+    marks dropped, so that every copy runs (checked in main)."""
     body = [ln for ln in (CORPUS / name).read_text(errors="replace").splitlines()
-            if "M2" not in ln.upper().split(";")[0] and "M30" not in ln.upper()]
+            if "M2" not in ln.upper().split(";")[0] and "M30" not in ln.upper()
+            and ln.strip() != "%"]
     out = []
     while len(out) < lines:
         out.extend(body)
     return "\n".join(out[:lines]) + "\nM2\n"
 
 
-def best(fn, repeat: int) -> float:
+def best(fn, repeat: int) -> tuple[float, object]:
+    """The shortest of ``repeat`` runs of ``fn`` [s], and its result."""
     times = []
     for _ in range(repeat):
         t = time.perf_counter()
-        fn()
+        result = fn()
         times.append(time.perf_counter() - t)
-    return min(times)
+    return min(times), result
 
 
 def main() -> None:
@@ -45,11 +49,15 @@ def main() -> None:
         for n in sizes:
             text = program(n, name)
             repeat = 3 if n <= 100_000 else 1
-            base = best(text.splitlines, repeat)
-            t = best(lambda text=text: parse_gcode(text, dialect="linuxcnc"), repeat)
+            base, _ = best(text.splitlines, repeat)
+            t, prog = best(lambda text=text: parse_gcode(text, dialect="linuxcnc"), repeat)
+            if prog.end != "M2" or any(p.code == "after-end" for p in prog.problems):
+                raise SystemExit(f"{name}: the repeated program ended early ({prog.end}): "
+                                 "the benchmark would time the tokenizer only")
             per_line.append(t / n)
             print(f"{name:32s} {n:>9d} lines: {t:7.2f} s  {t / n * 1e6:6.2f} us/line  "
-                  f"{t / base:8.0f}x splitlines (baseline {base * 1e3:.1f} ms)")
+                  f"{t / base:8.0f}x splitlines (baseline {base * 1e3:.1f} ms), "
+                  f"{len(prog.items)} moves and dwells")
         flat = max(per_line) / min(per_line)
         print(f"  per-line cost ratio largest/smallest: {flat:.2f} (linear: close to 1)")
         if sizes[-1] == 1_000_000:

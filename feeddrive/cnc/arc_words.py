@@ -6,10 +6,13 @@ word meaning the start's coordinate), or by the radius R (R > 0: at most 180 deg
 more); an I/J arc whose end point is its start point is a full circle; ``P`` turns add full
 circles. An end point off the circle by more than ``arc_tolerance_mm`` is refused (LinuxCNC:
 "Radius to end of arc differs from radius to start"). Within it LinuxCNC (and Fanuc) cut a
-spiral about the programmed centre; here the arc keeps the programmed centre and radius and
-is closed by a chord to the programmed end point (as long as the radius difference, at most
-the tolerance), so that centre and end point are the controller's; reported as
-``arc-radius``.
+spiral about the programmed centre, which ends at the programmed end. Here the arc keeps
+the programmed centre and its start radius and ends on the ray from the centre to the
+programmed end point, off it by the radius difference (at most the tolerance; CAM output
+rounded to 4 decimals puts it at some 0.00001 to 0.0001 mm); the next move starts where the
+arc ends, and the programmed position stays exact. Reported as ``arc-radius`` with the
+largest difference. (A chord to the programmed end would put two false 90-degree corners
+at every such arc, which every corner rule but ``keep`` slows down for.)
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ from __future__ import annotations
 import math
 
 from feeddrive.cnc.limits import MAX_COORDINATE_MM, MM_PER_INCH
-from feeddrive.cnc.path import Arc, Line
+from feeddrive.cnc.path import Arc
 from feeddrive.cnc.tokens import Block
 
 __all__ = ["arc_from_words"]
@@ -34,7 +37,7 @@ def arc_from_words(modal, b: Block, code: str, p0: tuple[float, float],  # noqa:
     if "R" in arcw and ("I" in arcw or "J" in arcw):
         raise modal.err(b, _pos(b, arcw, "R"), "R together with I/J; give one arc form")
     if "R" in arcw:
-        full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
+        full = math.hypot(p1[0] - programmed[0], p1[1] - programmed[1]) <= 1e-9  # as LinuxCNC
         v = arcw["R"][0]
         r = modal.mm(v)
         if full:
@@ -81,7 +84,9 @@ def centre_arc(modal, b: Block, direction: str, p0: tuple[float, float],  # noqa
         raise modal.err(b, _pos(b, arcw, ij), f"arc centre at X {c[0]:g} Y {c[1]:g} mm: "
                         "beyond 1000 m, not a machine coordinate; check I/J and the units")
     r0 = math.hypot(p0[0] - c[0], p0[1] - c[1])
-    full = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) <= 1e-9  # as LinuxCNC: the same point
+    # as LinuxCNC: the programmed end is the programmed start (the tool may be off it by an
+    # earlier arc's radius difference)
+    full = math.hypot(p1[0] - programmed[0], p1[1] - programmed[1]) <= 1e-9
     if r0 <= 1e-9:
         raise modal.err(b, _pos(b, arcw, ij), "arc centre at the start point (radius 0)")
     if full:
@@ -95,15 +100,10 @@ def centre_arc(modal, b: Block, direction: str, p0: tuple[float, float],  # noqa
                         f"centre, the start point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm"
                         f" > {tol:g} mm); check I/J and G90.1/G91.1")
     arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
-    segs = [arc] if turns == 1 else _with_turns(arc, turns, b.line)
-    arc_end = arc.end_mm
-    if math.dist(arc_end, p1) > 1e-9:
-        if not motion.repeated("arc-radius"):
-            motion.warn("arc-radius", "arc end point off its circle (up to "
-                        f"{abs(r1 - r0) * 1e3:.3g} µm): closed by a chord to the programmed "
-                        "end (the controller cuts a spiral)", b.line)
-        segs.append(Line.trusted(arc_end, p1, b.line))
-    return segs
+    off = abs(r1 - r0)
+    if off > 1e-9:
+        motion.arc_off_circle(off, b.line)
+    return [arc] if turns == 1 else _with_turns(arc, turns, b.line)
 
 
 def _pos(b: Block, arcw: dict | None, letter: str) -> int:

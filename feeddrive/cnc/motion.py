@@ -14,7 +14,7 @@ import math
 
 from feeddrive.cnc.arc_words import arc_from_words
 from feeddrive.cnc.limits import MAX_COORDINATE_MM
-from feeddrive.cnc.path import Line
+from feeddrive.cnc.path import Arc, Line
 from feeddrive.cnc.program import Dwell, Move, Problem, element_extent
 from feeddrive.cnc.tokens import Block
 
@@ -37,6 +37,7 @@ class Motion:
         self.arc_tol = arc_tolerance_mm
         self.items: list[Move | Dwell] = []
         self.problems: dict[str, list] = {}
+        self._arc_off_mm = 0.0
         self.ignored_words: dict[str, list[int]] = {}
         self.comp_side: str | None = None
         self.comp_radius = 0.0
@@ -52,14 +53,22 @@ class Motion:
         else:
             entry[3] += 1
 
-    def repeated(self, code: str) -> bool:
-        """Count one more of the warning ``code`` if it was given before (then True): hot
-        paths call this first and format a new warning's message only when it is new."""
-        entry = self.problems.get(code)
+    def arc_off_circle(self, off_mm: float, line: int) -> None:
+        """An arc's programmed end ``off_mm`` off its circle (:mod:`feeddrive.cnc.arc_words`):
+        one warning with the count and the largest difference."""
+        entry = self.problems.get("arc-radius")
+        if entry is not None and off_mm <= self._arc_off_mm:
+            entry[3] += 1
+            return
+        self._arc_off_mm = off_mm
+        message = (f"arc end point off its circle (the largest by {off_mm * 1e3:.3g} µm): "
+                   "the arc keeps its centre and start radius and ends on the ray to the "
+                   "programmed end; the next move starts there (the controller cuts a spiral)")
         if entry is None:
-            return False
-        entry[3] += 1
-        return True
+            self.problems["arc-radius"] = [message, line, None, 1]
+        else:
+            entry[0] = message
+            entry[3] += 1
 
     def ignored(self, key: str, line: int) -> None:
         entry = self.ignored_words.get(key)
@@ -247,7 +256,9 @@ class Motion:
             segs = arc_from_words(modal, b, code, start, end, self.position, arcw, turns,
                                   self.arc_tol, self)
         else:
-            if math.hypot(end[0] - start[0], end[1] - start[1]) <= 1e-9:
+            # zero length in programmed positions (the tool may be off by an arc's radius
+            # difference, arc_words)
+            if math.hypot(end[0] - self.position[0], end[1] - self.position[1]) <= 1e-9:
                 self.position = target
                 if "X" in axes or "Y" in axes:
                     self.warn("zero-length", "zero-length XY moves dropped", b.line)
@@ -257,9 +268,9 @@ class Motion:
         f = feed or 0.0
         if modal.inverse_time and not rapid:
             f = (feed or 0.0) * sum(s.length_mm for s in segs)
-        end_mm = None
-        if self.comp_side is not None and len(segs) > 1 and isinstance(segs[-1], Line):
-            end_mm = segs.pop().end_mm  # the chord closing an arc: compensated as its end
+        # an arc's programmed end, when it is off the circle: compensated as its end
+        end_mm = end if (self.comp_side is not None and isinstance(segs[-1], Arc)
+                         and math.dist(segs[-1].end_mm, end) > 1e-9) else None
         for k, seg in enumerate(segs):
             self._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=f,
                        exact_once=exact_once, end_mm=end_mm if k == len(segs) - 1 else None)

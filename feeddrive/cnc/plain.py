@@ -97,7 +97,7 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
             arcw["R"] = (r, None)
         segs = arc_from_words(modal, b, code, start, end, pos, arcw, 1, mo.arc_tol, mo)
     else:
-        if math.hypot(tx - start[0], ty - start[1]) <= 1e-9:
+        if math.hypot(tx - pos[0], ty - pos[1]) <= 1e-9:  # zero length, as programmed
             mo.position = [tx, ty, tz]
             if x is not None or y is not None:
                 mo.warn("zero-length", "zero-length XY moves dropped", b.line)

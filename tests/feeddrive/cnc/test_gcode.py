@@ -142,17 +142,27 @@ def test_warnings_are_coded_with_lines():
     assert len(p.moves) == 4  # the block after M30 is not read
 
 
-def test_arc_end_slightly_off_its_circle_keeps_the_centre_and_closes_by_a_chord():
-    # end radius 5.004 vs 5: within the 0.01 mm tolerance -> warning; the centre and the end
-    # point are the programmed ones (LinuxCNC cuts a spiral): arc of radius 5, then a chord
-    p = parse_gcode("G21\nG2 X10.004 Y0 I5 F100")  # from the start point (0, 0)
-    arc, chord = (m.segment for m in p.moves)
-    assert codes(p) == ["arc-radius"]
+def test_arc_end_slightly_off_its_circle_keeps_the_centre_and_its_start_radius():
+    # end radius 5.004 vs 5: within the 0.01 mm tolerance -> warning; the centre is the
+    # programmed one, the radius the start's, the end on the ray to the programmed end
+    # (LinuxCNC cuts a spiral to it); the next move starts where the arc ends, and goes to
+    # its programmed point; no chord (it would make two false 90-degree corners)
+    p = parse_gcode("G21\nG2 X10.004 Y0 I5 F100\nG1 X10.004 Y5\nG1 X10.004 Y5.0")
+    arc, line = (m.segment for m in p.moves)
+    assert codes(p) == ["arc-radius", "zero-length"]
     assert arc.start_mm == pytest.approx((0.0, 0.0), abs=1e-9)
     assert arc.centre_mm == (5.0, 0.0) and arc.radius_mm == 5.0
     assert arc.end_mm == pytest.approx((10.0, 0.0), abs=1e-9)
-    assert chord.kind == "line" and chord.end_mm == (10.004, 0.0)
-    assert chord.length_mm == pytest.approx(0.004, abs=1e-9)
+    assert line.start_mm == arc.end_mm and line.end_mm == (10.004, 5.0)
+    assert "largest by 4 µm" in p.problems[0].message
+
+
+def test_arc_off_its_circle_then_a_move_to_its_programmed_end_is_zero_length():
+    # CAM output often repeats the arc's end point: zero length as programmed, not a
+    # 0.004 mm line from where the arc ends
+    p = parse_gcode("G21\nG2 X10.004 Y0 I5 F100\nG1 X10.004 Y0\nG2 X0 Y0 I-5.002\nM2")
+    assert [m.segment.kind for m in p.moves] == ["arc", "arc"]
+    assert codes(p) == ["arc-radius", "zero-length"]
 
 
 @pytest.mark.parametrize(("text", "where", "fragment"), [

@@ -126,6 +126,23 @@ def _merge_turns(moves):
     return merged
 
 
+def _assert_arc_end(r, g, eps, where):
+    """An arc ends on the ray from rs274's centre to rs274's end point (the programmed end),
+    at the radius of its start: where the programmed end is, when it is on the circle
+    through the start; where the arc of the start radius meets that ray when it is off
+    (LinuxCNC cuts a spiral to it; arc_words keeps the start radius). The bound is the
+    printing error carried through: the centre (eps), the radius taken from it (eps), and
+    the ray's direction (2 eps over the radius, times the radius)."""
+    end, centre, seg = r[1:3], r[3], g[-1]
+    if math.dist(end, g[1:3]) <= eps:
+        return
+    radius = math.dist(seg.start_mm, centre)
+    d = math.dist(end, centre)
+    on_ray = (centre[0] + radius * (end[0] - centre[0]) / d,
+              centre[1] + radius * (end[1] - centre[1]) / d)
+    assert math.dist(on_ray, g[1:3]) <= 4 * eps, (where, "end on the ray", on_ray, g[1:3])
+
+
 def _entry(short):
     for p in MANIFEST["program"]:
         if p["short"] == short:
@@ -166,10 +183,13 @@ def test_moves_equal_the_canonical_moves_of_rs274(canon):
             assert g[1] == pytest.approx(r[1], abs=1e-9), where
             continue
         tol = 5e-5 * r[6] + 1e-9  # half the last printed digit, in mm
-        assert math.dist(r[1:3], g[1:3]) <= tol * math.sqrt(2), (where, r, g[:6])
+        eps = tol * math.sqrt(2)  # a printed point is this close to the true one
         if r[0] == "arc":
-            assert math.dist(r[3], g[3]) <= tol * math.sqrt(2), (where, r[3], g[3])
+            assert math.dist(r[3], g[3]) <= eps, (where, r[3], g[3])
             assert r[4] == g[4], (where, "rotation", r[4], g[4])
+            _assert_arc_end(r, g, eps, where)
+        else:
+            assert math.dist(r[1:3], g[1:3]) <= eps, (where, r, g[:6])
         if r[0] != "traverse":
             # SET_FEED_RATE is printed %.4f in program units per minute
             assert g[5] == pytest.approx(r[5], abs=tol), (where, "feed", r[5], g[5])
