@@ -45,7 +45,8 @@ def nested_program(copies: int) -> str:
 
         out += [ln if re.search(r"G0?4\b", ln) else  # G04 X = dwell seconds
                 re.sub(r"([XY])(-?\d+\.?\d*)", shift, ln) for ln in body]
-    return "\n".join(out + ["M30"]) + "\n"
+    # a Fanuc program number first: the dialect (G04 X is a Fanuc dwell) is detected
+    return "\n".join(["O1001 (NESTED TESTPART1)"] + out + ["M30"]) + "\n"
 
 
 def timed(fn):

@@ -831,9 +831,9 @@ PROGRAM = [
     code("""
     corners = [f for f in features if f["feature"] == "corner"]
     g64 = [abs(f["deviation_um"]) for f in corners if abs(f["turn_deg"]) == 90
-           and abs(f["deviation_um"]) > 100]
+           and abs(f["deviation_um"]) > 60]
     g61 = [abs(f["deviation_um"]) for f in corners if abs(f["turn_deg"]) == 90
-           and abs(f["deviation_um"]) <= 100]
+           and abs(f["deviation_um"]) <= 60]
     pr, me = side.values()
     print(f"continuous-path (G64) 90° corners: {min(g64):.0f}-{max(g64):.0f} µm "
           f"({len(g64)} corners); exact-stop (G61) corners of the square hole: "
@@ -853,7 +853,7 @@ PROGRAM = [
     assert abs(al["rotation_deg"] + 0.3) < 0.05
     assert abs(cm["ellipse"]["major_axis_deg"] - 45) < 20
     assert abs(cp["ellipse"]["major_axis_deg"] - 135) < 20
-    assert min(g64) > 3 * max(g61)
+    assert min(g64) > 1.5 * max(g61)
     arcs = [f for f in features if f["feature"] == "arc"]
     assert min(g64) > max([abs(worst["max_deviation_um"])]
                           + [max(-f["radius_min_um"], f["radius_max_um"]) for f in arcs])
@@ -863,9 +863,13 @@ PROGRAM = [
     """),
     md("""
     **Answer.** The prediction puts the largest deviations of this program at the continuous-path
-    (G64) corners, where the servo lag cuts the corner — several times more than at the
+    (G64) corners, where the servo lag cuts the corner — about twice as much as at the
     exact-stop corners of the square hole and more than anywhere on the straights or arcs; a
-    corner slow-down (G64 P tolerance or exact stop) is where accuracy is to be won.
+    stronger corner slow-down (G64 P tolerance or exact stop) is where accuracy is to be won.
+    The preset's Fanuc-type corner deceleration (`[cnc.lookahead] model = "angle"`, 600 mm/min
+    per axis) already takes these corners at 10 mm/s instead of the programmed 33 mm/s; with
+    the feed kept through them (`--lookahead keep`, the thesis's continuous mode) the same
+    corners deviate 189–206 µm instead of 73–88 µm.
     `metro compare` recovers how the (synthetic) measured part lay on the CMM table and puts each
     feature's measured and predicted values side by side; on the D44 hole the measured ellipse
     lies on the other diagonal than the predicted one, the signature of the Y gain that was raised

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
+from feeddrive.drive.loop_state import CHECK_EVERY, check_blocks
 from feeddrive.drive.scalar_loop import COEF_COLUMNS, CONSTANTS, MODES, full_step
 
 __all__ = ["run_compiled", "channel_arrays"]
@@ -59,45 +60,42 @@ _full_step = _jit()(full_step)
 
 
 @_jit()
-def _run(r, v, gains, cst, coef, flags, ns, delay, bound, check_every,  # noqa: PLR0912
+def _run(r, v, gains, cst, coef, flags, ns, delay, bound, blocks, k_off, check_every,  # noqa
+         x, w, stuck, e_prev, alive, pipe, jp0,
          rec_x, rec_w, rec_u, rec_i, rec_a, peak_i, limited, a_lo, a_hi, diverged_k, bad_k):
-    """All channels over all periods (feeddrive.drive.scalar_loop._run_channel, every period full).
+    """All channels over one chunk (feeddrive.drive.scalar_loop._run_channel, every period
+    full), from the carried state ``x, w, stuck, e_prev, alive, pipe`` (updated in place;
+    returns the delay line's new index).
 
     ``r``, ``v`` (K, B or 1, A): reference [m], [m/s]; channel ``c`` is set ``c // A``,
     axis ``c % A`` (a single row is shared by every set). ``gains`` (N, 7): kp, kd_ts,
     kff, blu, kc, umax, code_max; ``flags``: current limit, friction, encoder
-    quantisation, DAC quantisation, DAC saturation.
+    quantisation, DAC quantisation, DAC saturation. ``blocks`` (M, 3): the chunk's
+    periods as ``k0, k1, check`` (:func:`feeddrive.drive.loop_state.check_blocks`);
+    ``k_off``: the global index of the chunk's first period. ``peak_i``, ``a_lo``,
+    ``a_hi``, ``limited``: this chunk's extremes (set here).
 
     Time is the outer loop and the channels the inner one, so that the records (K, N)
     are written row by row (a channel-outer loop writes them with a stride of N values,
     which costs a cache miss per value in a big batch). Channels are independent: the
     order changes no number.
     """
-    k_n, nr, na = r.shape
+    nr, na = r.shape[1], r.shape[2]
     n = rec_x.shape[1]
     cl, fr_, enc, dq, ds = flags[0], flags[1], flags[2], flags[3], flags[4]
     row = np.zeros(n, dtype=np.int64)      # the reference row of each channel
     col = np.zeros(n, dtype=np.int64)
-    x = np.empty(n)
-    w = np.zeros(n)
-    stuck = np.full(n, fr_)
-    e_prev = np.empty(n)
-    alive = np.ones(n, dtype=np.bool_)
-    pipe = np.zeros((max(delay, 1), n))
     for c in range(n):
         br, ax = divmod(c, na)
         row[c] = 0 if nr == 1 else br
         col[c] = ax
-        blu = gains[c, 3]
-        x[c] = r[0, row[c], ax]
-        e_prev[c] = x[c] - (blu * np.rint(x[c] / blu) if enc else x[c])
         peak_i[c] = 0.0
         a_lo[c] = np.inf
         a_hi[c] = -np.inf
         limited[c] = False
-    jp = 0
-    for k0 in range(0, k_n, check_every):
-        k1 = min(k0 + check_every, k_n)
+    jp = jp0
+    for b in range(blocks.shape[0]):
+        k0, k1, check = blocks[b, 0], blocks[b, 1], blocks[b, 2]
         for k in range(k0, k1):
             for c in range(n):
                 if not alive[c]:
@@ -148,37 +146,44 @@ def _run(r, v, gains, cst, coef, flags, ns, delay, bound, check_every,  # noqa: 
                     limited[c] = True
             if delay > 0:
                 jp = (jp + 1) % delay
-        for c in range(n):
-            if alive[c] and (not (abs(r[k1 - 1, row[c], col[c]] - x[c]) <= bound[c])
-                             or not math.isfinite(w[c])):
-                alive[c] = False
-                bad_k[c] = k1 - 1
-                diverged_k[c] = max(0, k1 - check_every)
-                # its later records are left as they are: zeroed by the caller from
-                # diverged_k on
+        if check:
+            kg = k_off + k1 - 1            # the global index of the checked period
+            for c in range(n):
+                if alive[c] and (not (abs(r[k1 - 1, row[c], col[c]] - x[c]) <= bound[c])
+                                 or not math.isfinite(w[c])):
+                    alive[c] = False
+                    bad_k[c] = kg
+                    diverged_k[c] = max(0, kg + 1 - check_every)
+                    # its later records are left as they are: zeroed by the caller from
+                    # diverged_k on
+    return jp
 
 
 def run_compiled(*, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
-                 gains: dict[str, Any], ts_s: float, delay: int, bound: np.ndarray,
-                 check_every: int, rec: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Run every channel over all periods; fill ``rec`` (K, N) arrays in place.
+                 gains: dict[str, Any], delay: int, bound: np.ndarray, state: Any,
+                 last: bool, rec: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Run every channel over one chunk from ``state`` (:class:`.loop_state.LoopState`,
+    updated); fill ``rec`` (K, N) arrays in place.
 
     The signature and the result of :func:`feeddrive.drive.scalar_loop.run_scalar`: ``r``,
-    ``v`` are (K, B or 1, A); returns peak current, clamp flag, acceleration range, the
-    divergence step per channel (K where none) and the step a divergence was detected.
+    ``v`` are (K, B or 1, A); returns the chunk's peak current, clamp flag and
+    acceleration range per channel (the divergence is recorded in ``state``).
     """
     k_n, n = rec["x"].shape
     out = {"peak_i": np.zeros(n), "limited": np.zeros(n, dtype=bool),
-           "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf),
-           "diverged_k": np.full(n, k_n, dtype=np.int64), "bad_k": np.full(n, k_n, np.int64)}
+           "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf)}
     cst, coef = channel_arrays(stepper.p)
     g = np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(gains[k], dtype=float), (n,))
                                        for k in ("kp", "kd_ts", "kff", "blu", "kc", "umax",
                                                  "code_max")], axis=1))
     flags = np.array([nl.current_limit, nl.friction, nl.encoder_quantisation,
                       nl.dac_quantisation, nl.dac_saturation], dtype=np.bool_)
-    _run(np.ascontiguousarray(r), np.ascontiguousarray(v), g, cst, coef, flags,
-         int(stepper.ns), int(delay), np.ascontiguousarray(bound, dtype=float),
-         int(check_every), rec["x"], rec["w"], rec["u"], rec["i"], rec["a"], out["peak_i"],
-         out["limited"], out["a_lo"], out["a_hi"], out["diverged_k"], out["bad_k"])
+    blocks = np.array(check_blocks(state.k_done, k_n, last), dtype=np.int64).reshape(-1, 3)
+    state.jp = int(_run(
+        np.ascontiguousarray(r), np.ascontiguousarray(v), g, cst, coef, flags,
+        int(stepper.ns), int(delay), np.ascontiguousarray(bound, dtype=float), blocks,
+        int(state.k_done), CHECK_EVERY, state.x, state.w, state.stuck, state.e_prev,
+        state.alive, state.pipe, int(state.jp), rec["x"], rec["w"], rec["u"], rec["i"],
+        rec["a"], out["peak_i"], out["limited"], out["a_lo"], out["a_hi"],
+        state.diverged_k, state.bad_k))
     return out

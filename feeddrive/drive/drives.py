@@ -7,6 +7,8 @@ simulator: derived constants from :mod:`feeddrive.machine.derived`, inertia and 
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Mapping
 from typing import Any
 
@@ -22,9 +24,23 @@ DUTIES = ("rapid", "cutting")
 
 
 def _per_axis(name: str, value: Any, axis: str) -> Any:
-    if isinstance(value, Mapping):
-        return value.get(axis)
+    if isinstance(value, Mapping):   # keys as the machine's axes, any case
+        return {str(k).lower(): v for k, v in value.items()}.get(axis)
     return value
+
+
+def _check_gain(machine: Any, name: str, value: Any) -> None:
+    """A panel gain: None, a number, or a mapping of the machine's axes to numbers."""
+    items = value.items() if isinstance(value, Mapping) else [(None, value)]
+    for axis, v in items:
+        where = name if axis is None else f"{name}[{axis!r}]"
+        if axis is not None and str(axis).lower() not in machine.axes:
+            raise InputError(f"{name}: no axis {axis!r} on {machine.name} (valid: "
+                             f"{', '.join(machine.axes)})")
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+            raise InputError(f"{where}: expected a finite number, got {v!r}")
 
 
 def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str = ("x",),
@@ -57,7 +73,8 @@ def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str
     Raises
     ------
     InputError
-        Unknown axis, duty or inertia (the message lists the valid ones).
+        Unknown axis (also as a key of ``kp``, ``kd``, ``kff``), duty or inertia (the
+        message lists the valid ones); a gain that is not a finite number.
     """
     from feeddrive.machine import derived, moments
 
@@ -68,6 +85,8 @@ def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str
     if isinstance(axes, str):
         axes = (axes,)
     axes = tuple(a.lower() for a in axes)
+    for name, value in (("kp", kp), ("kd", kd), ("kff", kff)):
+        _check_gain(machine, name, value)
     cols: dict[str, list[float]] = {}
 
     def put(name: str, value: float) -> None:

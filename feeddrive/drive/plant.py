@@ -327,10 +327,12 @@ def _phis(z: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """
     small = np.abs(z) < 1e-3
     zs = np.where(small, 1.0, z)
+    zt = np.where(small, z, 0.0)     # the series only where it is used (no overflow)
     em1 = np.expm1(zs)
-    phi1 = np.where(small, h * (1 + z / 2 + z**2 / 6 + z**3 / 24), h * em1 / zs)
-    phi2 = np.where(small, h * h * (0.5 + z / 6 + z**2 / 24 + z**3 / 120),
-                    h * h * (em1 - zs) / zs**2)
+    phi1 = np.where(small, h * (1 + zt / 2 + zt**2 / 6 + zt**3 / 24), h * em1 / zs)
+    with np.errstate(over="ignore"):   # |z| > 1e154 (an absurd preset): zs**2 = inf, phi2 -> 0
+        phi2 = np.where(small, h * h * (0.5 + zt / 6 + zt**2 / 24 + zt**3 / 120),
+                        h * h * (em1 - zs) / zs**2)
     return np.exp(z), phi1, phi2
 
 

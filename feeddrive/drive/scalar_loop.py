@@ -35,6 +35,8 @@ from typing import Any
 
 import numpy as np
 
+from feeddrive.drive.loop_state import CHECK_EVERY, check_blocks
+
 __all__ = ["CONSTANTS", "MODES", "channel_constants", "full_step", "run_scalar"]
 
 
@@ -157,32 +159,34 @@ def full_step(cst, coef, cl, fr_, ns, x, w, stuck, u):  # noqa: ANN001, ANN201, 
 
 
 def run_scalar(*, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any, gains: dict[str, Any],
-               ts_s: float, delay: int, bound: np.ndarray, check_every: int,
+               delay: int, bound: np.ndarray, state: Any, last: bool,
                rec: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Run every channel over all periods; fill ``rec`` (K, N) arrays in place.
+    """Run every channel over one chunk from ``state`` (:class:`.loop_state.LoopState`,
+    updated); fill ``rec`` (K, N) arrays in place.
 
     ``r``, ``v``: reference position [m] and velocity [m/s], (K, B, A) or (K, 1, A) for
-    a reference shared by the B sets. Returns peak current, clamp flag, acceleration
-    range, the divergence step per channel (K where none) and the first step a
-    divergence was detected.
+    a reference shared by the B sets. Returns the chunk's peak current, clamp flag and
+    acceleration range per channel (the divergence is recorded in ``state``).
     """
     k_n, n = rec["x"].shape
     shape = (k_n, n // r.shape[2], r.shape[2])
     r = np.broadcast_to(r, shape).reshape(k_n, n)
     v = np.broadcast_to(v, shape).reshape(k_n, n)
     out = {"peak_i": np.zeros(n), "limited": np.zeros(n, dtype=bool),
-           "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf),
-           "diverged_k": np.full(n, k_n, dtype=np.int64), "bad_k": np.full(n, k_n, np.int64)}
+           "a_lo": np.full(n, np.inf), "a_hi": np.full(n, -np.inf)}
+    blocks = check_blocks(state.k_done, k_n, last)
     for c in range(n):
-        _run_channel(c, r=r, v=v, stepper=stepper, nl=nl, gains=gains, delay=delay,
-                     bound=bound, check_every=check_every, rec=rec, out=out)
+        if state.alive[c]:
+            _run_channel(c, r=r, v=v, stepper=stepper, nl=nl, gains=gains, delay=delay,
+                         bound=bound, blocks=blocks, state=state, rec=rec, out=out)
+    if delay:
+        state.jp = (state.jp + k_n) % delay
     return out
 
 
 def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
-                 gains: dict[str, Any], delay: int, bound: np.ndarray, check_every: int,
-                 rec: dict[str, np.ndarray], out: dict[str, np.ndarray]) -> None:
-    k_n = r.shape[0]
+                 gains: dict[str, Any], delay: int, bound: np.ndarray, blocks: list,
+                 state: Any, rec: dict[str, np.ndarray], out: dict[str, np.ndarray]) -> None:
     p = stepper.p
     ns = stepper.ns
     cl, fr_ = bool(nl.current_limit), bool(nl.friction)
@@ -206,18 +210,19 @@ def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
     sign_ev = ns > 1 and fr_    # a speed reversal is an event that needs sub-steps
     rc, vc = r[:, c].tolist(), v[:, c].tolist()
     bnd = float(bound[c])
-    x, w, stuck = rc[0], 0.0, fr_
-    e_prev = rc[0] - (blu * round(x / blu) if enc else x)   # the kd term is 0 at k = 0
-    pipe = deque([0.0] * delay)
+    x, w, stuck = float(state.x[c]), float(state.w[c]), bool(state.stuck[c])
+    e_prev = float(state.e_prev[c])
+    k_off = state.k_done
+    jp = state.jp
+    pipe = deque(state.pipe[(jp + i) % delay, c].item() for i in range(delay))
     xs_, ws_, us_ = [], [], []
     rxa, rwa, rua = xs_.append, ws_.append, us_.append
     holds = []
     holda = holds.append
     full_k, full_rec = [], []
     fka, fra = full_k.append, full_rec.append
-    k_stop = k_n
-    for k0 in range(0, k_n, check_every):
-        k1 = min(k0 + check_every, k_n)
+    k_stop = r.shape[0]
+    for k0, k1, check in blocks:
         for k in range(k0, k1):
             # ---- measure, control law, DAC (as in feeddrive.drive.simulate)
             e = rc[k] - (blu * round(x / blu) if enc else x)
@@ -281,11 +286,18 @@ def _run_channel(c: int, *, r: np.ndarray, v: np.ndarray, stepper: Any, nl: Any,
             x, w, stuck, *rest = full_step(cst, coef, cl, fr_, ns, x, w, stuck, u)
             fka(k)
             fra(rest)
-        if not (abs(rc[k1 - 1] - x) <= bnd) or not math.isfinite(w):
-            out["bad_k"][c] = k1 - 1
-            out["diverged_k"][c] = max(0, k1 - 1 - check_every + 1)
+        if check and (not (abs(rc[k1 - 1] - x) <= bnd) or not math.isfinite(w)):
+            kg = k_off + k1 - 1
+            state.bad_k[c] = kg
+            state.diverged_k[c] = max(0, kg + 1 - CHECK_EVERY)
+            state.alive[c] = False
             k_stop = k1      # signals are zeroed from diverged_k on, metrics are NaN
             break
+    state.x[c], state.w[c], state.stuck[c], state.e_prev[c] = x, w, stuck, e_prev
+    if delay:   # the delay line as the ring the other engines keep (index jp + k_n)
+        jn = (jp + r.shape[0]) % delay
+        for i, u_held in enumerate(pipe):
+            state.pipe[(jn + i) % delay, c] = u_held
     _finish(c, k_stop, xs_, ws_, us_, w, holds, full_k, full_rec, cst, fr_, cl, rec, out)
 
 

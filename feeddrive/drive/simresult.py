@@ -147,8 +147,9 @@ def compute_metrics(*, ts_s: float, reference_mm: NDArray, position_mm: NDArray,
     overshoot = np.where(direction != 0, np.maximum(over, 0.0), 0.0) * 1000.0
     moving = np.abs(np.diff(reference_mm, axis=-1)) > 0
     any_moving = moving.any(axis=-1)
-    k_end = np.broadcast_to(np.where(any_moving, k - np.argmax(moving[..., ::-1], axis=-1), 0),
-                            position_mm.shape[:-1])
+    last_move = np.argmax(moving[..., ::-1], axis=-1) if k > 1 else np.zeros(
+        moving.shape[:-1], dtype=np.int64)     # (one sample: no motion)
+    k_end = np.broadcast_to(np.where(any_moving, k - last_move, 0), position_mm.shape[:-1])
     any_out = outside.any(axis=-1)
     last_out = np.where(any_out, k - 1 - np.argmax(outside[..., ::-1], axis=-1), -1)
     settled_at = np.maximum(last_out + 1, k_end)

@@ -85,7 +85,6 @@ Example
 
 from __future__ import annotations
 
-import collections
 import logging
 import sys
 from typing import Any
@@ -93,9 +92,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from feeddrive.drive.checks import check_gains
+from feeddrive.drive.loop_state import LoopState
 from feeddrive.drive.plant import DriveArrays
 from feeddrive.drive.simresult import Nonlinearities, SimulationResult, compute_metrics
 from feeddrive.drive.stepper import AnalogStepper
+from feeddrive.drive.vector_loop import run_vector
 from feeddrive.errors import ComputationError, InputError
 
 __all__ = ["simulate", "drives_from_machine", "Nonlinearities", "DriveArrays",
@@ -106,10 +108,11 @@ log = logging.getLogger(__name__)
 _ON_DIVERGE = ("raise", "mark")
 _ENGINES = ("auto", "compiled", "vector", "scalar")
 _SCALAR_MAX_CHANNELS = 4
-_CHECK_EVERY = 16
+_PROGRESS_MIN = 4096   # periods per chunk under a progress bar
 
 
-def _shape_reference(name: str, value: ArrayLike, b: int, a: int) -> np.ndarray:
+def _shape_reference(name: str, value: ArrayLike, b: int, a: int, *,
+                     min_samples: int = 2) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 1:
         if a != 1:
@@ -122,8 +125,9 @@ def _shape_reference(name: str, value: ArrayLike, b: int, a: int) -> np.ndarray:
     if arr.shape[1] != a or arr.shape[0] not in (1, b):
         raise InputError(f"{name}: expected shape (A={a}, K) or (B={b}, A={a}, K), got "
                          f"{arr.shape}")
-    if arr.shape[-1] < 2:
-        raise InputError(f"{name}: expected at least 2 samples, got {arr.shape[-1]}")
+    if arr.shape[-1] < min_samples:
+        raise InputError(f"{name}: expected at least {min_samples} samples, got "
+                         f"{arr.shape[-1]}")
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{name}: contains non-finite values")
     return np.broadcast_to(arr, (b, a, arr.shape[-1]))
@@ -149,6 +153,167 @@ def _numba_available() -> bool:
     return True
 
 
+class _Setup:
+    """Everything a run derives from the drives and the options (shared by
+    :func:`simulate` and :func:`simulate_chunks`): the stepper, the gains as flat arrays
+    (N,), the engine, and one chunk's run from a :class:`LoopState`."""
+
+    def __init__(self, drives: DriveArrays, *, ts_s: float, nonlinear: Nonlinearities | None,
+                 ideal: bool, substeps: int, delay_samples: int, on_diverge: str,
+                 engine: str) -> None:
+        if not isinstance(drives, DriveArrays):
+            raise InputError(f"drives: expected DriveArrays, got {type(drives).__name__}")
+        if on_diverge not in _ON_DIVERGE:
+            raise InputError(f"on_diverge: expected one of {', '.join(_ON_DIVERGE)}, "
+                             f"got {on_diverge!r}")
+        ts_s = float(ts_s)
+        if not np.isfinite(ts_s) or ts_s <= 0:
+            raise InputError(f"ts_s: expected a positive period, got {ts_s!r}")
+        if isinstance(substeps, bool) or int(substeps) != substeps or substeps < 1:
+            raise InputError(f"substeps: expected an integer >= 1, got {substeps!r}")
+        if int(delay_samples) != delay_samples or delay_samples < 0:
+            raise InputError(f"delay_samples: expected an integer >= 0, got {delay_samples!r}")
+        if engine not in _ENGINES:
+            raise InputError(f"engine: expected one of {', '.join(_ENGINES)}, got {engine!r}")
+        self.drives, self.ts_s, self.on_diverge = drives, ts_s, on_diverge
+        self.nl = nl = Nonlinearities.none() if ideal else (nonlinear or Nonlinearities())
+        self.nb, self.na = drives.ka.shape
+        n = self.n = self.nb * self.na
+        self.delay = int(delay_samples)
+        self.unstable = check_gains(drives, ts_s=ts_s, nonlinear=nl, delay=self.delay,
+                                    on_diverge=on_diverge)
+        self.stepper = AnalogStepper(drives, ts_s, substeps=int(substeps),
+                                     current_limit=nl.current_limit, friction=nl.friction)
+
+        def flat(name: str) -> np.ndarray:
+            return np.ascontiguousarray(getattr(drives, name).ravel())
+
+        kd, kff = flat("kd_v_s_per_m"), flat("kff_v_s_per_m")
+        self.blu = flat("blu_m")
+        self.kg = flat("kg_m_per_rad")
+        self.imax_lim = flat("imax_a") * (1.0 - 1e-12)
+        self.gains = {"kp": flat("kp_v_per_m"),
+                      "kd_ts": kd / ts_s if np.any(kd) else np.zeros(n),
+                      "kff": kff if np.any(kff) else np.zeros(n), "blu": self.blu,
+                      "kc": flat("kc_v_per_bit"), "umax": flat("umax_v"),
+                      "code_max": 2.0 ** (flat("dac_bits") - 1)}
+        has_l = bool(np.any(drives.l_h > 0))
+        if engine in ("scalar", "compiled") and has_l:
+            raise InputError(f"engine: {engine!r} needs l_h = 0 on every axis; use 'vector'")
+        if engine == "auto":
+            engine = "vector" if has_l else "compiled" if _numba_available() else (
+                "scalar" if n <= _SCALAR_MAX_CHANNELS else "vector")
+        self.engine = engine
+
+    def state(self, r3: np.ndarray) -> LoopState:
+        """The state at the start of a run whose first reference row is ``r3[0]`` (m)."""
+        r0 = np.broadcast_to(r3[0], (self.nb, self.na)).reshape(self.n)
+        state = LoopState(r0, blu_m=self.blu, encoder=self.nl.encoder_quantisation,
+                          friction=self.nl.friction, delay=self.delay)
+        if self.unstable.any():   # on_diverge="mark": diverged from the start
+            state.bad_k[self.unstable] = 0
+            state.diverged_k[self.unstable] = 0
+            state.alive[self.unstable] = False
+        return state
+
+    def run(self, state: LoopState, r3: np.ndarray, v3: np.ndarray, bound: np.ndarray,
+            last: bool, rec: dict[str, np.ndarray]) -> tuple[np.ndarray, ...]:
+        """One chunk (K rows of ``r3``, ``v3``, (K, B or 1, A) m) into ``rec`` (K, N);
+        ``state`` updated (its extremes include this chunk's). Returns the chunk's own
+        ``peak_i, a_lo, a_hi, limited``. Raises on a divergence with
+        ``on_diverge="raise"``."""
+        kw = {"r": r3, "v": v3, "stepper": self.stepper, "nl": self.nl, "gains": self.gains,
+              "delay": self.delay, "bound": bound, "state": state, "last": last, "rec": rec}
+        with np.errstate(over="ignore", invalid="ignore"):
+            if self.engine == "compiled":
+                from feeddrive.drive.compiled_loop import run_compiled
+
+                out = run_compiled(**kw)
+            elif self.engine == "scalar":
+                from feeddrive.drive.scalar_loop import run_scalar
+
+                out = run_scalar(**kw)
+            else:
+                out = run_vector(**kw, imax_lim=self.imax_lim, on_diverge=self.on_diverge)
+        state.merge_extremes(out["peak_i"], out["a_lo"], out["a_hi"], out["limited"])
+        state.k_done += rec["x"].shape[0]
+        if self.on_diverge == "raise" and state.diverged.any():
+            first = int(state.bad_k.min())
+            idx = int(np.flatnonzero(state.bad_k == first)[0])
+            raise _diverged_error(idx, self.na, self.drives.axes, bound[idx],
+                                  first * self.ts_s)
+        return out["peak_i"], out["a_lo"], out["a_hi"], out["limited"]
+
+    def result(self, *, rec: dict[str, np.ndarray], ref: np.ndarray, vel: np.ndarray,
+               state: LoopState, extremes: tuple, k_off: int,
+               settle_band_um: float) -> SimulationResult:
+        """The result object of records (K, N) whose first period is ``k_off``."""
+        nb, na, n = self.nb, self.na, self.n
+        rec_x, rec_w, rec_i, rec_u, rec_a = rec["x"], rec["w"], rec["i"], rec["u"], rec["a"]
+        k_n = rec_x.shape[0]
+        peak_i, a_lo, a_hi, limited = extremes
+
+        def shaped(arr: np.ndarray) -> np.ndarray:
+            # (K, N) -> (B, A, K) as a view (a copy would double the memory of a big batch)
+            return arr.T.reshape(nb, na, k_n)
+
+        diverged = state.diverged
+        diverged_k = np.where(diverged, state.diverged_k - k_off, k_n)
+        ref_mm = ref  # a read-only broadcast view when all sets share the reference
+        if diverged.any():  # zero from the detection on, channel by channel (few)
+            dead = np.zeros((k_n, n), dtype=bool)
+            for c in np.flatnonzero(diverged):
+                k0 = max(0, int(diverged_k[c]))
+                dead[k0:, c] = True
+                for arr in (rec_x, rec_w, rec_i, rec_u, rec_a):
+                    arr[k0:, c] = 0.0
+            ref_mm = np.where(shaped(dead.astype(float)) > 0, 0.0, ref_mm)
+        # unit conversions in place (the records are not used afterwards): same values as
+        # ``x * 1000`` etc., without one more (K, N) array each
+        rec_x *= 1000.0
+        x_mm = shaped(rec_x)
+        rec_w *= self.kg[None, :]
+        rec_w *= 1000.0
+        err_um = np.subtract(ref_mm, x_mm)
+        err_um *= 1000.0
+        dv = diverged.reshape(nb, na)
+        metrics = compute_metrics(
+            ts_s=self.ts_s, reference_mm=ref_mm[:1] if ref_mm.strides[0] == 0 else ref_mm,
+            position_mm=x_mm, following_error_um=err_um,
+            peak_current_a=peak_i.reshape(nb, na), current_limited=limited.reshape(nb, na),
+            accel_min=a_lo.reshape(nb, na), accel_max=a_hi.reshape(nb, na),
+            settle_band_um=settle_band_um, diverged=dv)
+        return SimulationResult(
+            t_s=(k_off + np.arange(k_n)) * self.ts_s, axes=self.drives.axes,
+            reference_mm=ref_mm, position_mm=x_mm,
+            following_error_um=err_um,
+            velocity_mm_s=shaped(rec_w),
+            reference_velocity_mm_s=vel,
+            acceleration_m_s2=shaped(rec_a), current_a=shaped(rec_i), command_v=shaped(rec_u),
+            metrics=metrics, diverged=dv,
+            diverged_at_s=np.where(dv, (diverged_k + k_off).reshape(nb, na) * self.ts_s,
+                                   np.nan),
+            nonlinear=self.nl, ts_s=self.ts_s, substeps=self.stepper.ns,
+            delay_samples=self.delay, labels=self.drives.labels,
+        )
+
+
+def _per_step(arr: np.ndarray) -> np.ndarray:
+    """(B, A, K) mm -> (K, B or 1, A) m, contiguous; a reference shared by all sets stays
+    (K, 1, A) and broadcasts (no B-fold copy of a big batch's reference)."""
+    base = arr[:1] if arr.strides[0] == 0 else arr
+    return np.ascontiguousarray(np.moveaxis(base, -1, 0)) / 1000.0
+
+
+def _records(k_n: int, n: int) -> dict[str, np.ndarray]:
+    return {k: np.empty((k_n, n)) for k in ("x", "w", "i", "u", "a")}
+
+
+def _bound_m(span_mm: np.ndarray) -> np.ndarray:
+    """The divergence bound [m] of each channel from its reference span [mm]."""
+    return np.maximum(1.0, 10.0 * np.ravel(span_mm) / 1000.0)
+
+
 def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
              velocity_mm_s: ArrayLike | None = None, nonlinear: Nonlinearities | None = None,
              ideal: bool = False, substeps: int = 4, delay_samples: int = 0,
@@ -160,31 +325,21 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     ``"compiled"`` (numba, :mod:`feeddrive.drive.compiled_loop`; ``L = 0`` only), ``"scalar"``
     (Python floats channel by channel, :mod:`feeddrive.drive.scalar_loop`; ``L = 0`` only),
     ``"vector"`` (numpy over all channels) or ``"auto"`` (compiled for ``L = 0``, else
-    vector). All run the same algorithm.
+    vector). All run the same algorithm. ``progress``: a tqdm bar on stderr (the run is
+    then taken in about 100 chunks; the result is the same bit for bit).
 
     Raises
     ------
     InputError
         Bad shapes, options or periods.
     ComputationError
-        A run diverged (with ``on_diverge="raise"``).
+        A run diverged (with ``on_diverge="raise"``), or its linear loop is unstable
+        (:func:`check_gains`).
     """
-    if not isinstance(drives, DriveArrays):
-        raise InputError(f"drives: expected DriveArrays, got {type(drives).__name__}")
-    if on_diverge not in _ON_DIVERGE:
-        raise InputError(f"on_diverge: expected one of {', '.join(_ON_DIVERGE)}, "
-                         f"got {on_diverge!r}")
-    ts_s = float(ts_s)
-    if not np.isfinite(ts_s) or ts_s <= 0:
-        raise InputError(f"ts_s: expected a positive period, got {ts_s!r}")
-    if int(substeps) != substeps or substeps < 1:
-        raise InputError(f"substeps: expected an integer >= 1, got {substeps!r}")
-    if int(delay_samples) != delay_samples or delay_samples < 0:
-        raise InputError(f"delay_samples: expected an integer >= 0, got {delay_samples!r}")
-    if engine not in _ENGINES:
-        raise InputError(f"engine: expected one of {', '.join(_ENGINES)}, got {engine!r}")
-    nl = Nonlinearities.none() if ideal else (nonlinear or Nonlinearities())
-    nb, na = drives.ka.shape
+    setup = _Setup(drives, ts_s=ts_s, nonlinear=nonlinear, ideal=ideal, substeps=substeps,
+                   delay_samples=delay_samples, on_diverge=on_diverge, engine=engine)
+    nb, na, n = setup.nb, setup.na, setup.n
+    ts_s = setup.ts_s
     ref = _shape_reference("reference_mm", reference_mm, nb, na)
     k_n = ref.shape[-1]
     if velocity_mm_s is None:
@@ -195,194 +350,29 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         if vel.shape != ref.shape:
             raise InputError(f"velocity_mm_s: expected the shape of reference_mm {ref.shape}, "
                              f"got {vel.shape}")
-    n = nb * na
-
-    def per_step(arr: np.ndarray) -> np.ndarray:
-        # (B, A, K) mm -> (K, B or 1, A) m, contiguous; a reference shared by all sets
-        # stays (K, 1, A) and broadcasts (no B-fold copy of a big batch's reference)
-        base = arr[:1] if arr.strides[0] == 0 else arr
-        return np.ascontiguousarray(np.moveaxis(base, -1, 0)) / 1000.0
-
-    r3, v3 = per_step(ref), per_step(vel)
-    rbs = (nb, na)
-
-    def r_at(k: int) -> np.ndarray:
-        return np.broadcast_to(r3[k], rbs).reshape(n)
-    stepper = AnalogStepper(drives, ts_s, substeps=int(substeps),
-                            current_limit=nl.current_limit, friction=nl.friction)
-
-    def flat(name: str) -> np.ndarray:
-        return np.ascontiguousarray(getattr(drives, name).ravel())
-
-    kp, kd, kff = flat("kp_v_per_m"), flat("kd_v_s_per_m"), flat("kff_v_s_per_m")
-    blu, kc, umax = flat("blu_m"), flat("kc_v_per_bit"), flat("umax_v")
-    code_max = 2.0 ** (flat("dac_bits") - 1)
-    code_lo, code_hi = -code_max, code_max - 1.0
-    kg = flat("kg_m_per_rad")
-    use_kd, use_kff = bool(np.any(kd)), bool(np.any(kff))
-    imax_lim = flat("imax_a") * (1.0 - 1e-12)
-    kd_ts = kd / ts_s
-    span = np.max(ref, axis=-1) - np.min(ref, axis=-1)
-    bound = np.maximum(1.0, 10.0 * span.reshape(n) / 1000.0)
-
-    # records (K, N); the state as separate contiguous arrays x [m], w [rad/s], i [A]
-    rec_x, rec_w, rec_i, rec_u, rec_a = (np.empty((k_n, n)) for _ in range(5))
-    x = r_at(0).copy()
-    w = np.zeros(n)
-    cur = np.zeros(n)
-    peak_i = np.zeros(n)
-    i1_max = np.zeros(n)
-    limited = np.zeros(n, dtype=bool)
-    a_lo = np.full(n, np.inf)
-    a_hi = np.full(n, -np.inf)
-    stuck = np.full(n, nl.friction)
-    diverged = np.zeros(n, dtype=bool)
-    diverged_k = np.full(n, k_n, dtype=np.int64)
-    pipeline = collections.deque(np.zeros(n) for _ in range(int(delay_samples)))
-    e_prev = None
-
-    has_l = bool(np.any(drives.l_h > 0))
-    if engine in ("scalar", "compiled") and has_l:
-        raise InputError(f"engine: {engine!r} needs l_h = 0 on every axis; use 'vector'")
-    if engine == "auto" and not has_l:
-        engine = "compiled" if _numba_available() else (
-            "scalar" if n <= _SCALAR_MAX_CHANNELS else "vector")
-    if engine in ("scalar", "compiled"):
-        if engine == "compiled":
-            from feeddrive.drive.compiled_loop import run_compiled as run_loop
-        else:
-            from feeddrive.drive.scalar_loop import run_scalar as run_loop
-
-        gains = {"kp": kp, "kd_ts": kd_ts if use_kd else np.zeros(n),
-                 "kff": kff if use_kff else np.zeros(n), "blu": blu, "kc": kc, "umax": umax,
-                 "code_max": code_max}
-        with np.errstate(over="ignore", invalid="ignore"):    # r3, v3: (K, B or 1, A) m
-            out = run_loop(r=r3, v=v3, stepper=stepper, nl=nl, gains=gains, ts_s=ts_s,
-                           delay=int(delay_samples), bound=bound, check_every=_CHECK_EVERY,
-                           rec={"x": rec_x, "w": rec_w, "i": rec_i, "u": rec_u, "a": rec_a})
-        bad_k = out["bad_k"]
-        if on_diverge == "raise" and np.any(bad_k < k_n):
-            first = int(bad_k.min())
-            idx = int(np.flatnonzero(bad_k == first)[0])
-            raise _diverged_error(idx, na, drives.axes, bound[idx], first * ts_s)
-        peak_i, limited, a_lo, a_hi = out["peak_i"], out["limited"], out["a_lo"], out["a_hi"]
-        diverged_k = out["diverged_k"]
-        diverged = diverged_k < k_n
-        k_n_loop = 0
-    else:
-        k_n_loop = k_n
+    r3, v3 = _per_step(ref), _per_step(vel)
+    bound = _bound_m(np.max(ref, axis=-1) - np.min(ref, axis=-1))
+    state = setup.state(r3)
+    rec = _records(k_n, n)
+    step = k_n if not progress else max(_PROGRESS_MIN, -(-k_n // 100))
     bar = None
-    if progress and k_n_loop:
+    if progress and k_n > step:
         from tqdm import tqdm
 
         bar = tqdm(total=k_n, file=sys.stderr, unit="step", leave=False)
     try:
-        with np.errstate(over="ignore", invalid="ignore"):
-            for k in range(k_n_loop):
-                # np.rint is what np.round does for decimals = 0, without its wrapper
-                xm = blu * np.rint(x / blu) if nl.encoder_quantisation else x
-                e = (r3[k] - xm.reshape(rbs)).reshape(n)
-                if e_prev is None:
-                    e_prev = e
-                u = kp * e
-                if use_kd:
-                    u += kd_ts * (e - e_prev)
-                if use_kff:
-                    u += kff * np.broadcast_to(v3[k], rbs).reshape(n)
-                e_prev = e
-                if nl.dac_quantisation:
-                    code = np.rint(u / kc)
-                    if nl.dac_saturation:   # = np.clip(code, -code_max, code_max - 1)
-                        np.minimum(np.maximum(code, code_lo, out=code), code_hi, out=code)
-                    u = code * kc
-                elif nl.dac_saturation:
-                    u = np.clip(u, -umax, umax)
-                if pipeline:
-                    pipeline.append(u)
-                    u = pipeline.popleft()
-                rec_x[k] = x
-                rec_w[k] = w
-                rec_u[k] = u
-                x, w, cur, stuck, i0, a0, i1, a1, extra = stepper.step(x, w, cur, stuck, u)
-                rec_i[k] = i0
-                rec_a[k] = a0
-                abs_i1 = np.abs(i1)
-                np.maximum(peak_i, abs_i1, out=peak_i)
-                np.maximum(i1_max, abs_i1, out=i1_max)   # any(|i1| >= lim) at the end
-                np.minimum(a_lo, a1, out=a_lo)
-                np.maximum(a_hi, a1, out=a_hi)
-                if extra is not None:
-                    idx_e, ipk, alo, ahi, cls = extra
-                    peak_i[idx_e] = np.maximum(peak_i[idx_e], ipk)
-                    a_lo[idx_e] = np.minimum(a_lo[idx_e], alo)
-                    a_hi[idx_e] = np.maximum(a_hi[idx_e], ahi)
-                    limited[idx_e] |= cls
-                if k % _CHECK_EVERY == _CHECK_EVERY - 1 or k == k_n - 1:
-                    bad = ~(np.abs(r_at(k) - x) <= bound) | ~np.isfinite(w)
-                    bad &= ~diverged
-                    if bad.any():
-                        idx = int(np.flatnonzero(bad)[0])
-                        if on_diverge == "raise":
-                            raise _diverged_error(idx, na, drives.axes, bound[idx], k * ts_s)
-                        diverged |= bad
-                        diverged_k = np.where(bad, max(0, k - _CHECK_EVERY + 1), diverged_k)
-                    if diverged.any():
-                        x = np.where(diverged, r_at(k), x)
-                        w = np.where(diverged, 0.0, w)
-                        cur = np.where(diverged, 0.0, cur)
-                if bar is not None and k % 200 == 0:
-                    bar.update(min(200, k_n - bar.n))
+        for k0 in range(0, k_n, step):
+            k1 = min(k0 + step, k_n)
+            setup.run(state, r3[k0:k1], v3[k0:k1], bound, k1 == k_n,
+                      {k: a[k0:k1] for k, a in rec.items()})
+            if bar is not None:
+                bar.update(k1 - k0)
     finally:
         if bar is not None:
             bar.close()
-    if k_n_loop:  # extremes at the starts of the (monotone) periods, reduced once
-        # max |i| as max(max i, -min i): no (K, N) temporary
-        abs_i = np.maximum(rec_i.max(0), -rec_i.min(0))
-        peak_i = np.maximum(peak_i, abs_i)
-        a_lo = np.minimum(a_lo, rec_a.min(0))
-        a_hi = np.maximum(a_hi, rec_a.max(0))
-        if nl.current_limit:
-            limited |= (abs_i >= imax_lim) | (i1_max >= imax_lim)
-
-    def shaped(arr: np.ndarray) -> np.ndarray:
-        # (K, N) -> (B, A, K) as a view (a copy would double the memory of a big batch)
-        return arr.T.reshape(nb, na, k_n)
-
-    ref_mm = ref  # a read-only broadcast view when all sets share the reference
-    if diverged.any():  # zero from the detection on, channel by channel (few)
-        dead = np.zeros((k_n, n), dtype=bool)
-        for c in np.flatnonzero(diverged):
-            dead[diverged_k[c]:, c] = True
-            for arr in (rec_x, rec_w, rec_i, rec_u, rec_a):
-                arr[diverged_k[c]:, c] = 0.0
-        ref_mm = np.where(shaped(dead.astype(float)) > 0, 0.0, ref_mm)
-    # unit conversions in place (the records are not used afterwards): same values as
-    # ``x * 1000`` etc., without one more (K, N) array each
-    rec_x *= 1000.0
-    x_mm = shaped(rec_x)
-    rec_w *= kg[None, :]
-    rec_w *= 1000.0
-    err_um = np.subtract(ref_mm, x_mm)
-    err_um *= 1000.0
-    dv = diverged.reshape(nb, na)
-    metrics = compute_metrics(
-        ts_s=ts_s, reference_mm=ref_mm[:1] if ref_mm.strides[0] == 0 else ref_mm,
-        position_mm=x_mm, following_error_um=err_um,
-        peak_current_a=peak_i.reshape(nb, na), current_limited=limited.reshape(nb, na),
-        accel_min=a_lo.reshape(nb, na), accel_max=a_hi.reshape(nb, na),
-        settle_band_um=settle_band_um, diverged=dv)
-    return SimulationResult(
-        t_s=np.arange(k_n) * ts_s, axes=drives.axes,
-        reference_mm=ref_mm, position_mm=x_mm,
-        following_error_um=err_um,
-        velocity_mm_s=shaped(rec_w),
-        reference_velocity_mm_s=vel,
-        acceleration_m_s2=shaped(rec_a), current_a=shaped(rec_i), command_v=shaped(rec_u),
-        metrics=metrics, diverged=dv,
-        diverged_at_s=np.where(dv, diverged_k.reshape(nb, na) * ts_s, np.nan),
-        nonlinear=nl, ts_s=ts_s, substeps=stepper.ns, delay_samples=int(delay_samples),
-        labels=drives.labels,
-    )
+    return setup.result(rec=rec, ref=ref, vel=vel, state=state,
+                        extremes=(state.peak_i, state.a_lo, state.a_hi, state.limited),
+                        k_off=0, settle_band_um=settle_band_um)
 
 
 def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] = ("x",),

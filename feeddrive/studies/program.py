@@ -39,6 +39,11 @@ from feeddrive.errors import InputError
 __all__ = ["ProgramSimulation", "feature_table", "simulate_program", "split_points"]
 
 SPLITS = ("auto", "none")
+#: channel-periods per simulated chunk (bounded memory: a few signals of 8 MB each)
+_CHUNK_VALUES = 1 << 20
+_MIN_CHUNK = 1024
+#: samples per contour-error evaluation
+_CONTOUR_BLOCK = 1 << 18
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True, eq=False)
@@ -157,8 +162,8 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
                      kff: float | dict[str, float] | None = None,
                      ideal: bool = False, split: str = "auto", max_pieces: int = 64,
                      settle_s: float | None = None, run_in_s: float | None = None,
-                     substeps: int = 4,
-                     progress: bool = False) -> ProgramSimulation:
+                     substeps: int = 4, progress: bool = False,
+                     chunk_samples: int | None = None) -> ProgramSimulation:
     """Simulate the X and Y drives over a planned program.
 
     Parameters
@@ -185,7 +190,10 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
     substeps : int
         Sub-steps of the analog part per period (friction, current clamp).
     progress : bool
-        tqdm progress bar on stderr.
+        tqdm progress bar on stderr (on programs longer than one chunk).
+    chunk_samples : int, optional
+        Periods simulated at a time (every piece side by side); default about 10^6
+        channel-periods per chunk. The result does not depend on it (bit for bit).
 
     Returns
     -------
@@ -199,10 +207,14 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
         The simulation diverged (unstable gains).
     """
     from feeddrive.contour.error import contour_error
-    from feeddrive.drive.simulate import DriveArrays, drives_from_machine, simulate
+    from feeddrive.drive.simulate import DriveArrays, drives_from_machine
+    from feeddrive.drive.stream import simulate_chunks
 
     if split not in SPLITS:
         raise InputError(f"split: expected one of {', '.join(SPLITS)}, got {split!r}")
+    if chunk_samples is not None and (isinstance(chunk_samples, bool) or
+                                      int(chunk_samples) != chunk_samples or chunk_samples < 1):
+        raise InputError(f"chunk_samples: expected an integer >= 1, got {chunk_samples!r}")
     ts = machine.cnc.ts_s
     if not math.isclose(reference.ts_s, ts, rel_tol=1e-12):
         raise InputError(f"reference: sampled at {reference.ts_s} s, the machine's CNC "
@@ -226,40 +238,70 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
     firsts = [0] + [max(0, s - int(n_still[s]) - n_run) for s in starts[1:]]
     n_p = len(starts)
     kc = max(e - f for f, e in zip(firsts, ends, strict=True))
-    ref = np.empty((n_p, 2, kc))
-    vel = np.zeros((n_p, 2, kc))
-    for p, (f, e) in enumerate(zip(firsts, ends, strict=True)):
-        n = e - f
-        ref[p, 0, :n], ref[p, 1, :n] = r.x_mm[f:e], r.y_mm[f:e]
-        ref[p, :, n:] = ref[p, :, n - 1:n]
-        vel[p, 0, :n], vel[p, 1, :n] = r.vx_mm_s[f:e], r.vy_mm_s[f:e]
     batch = DriveArrays.stack([drives] * n_p) if n_p > 1 else drives
-    res = simulate(batch, ref, ts_s=ts, velocity_mm_s=vel, ideal=ideal, substeps=substeps,
-                   progress=progress)
+    n_chan = 2 * n_p
+    step = int(chunk_samples) if chunk_samples is not None else max(
+        _MIN_CHUNK, _CHUNK_VALUES // n_chan)
+    pos, fe, cur = np.empty((2, k_n)), np.empty((2, k_n)), np.empty((2, k_n))
+    span = np.broadcast_to(np.array([np.ptp(r.x_mm), np.ptp(r.y_mm)]), (n_p, 2))
 
-    def stitch(arr: NDArray[np.float64]) -> NDArray[np.float64]:
-        out = np.empty((2, k_n))
-        for p, (f, s, e) in enumerate(zip(firsts, starts, ends, strict=True)):
-            out[:, s:e] = arr[p, :, s - f:e - f]
-        return out
+    def piece_chunks():   # (n_p, 2, chunk) local periods a..b of every piece, padded
+        for a in range(0, kc, step):
+            b = min(a + step, kc)
+            ref, vel = np.empty((n_p, 2, b - a)), np.zeros((n_p, 2, b - a))
+            for p, (f, e) in enumerate(zip(firsts, ends, strict=True)):
+                m, g = max(0, min(b, e - f) - a), f + a   # after its end: held, at rest
+                ref[p, 0], ref[p, 1] = r.x_mm[e - 1], r.y_mm[e - 1]
+                ref[p, 0, :m], ref[p, 1, :m] = r.x_mm[g:g + m], r.y_mm[g:g + m]
+                vel[p, 0, :m], vel[p, 1, :m] = r.vx_mm_s[g:g + m], r.vy_mm_s[g:g + m]
+            yield ref, vel
 
-    pos = stitch(res.position_mm)
-    fe = stitch(res.following_error_um)
-    cur = stitch(res.current_a)
+    bar = None
+    if progress and kc > step:
+        import sys
+
+        from tqdm import tqdm
+
+        bar = tqdm(total=kc, file=sys.stderr, unit="step", leave=False)
+    try:
+        a = 0
+        for res in simulate_chunks(batch, piece_chunks(), ts_s=ts, span_mm=span, ideal=ideal,
+                                   substeps=substeps):
+            b = a + res.t_s.size
+            for p, (f, st, e) in enumerate(zip(firsts, starts, ends, strict=True)):
+                # this piece's kept samples st..e-1 are local st-f..e-f-1
+                lo, hi = max(a, st - f), min(b, e - f)
+                if hi > lo:
+                    g = slice(f + lo, f + hi)
+                    pos[:, g] = res.position_mm[p, :, lo - a:hi - a]
+                    fe[:, g] = res.following_error_um[p, :, lo - a:hi - a]
+                    cur[:, g] = res.current_a[p, :, lo - a:hi - a]
+            if bar is not None:
+                bar.update(b - a)
+            a = b
+    finally:
+        if bar is not None:
+            bar.close()
     segs = [pm.move.segment for pm in plan.moves]
-    ce = contour_error(pos.T, segs, segment=r.segment, window=2)
-    err_um, element = ce.error_um.copy(), ce.element.copy()
+    err_um, element = np.empty(k_n), np.empty(k_n, dtype=np.int64)
     # samples of the cut: distance to the cut only (a rapid move passing near the cut, or
-    # ending at a pierce point, is not part of the part)
+    # ending at a pierce point, is not part of the part); evaluated in blocks of samples
     is_cut = np.array([pm.move.cutting for pm in plan.moves])
     cut_samples = is_cut[r.segment] & r.moving
-    if cut_samples.any():
-        cut_idx = np.flatnonzero(is_cut)
-        pos_in_cut = np.cumsum(is_cut) - 1
-        ce_cut = contour_error(pos.T[cut_samples], [segs[i] for i in cut_idx],
-                               segment=pos_in_cut[r.segment[cut_samples]], window=2)
-        err_um[cut_samples] = ce_cut.error_um
-        element[cut_samples] = cut_idx[ce_cut.element]
+    cut_idx = np.flatnonzero(is_cut)
+    pos_in_cut = np.cumsum(is_cut) - 1
+    cut_segs = [segs[i] for i in cut_idx]
+    for a in range(0, k_n, _CONTOUR_BLOCK):
+        sl = slice(a, min(a + _CONTOUR_BLOCK, k_n))
+        pts = pos[:, sl].T
+        ce = contour_error(pts, segs, segment=r.segment[sl], window=2)
+        err_um[sl], element[sl] = ce.error_um, ce.element
+        cs = cut_samples[sl]
+        if cs.any():
+            ce_cut = contour_error(pts[cs], cut_segs,
+                                   segment=pos_in_cut[r.segment[sl][cs]], window=2)
+            err_um[sl][cs] = ce_cut.error_um
+            element[sl][cs] = cut_idx[ce_cut.element]
     return ProgramSimulation(plan=plan, reference=r, x_mm=pos[0], y_mm=pos[1],
                              following_error_um=fe, current_a=cur,
                              contour_error_um=err_um, contour_element=element,

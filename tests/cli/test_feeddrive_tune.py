@@ -7,6 +7,7 @@ from click.testing import CliRunner
 
 from feeddrive.cli import cli
 from metro.clikit import CliState
+from metro.resources import data_path
 
 FAST = ["tune", "--ideal", "--radius", "5", "--feed", "3000", "--matched",
         "--td-range", "0", "0", "--ff-range", "0", "0", "--kv-range", "20", "120",
@@ -71,11 +72,18 @@ def test_program_option(runner, tmp_path):
     args = ["tune", "--program", str(nc), "--ideal", "--matched", "--td-range", "0", "0",
             "--ff-range", "0", "0", "--kv-range", "40", "60", "--grid", "2", "--maxiter", "1",
             "--popsize", "5", "--json"]
+    # the preset with the feed kept through corners (its own rule is Fanuc-type "angle")
+    keep = tmp_path / "keep.toml"
+    keep.write_text(data_path("machines/mazak-stx48.toml").read_text().replace(
+        'model = "angle"', 'model = "keep"'))
     # G64 corners without slow-down: the table accelerates beyond the 1.5 m/s2 of the
     # preset at every Kv in the box -> no feasible setting, exit 4
-    r = runner.invoke(cli, args)
+    r = runner.invoke(cli, [*args, "--preset", str(keep)])
     assert r.exit_code == 4
     assert "error: tune: no evaluated setting meets the constraints" in r.stderr
+    # the preset's Fanuc-type corner deceleration (10 mm/s at 90 degrees) keeps it feasible
+    r = runner.invoke(cli, args)
+    assert r.exit_code == 0, r.output
     r = runner.invoke(cli, [*args, "--accel-max", "50"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)

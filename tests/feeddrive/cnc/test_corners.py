@@ -9,6 +9,7 @@ speed by more than the allowed step); a look-ahead window that must stop the axe
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 from hypothesis import given, settings
@@ -96,7 +97,10 @@ def test_look_ahead_window_stops_the_axes_in_time():
 
 
 def test_preset_table_and_errors(tmp_path):
-    text = data_path("machines/mazak-stx48.toml").read_text()
+    # the preset without its own [cnc.lookahead] table (up to the next table)
+    text = re.sub(r"\[cnc\.lookahead\]\n.*?(?=\n\[)", "",
+                  data_path("machines/mazak-stx48.toml").read_text(), count=1, flags=re.S)
+    assert "lookahead]" not in text
     f = tmp_path / "m.toml"
     f.write_text(text.replace("[cnc]\n", "[cnc.lookahead]\nmodel = \"angle\"\n"
                               "max_speed_step_mm_min = 450.0\nwindow_blocks = 20\n\n[cnc]\n", 1))
