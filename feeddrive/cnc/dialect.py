@@ -127,6 +127,8 @@ class BeamRule:
     ``analog``: analog output ``number`` (M67/M68 E n) above 0;
     ``mcode``: ``on`` and ``off`` M codes (e.g. FABtotum M61/M62, Marlin M106/M107);
     ``z``: below ``z_mm`` (a knife, pen or router program without beam words);
+    ``tool``: while tool ``number`` is selected (a T word switches the jet or torch: ``T1``
+    on, ``T0`` or another tool off; multi-head plasma and waterjet posts);
     ``feed``: every feed move cuts.
     """
 
@@ -145,6 +147,8 @@ class BeamRule:
             return f"mcode: {self.on} on, {self.off} off"
         if self.kind == "z":
             return f"z: cutting below Z {self.z_mm:g} mm"
+        if self.kind == "tool":
+            return f"tool: T{self.number} on, another T off"
         if self.kind == "feed":
             return "feed: every feed move cuts"
         return "spindle: M3/M4 with S > 0 on, M5 or S0 off"
@@ -154,20 +158,21 @@ class BeamRule:
                 "z_mm": self.z_mm, "text": self.describe()}
 
 
-BEAM_RULES = ("auto", "spindle", "output", "analog", "mcode", "z", "feed")
+BEAM_RULES = ("auto", "spindle", "output", "analog", "mcode", "z", "tool", "feed")
 
 
 def parse_beam_rule(text: str) -> BeamRule | None:
     """``--beam`` text: ``auto`` (None), ``spindle``, ``output:N``, ``analog:N``,
-    ``mcode:ON,OFF``, ``z:LEVEL_MM``, ``feed``. Raises ValueError with the valid forms."""
-    forms = "auto, spindle, output:N, analog:N, mcode:M61,M62, z:0, feed"
+    ``mcode:ON,OFF``, ``z:LEVEL_MM``, ``tool:N``, ``feed``. Raises ValueError with the valid
+    forms."""
+    forms = "auto, spindle, output:N, analog:N, mcode:M61,M62, z:0, tool:N, feed"
     kind, _, arg = text.strip().lower().partition(":")
     try:
         if kind == "auto" and not arg:
             return None
         if kind in ("spindle", "feed") and not arg:
             return BeamRule(kind=kind)
-        if kind in ("output", "analog"):
+        if kind in ("output", "analog", "tool"):
             return BeamRule(kind=kind, number=int(arg))
         if kind == "mcode":
             on, off = (s.strip().upper() for s in arg.split(","))

@@ -103,6 +103,8 @@ class Motion:
             return modal.mcode_on and (modal.power is None or modal.power > 0)
         if kind == "z":
             return self.z_given and self.position[2] < rule.z_mm
+        if kind == "tool":
+            return modal.tool == rule.number
         return not rapid
 
     # ---------------------------------------------------------------- records
@@ -292,7 +294,6 @@ class Motion:
         for k in (axes or idx):
             final[idx[k]] = home[idx[k]]
         self._rapid_to(modal, b, final, n_number)
-        modal.ignore(code, b)
 
     def _rapid_to(self, modal, b: Block, target: list, n_number: int | None) -> None:  # noqa: ANN001
         start = self.tool

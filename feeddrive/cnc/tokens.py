@@ -10,7 +10,8 @@ al., NIST 2000, sec. 3.3) and the LinuxCNC manual:
 * letters in either case; spaces and tabs anywhere outside comments, also inside words;
 * comments ``( ... )`` (several per line) and ``; ...`` to the end of the line;
 * the ``$`` word (LinuxCNC spindle selector, ``M3 $0``);
-* Marlin: ``*nn`` checksums at the end, ``M117``/``M118`` message text.
+* Marlin: ``*nn`` checksums at the end (checked: the XOR of the line's bytes), ``M117``/``M118``
+  message text.
 
 Columns are 1-based columns of the source line; they are computed only for messages.
 Errors raise :class:`~feeddrive.errors.InputError` naming file, line and column.
@@ -166,6 +167,33 @@ class Block:
         return max(1, n)
 
 
+def _checksum(raw: str, source: str, line: int) -> int:
+    """Index of the Marlin host checksum ``*nn`` that ends ``raw``, checked; -1 for none.
+
+    Marlin (queue.cpp, and the RepRap wiki "G-code: Checking"): the checksum is the XOR of
+    every byte of the line before ``*``; a line with a checksum must begin with its N line
+    number ("No Line Number with checksum"); a wrong one is refused ("checksum mismatch").
+    A ``*`` in a line with parameters or brackets is multiplication (Fanuc ``#1=2*3``).
+    """
+    star = raw.rfind("*")
+    digits = raw[star + 1:].strip()
+    body = raw[:star]
+    if not digits.isdigit() or "#" in body or "[" in body:
+        return -1
+    if body.lstrip()[:1] not in ("N", "n"):
+        raise InputError(f"{_where(source, line, star + 1)}: checksum *{digits} without a "
+                         "line number N first (Marlin refuses it: 'No Line Number with "
+                         "checksum')")
+    got = 0
+    for byte in body.encode("latin-1", "replace"):
+        got ^= byte
+    if got != int(digits):
+        raise InputError(f"{_where(source, line, star + 1)}: checksum *{digits} does not "
+                         f"match the line (its bytes XOR to {got}): a corrupted line, which "
+                         "Marlin refuses")
+    return star
+
+
 def _words(pairs: list[tuple[str, str]]) -> tuple[Word, ...]:
     out = []
     at = 0  # the code is exactly its words: each starts where the last one ended
@@ -273,11 +301,12 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
                      controller=stripped)
     block_delete = code[0] == "/"
     start = 1 if block_delete else 0
+    star = _checksum(raw, source, line) if "*" in code else -1
     m = _MESSAGE_M.match(code, start)
     if m:  # Marlin M117/M118 <text>: the text is not G-code
-        comments.append(raw[raw.upper().find("M11") + 4:].strip())
+        comments.append(raw[raw.upper().find("M11") + 4:star if star >= 0 else None].strip())
         code = code[:m.end()]
-    if "*" in code and _CHECKSUM.search(code):
+    if star >= 0 and "*" in code:
         code = _CHECKSUM.sub("", code)
     block = Block(line=line, raw=raw, code=code)
     try:

@@ -53,7 +53,8 @@ def gcode_options(func: Any) -> Any:
         click.option("--beam", "beam", default="auto", show_default=True, callback=_beam,
                      help="When the beam is on: auto, spindle (M3/M4..M5), output:N "
                           "(M62-M65 P N), analog:N (M67/M68 E N), mcode:ON,OFF (e.g. "
-                          "mcode:M61,M62), z:LEVEL (below Z), feed (every feed move)."),
+                          "mcode:M61,M62), z:LEVEL (below Z), tool:N (while T N is "
+                          "selected: a T word switches the jet), feed (every feed move)."),
         click.option("--param", "params", multiple=True, callback=_param,
                      metavar="NAME=VALUE",
                      help="A value the program reads from the machine, e.g. "

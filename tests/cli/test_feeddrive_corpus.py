@@ -70,7 +70,8 @@ def test_grbl_program_with_controller_lines_and_g28():
     p = info("escriba_example4_grbl.gcode")
     assert p["dialect"] == "grbl" and p["dialect_reason"].startswith("auto: controller line")
     ignored = {i["word"]: i["count"] for i in p["ignored"]}
-    assert ignored["grbl $ line"] == 3 and ignored["G28"] == 1
+    # G28 moves (to home): it is not among the words that do not move XY
+    assert ignored["grbl $ line"] == 3 and "G28" not in ignored
 
 
 def test_cutter_compensation_needs_a_kerf_and_then_simulates():

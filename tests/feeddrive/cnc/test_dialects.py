@@ -242,6 +242,30 @@ def test_marlin_line_numbers_checksums_and_m117_text():
     assert ignored(p)["M117"] == 1
 
 
+def test_marlin_checksums_are_checked():
+    # RepRap wiki, "G-code", checking: cs = XOR of the bytes before '*'; its example
+    # "N3 T0*57"; Marlin refuses a mismatch and a checksum without a line number
+    assert reduce(operator.xor, b"N3 T0", 0) == 57
+    p = parse_gcode("N1 G21 G90*" + str(reduce(operator.xor, b"N1 G21 G90", 0))
+                    + "\nN2 M3 S1*" + str(reduce(operator.xor, b"N2 M3 S1", 0))
+                    + "\nN3 G1 X5 F600*" + str(reduce(operator.xor, b"N3 G1 X5 F600", 0))
+                    + "\n")
+    assert ends(p) == [(5, 0)]
+    good = reduce(operator.xor, b"N3 G1 X5 F600", 0)
+    with pytest.raises(InputError, match=r"line 1 column 14: checksum \*%d does not match"
+                       % ((good + 1) % 256)):
+        parse_gcode(f"N3 G1 X5 F600*{(good + 1) % 256}\n")
+    with pytest.raises(InputError, match="without a line number N first"):
+        parse_gcode("G1 X5 F600*12\n")
+    # a checksum on an M117 line is not part of the message
+    text = "N4 M117 hello"
+    p = parse_gcode(f"{text}*{reduce(operator.xor, text.encode(), 0)}\nG21 G1 X1 F10\n")
+    assert p.dialect == "marlin"
+    # Fanuc: a '*' after a parameter is multiplication, not a checksum
+    p = parse_gcode("O1\n#1=2*3\nG21 G1 X#1 F100\nM30\n", dialect="fanuc")
+    assert ends(p) == [(6, 0)]
+
+
 def test_marlin_refuses_parameters():
     with pytest.raises(InputError, match="not part of the marlin dialect"):
         parse_gcode("G21\n#1=3\nG1 X#1 F100\n", dialect="marlin")
@@ -411,6 +435,7 @@ def test_beam_rule_parsing():
     assert parse_beam_rule("mcode:M61,M62") == BeamRule(kind="mcode", on="M61", off="M62")
     assert parse_beam_rule("z:0") == BeamRule(kind="z", z_mm=0.0)
     assert parse_beam_rule("feed") == BeamRule(kind="feed")
+    assert parse_beam_rule("tool:1") == BeamRule(kind="tool", number=1)
     with pytest.raises(ValueError, match="expected one of auto, spindle, output:N"):
         parse_beam_rule("output:x")
 
@@ -444,6 +469,17 @@ def test_beam_mcode_z_and_feed():
     # an explicit rule is reported as the option
     p = parse_gcode("G21 F100\nM3 S10\nG1 X10\n", beam=parse_beam_rule("feed"))
     assert p.beam["reason"] == "option"
+
+
+def test_beam_tool_a_t_word_switches_the_jet():
+    # a T word selects the tool at once (LinuxCNC: T prepares, Fanuc-type plasma/waterjet
+    # controls select the head with T): under tool:1 the jet is on while T1 is selected
+    text = "G21 F100\nT1\nG1 X10\nT0\nG1 X20\nT1 M6\nG1 X30\nT2\nG1 X40\nM2\n"
+    p = parse_gcode(text, beam=parse_beam_rule("tool:1"))
+    assert p.beam["kind"] == "tool" and p.beam["text"] == "tool: T1 on, another T off"
+    assert cuts(p) == [(10, True), (20, False), (30, True), (40, False)]
+    # the T words are still listed as words that do not move XY
+    assert dict((k, n) for k, n, _ in p.ignored)["T"] == 4
 
 
 def test_nothing_cut_is_warned():

@@ -130,7 +130,7 @@ def test_owords_and_controller_lines():
         assert tokenize_line(text).controller is not None, text
     spindle = tokenize_line("M3 $1 S1")
     assert [w.letter for w in spindle.words] == ["M", "$", "S"]
-    marlin = tokenize_line("N12 G1 X10 Y5*71")
+    marlin = tokenize_line("N12 G1 X10 Y5*46")  # the XOR of its bytes before "*"
     assert [w.constant for w in marlin.words] == [12, 1, 10, 5]
     assert tokenize_line("M117 Cut 3 parts").comments == ("Cut 3 parts",)
 
