@@ -213,30 +213,31 @@ def _strip(text: str, source: str, line: int) -> tuple[str, list[str]]:
         return text.replace(" ", "").replace("\t", ""), []
     comments: list[str] = []
     parts: list[str] = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if c == "(":
-            close = text.find(")", i + 1)
-            if close < 0:
-                raise InputError(f"{_where(source, line, i + 1)}: comment '(' is not closed "
-                                 "by ')' on the same line")
-            nested = text.find("(", i + 1, close)
-            if nested >= 0:
-                raise InputError(f"{_where(source, line, nested + 1)}: nested '(' inside a "
-                                 "comment is not allowed")
-            comments.append(text[i + 1:close].strip())
-            i = close + 1
-            continue
-        if c == ";":
-            comments.append(text[i + 1:].strip())
+    i = 0
+    while True:
+        paren, semi = text.find("(", i), text.find(";", i)
+        stop = paren if paren >= 0 and (semi < 0 or paren < semi) else semi
+        part = text[i:] if stop < 0 else text[i:stop]
+        if ")" in part:
+            raise InputError(f"{_where(source, line, i + part.index(')') + 1)}: ')' without an "
+                             "opening '('")
+        parts.append(part)
+        if stop < 0:
             break
-        if c == ")":
-            raise InputError(f"{_where(source, line, i + 1)}: ')' without an opening '('")
-        if c not in " \t":
-            parts.append(c)
-        i += 1
-    return "".join(parts), comments
+        if stop == semi:
+            comments.append(text[stop + 1:].strip())
+            break
+        close = text.find(")", stop + 1)
+        if close < 0:
+            raise InputError(f"{_where(source, line, stop + 1)}: comment '(' is not closed "
+                             "by ')' on the same line")
+        nested = text.find("(", stop + 1, close)
+        if nested >= 0:
+            raise InputError(f"{_where(source, line, nested + 1)}: nested '(' inside a "
+                             "comment is not allowed")
+        comments.append(text[stop + 1:close].strip())
+        i = close + 1
+    return "".join(parts).replace(" ", "").replace("\t", ""), comments
 
 
 def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Block:
@@ -257,14 +258,16 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
     raw = text.rstrip("\r\n") if text.endswith(("\r", "\n")) else text
     if "(" not in raw and ";" not in raw and ")" not in raw:  # the common case: fast path
         code = raw.replace(" ", "").replace("\t", "").upper()
-        m = _PLAIN_BLOCK.fullmatch(code) if code and len(code) <= 300 else None
+        if not code:
+            return Block(line=line, raw=raw)
+        m = _PLAIN_BLOCK.fullmatch(code) if len(code) <= 300 else None
         if m:  # numbers of at most 300 digits: finite
             n, g, x, y, z, i, j, r, f = m.groups()
             return Block.plain_block(line, raw, code, (
                 n and float(n), g and float(g), x and float(x), y and float(y),
                 z and float(z), i and float(i), j and float(j), r and float(r),
                 f and float(f)))
-        pairs = _SIMPLE_WORD.findall(code) if code else None
+        pairs = _SIMPLE_WORD.findall(code)
         if pairs:
             values = {}
             covered = len(pairs)
