@@ -28,7 +28,7 @@ __all__ = ["Modal", "MM_PER_INCH"]
 
 # G codes by modal group (LinuxCNC manual, "Modal groups"); Fanuc's G9 and G52 added.
 _G_GROUP = {
-    **{c: "motion" for c in ("G0", "G1", "G2", "G3", "G80")},
+    **{c: "motion" for c in ("G0", "G1", "G2", "G3", "G5", "G5.1", "G80")},
     **{c: "plane" for c in ("G17", "G18", "G19")},
     "G90": "distance", "G91": "distance", "G90.1": "arc distance", "G91.1": "arc distance",
     "G93": "feed mode", "G94": "feed mode", "G20": "units", "G21": "units",
@@ -51,9 +51,7 @@ _G_REFUSED = {
     "G33": "spindle-synchronised motion is not 2-D cutting",
     "G33.1": "rigid tapping is not 2-D cutting",
     "G95": "feed per revolution has no meaning for a beam; use G94 with F in mm/min",
-    "G5": "cubic splines (G5) are not supported yet; output lines and arcs",
-    "G5.1": "quadratic splines (G5.1) are not supported yet; output lines and arcs",
-    "G5.2": "NURBS (G5.2) are not supported yet; output lines and arcs",
+    "G5.2": "NURBS (G5.2) are not supported yet; output lines, arcs or G5 splines",
     "G2.1": "helical interpolation in another plane is not 2-D cutting",
 }
 _M_GROUP = {"M0": "stop", "M1": "stop", "M2": "stop", "M30": "stop", "M60": "stop",

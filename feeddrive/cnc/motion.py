@@ -16,6 +16,7 @@ from feeddrive.cnc.arc_words import arc_from_words
 from feeddrive.cnc.limits import MAX_COORDINATE_MM
 from feeddrive.cnc.path import Arc, Line
 from feeddrive.cnc.program import Dwell, Move, Problem, element_extent
+from feeddrive.cnc.spline_words import spline_from_words
 from feeddrive.cnc.tokens import Block
 
 __all__ = ["Motion"]
@@ -38,6 +39,8 @@ class Motion:
         self.items: list[Move | Dwell] = []
         self.problems: dict[str, list] = {}
         self._arc_off_mm = 0.0
+        #: the first control point of a G5 without I/J, from the current point (spline_words)
+        self.spline_ij = (0.0, 0.0)
         self.ignored_words: dict[str, list[int]] = {}
         self.comp_side: str | None = None
         self.comp_radius = 0.0
@@ -257,6 +260,12 @@ class Motion:
                                     "positive integer")
             segs = arc_from_words(modal, b, code, start, end, self.position, arcw, turns,
                                   self.arc_tol, self)
+        elif code in ("G5", "G5.1"):
+            segs = self._spline(modal, b, code, start, end, axes, arcw, values)
+            if not segs:
+                self.position = target
+                self.warn("zero-length", "zero-length XY moves dropped", b.line)
+                return
         else:
             # zero length in programmed positions (the tool may be off by an arc's radius
             # difference, arc_words)
@@ -276,6 +285,30 @@ class Motion:
         for k, seg in enumerate(segs):
             self._emit(modal, seg, rapid=rapid, line=b.line, n_number=n_number, feed=f,
                        exact_once=exact_once, end_mm=end_mm if k == len(segs) - 1 else None)
+
+    def _spline(self, modal, b: Block, code: str, start: tuple, end: tuple,  # noqa: ANN001
+                axes: dict, arcw: dict, values: dict) -> list:
+        """The lines of a G5/G5.1 block (:mod:`feeddrive.cnc.spline_words`), after the
+        checks LinuxCNC makes."""
+        where = next(iter(axes.values()))[1].pos
+        if modal.plane != "G17":
+            raise modal.err(b, where, f"{code} in the {modal.plane} plane: splines must be in "
+                            "the XY plane (G17)")
+        if self.comp_side is not None:
+            raise modal.err(b, where, f"{code} with cutter compensation on: LinuxCNC cannot "
+                            "convert a spline with cutter radius compensation; give G40 first")
+        if "Z" in axes:
+            raise modal.err(b, axes["Z"][1].pos, f"{code} with Z: splines may not have motion "
+                            "in Z")
+        for k in ("K", "R"):
+            if k in arcw:
+                raise modal.err(b, arcw[k][1].pos, f"{k} word with {code}; a spline takes I J "
+                                "(and P Q for G5)")
+        words = dict(arcw)
+        for k in ("P", "Q"):
+            if k in values:
+                words[k] = values.pop(k)
+        return spline_from_words(modal, b, code, start, end, self.position, words, self)
 
     def _home(self, modal, b: Block, code: str, axes: dict, n_number: int | None) -> None:  # noqa: ANN001
         if self.comp_side is not None:

@@ -27,6 +27,7 @@ from feeddrive.cnc.path import Line
 __all__ = ["run_plain"]
 
 _G = {0.0: "G0", 1.0: "G1", 2.0: "G2", 3.0: "G3"}
+_G_CODES = frozenset(_G.values())
 
 
 def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
@@ -52,7 +53,7 @@ def run_plain(modal, b) -> bool:  # noqa: ANN001 - a Modal, a Block
         if g is not None:
             modal.motion_code = code
         return True
-    if code is None:
+    if code not in _G_CODES:  # None, or a motion mode of the general path (G5, G5.1)
         return False
     arc = code == "G2" or code == "G3"
     if arc:

@@ -252,8 +252,8 @@ def test_marlin_checksums_are_checked():
                     + "\n")
     assert ends(p) == [(5, 0)]
     good = reduce(operator.xor, b"N3 G1 X5 F600", 0)
-    with pytest.raises(InputError, match=r"line 1 column 14: checksum \*%d does not match"
-                       % ((good + 1) % 256)):
+    bad = (good + 1) % 256
+    with pytest.raises(InputError, match=rf"line 1 column 14: checksum \*{bad} does not match"):
         parse_gcode(f"N3 G1 X5 F600*{(good + 1) % 256}\n")
     with pytest.raises(InputError, match="without a line number N first"):
         parse_gcode("G1 X5 F600*12\n")

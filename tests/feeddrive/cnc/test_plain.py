@@ -87,6 +87,7 @@ _MODES = st.sampled_from([
 _SPOILERS = st.sampled_from([
     "G18", "G93", "G41 D1", "G42.1 D0.5", "F0.0001", "F-1", "F0", "G80", "G0 X1 X2",
     "G2", "G3", "G1 R5 X1", "G1 X2000000", "I1", "G1 N10 X1", "G0 Y-1500000",
+    "G5 X1 Y1 I1 J0 P0 Q-1", "G5.1 X3 Y3 I1 J0",
 ])
 _START = "G21 G91 G17 G94\nM3 S1000\nG1 F1000\n"
 
