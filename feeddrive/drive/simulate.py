@@ -108,6 +108,11 @@ log = logging.getLogger(__name__)
 _ON_DIVERGE = ("raise", "mark")
 _ENGINES = ("auto", "compiled", "vector", "scalar")
 _SCALAR_MAX_CHANNELS = 4
+#: a run of at most this many channel-periods takes the Python engine when numba is not
+#: loaded yet: it ends before numba would have imported and loaded its cache (about 1 s
+#: against about 5 µs a channel-period; benchmarks/bench_startup.py). The engines agree bit
+#: for bit, so the choice changes no number.
+SCALAR_WORK = 200_000
 _PROGRESS_MIN = 4096   # periods per chunk under a progress bar
 
 
@@ -142,6 +147,11 @@ def _diverged_error(idx: int, na: int, axes: tuple[str, ...], bound_m: float,
         "or kd)")
 
 
+def _numba_loaded() -> bool:
+    """Whether numba is imported already (then the compiled engine costs no start-up)."""
+    return "numba" in sys.modules
+
+
 def _numba_available() -> bool:
     """Whether the compiled engine can run (numba is a dependency; this guards a platform
     it does not support yet, where ``auto`` falls back to the Python engines)."""
@@ -160,7 +170,7 @@ class _Setup:
 
     def __init__(self, drives: DriveArrays, *, ts_s: float, nonlinear: Nonlinearities | None,
                  ideal: bool, substeps: int, delay_samples: int, on_diverge: str,
-                 engine: str) -> None:
+                 engine: str, periods: int | None = None) -> None:
         if not isinstance(drives, DriveArrays):
             raise InputError(f"drives: expected DriveArrays, got {type(drives).__name__}")
         if on_diverge not in _ON_DIVERGE:
@@ -201,7 +211,10 @@ class _Setup:
         if engine in ("scalar", "compiled") and has_l:
             raise InputError(f"engine: {engine!r} needs l_h = 0 on every axis; use 'vector'")
         if engine == "auto":
-            engine = "vector" if has_l else "compiled" if _numba_available() else (
+            short = (periods is not None and n * periods <= SCALAR_WORK
+                     and not _numba_loaded())
+            engine = "vector" if has_l else "scalar" if short else (
+                "compiled" if _numba_available() else
                 "scalar" if n <= _SCALAR_MAX_CHANNELS else "vector")
         self.engine = engine
 
@@ -325,7 +338,8 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
     ``"compiled"`` (numba, :mod:`feeddrive.drive.compiled_loop`; ``L = 0`` only), ``"scalar"``
     (Python floats channel by channel, :mod:`feeddrive.drive.scalar_loop`; ``L = 0`` only),
     ``"vector"`` (numpy over all channels) or ``"auto"`` (compiled for ``L = 0``, else
-    vector). All run the same algorithm. ``progress``: a tqdm bar on stderr (the run is
+    vector; scalar for a short run while numba is not loaded, :data:`SCALAR_WORK`). All run
+    the same algorithm. ``progress``: a tqdm bar on stderr (the run is
     then taken in about 100 chunks; the result is the same bit for bit).
 
     Raises
@@ -336,8 +350,10 @@ def simulate(drives: DriveArrays, reference_mm: ArrayLike, *, ts_s: float,
         A run diverged (with ``on_diverge="raise"``), or its linear loop is unstable
         (:func:`check_gains`).
     """
+    shape = np.shape(reference_mm)
     setup = _Setup(drives, ts_s=ts_s, nonlinear=nonlinear, ideal=ideal, substeps=substeps,
-                   delay_samples=delay_samples, on_diverge=on_diverge, engine=engine)
+                   delay_samples=delay_samples, on_diverge=on_diverge, engine=engine,
+                   periods=int(shape[-1]) if shape else None)
     nb, na, n = setup.nb, setup.na, setup.n
     ts_s = setup.ts_s
     ref = _shape_reference("reference_mm", reference_mm, nb, na)

@@ -34,7 +34,8 @@ def simulate_chunks(drives: DriveArrays, chunks: Iterable[tuple[ArrayLike, Array
                     ts_s: float, span_mm: ArrayLike | None = None,
                     nonlinear: Nonlinearities | None = None, ideal: bool = False,
                     substeps: int = 4, delay_samples: int = 0, settle_band_um: float = 10.0,
-                    engine: str = "auto") -> Iterator[SimulationResult]:
+                    engine: str = "auto", periods: int | None = None
+                    ) -> Iterator[SimulationResult]:
     """Simulate B sets x A axes over a reference given in time chunks.
 
     Parameters
@@ -51,6 +52,9 @@ def simulate_chunks(drives: DriveArrays, chunks: Iterable[tuple[ArrayLike, Array
         far (the same bound once the extremes have been reached).
     nonlinear, ideal, substeps, delay_samples, settle_band_um, engine
         As for :func:`~feeddrive.drive.simulate.simulate`; a divergence always raises.
+    periods : int, optional
+        All chunks' periods together, when known: a short run then takes the Python engine
+        (:data:`~feeddrive.drive.simulate.SCALAR_WORK`) and skips numba's start-up.
 
     Yields
     ------
@@ -76,7 +80,8 @@ def simulate_chunks(drives: DriveArrays, chunks: Iterable[tuple[ArrayLike, Array
     [0.0, 1.0, 2.0]
     """
     setup = _Setup(drives, ts_s=ts_s, nonlinear=nonlinear, ideal=ideal, substeps=substeps,
-                   delay_samples=delay_samples, on_diverge="raise", engine=engine)
+                   delay_samples=delay_samples, on_diverge="raise", engine=engine,
+                   periods=periods)
     return _generate(setup, iter(chunks), span_mm, settle_band_um)
 
 

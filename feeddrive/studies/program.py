@@ -266,7 +266,7 @@ def simulate_program(plan: Plan, reference: ReferencePath, machine: Any, *,
     try:
         a = 0
         for res in simulate_chunks(batch, piece_chunks(), ts_s=ts, span_mm=span, ideal=ideal,
-                                   substeps=substeps):
+                                   substeps=substeps, periods=kc):
             b = a + res.t_s.size
             for p, (f, st, e) in enumerate(zip(firsts, starts, ends, strict=True)):
                 # this piece's kept samples st..e-1 are local st-f..e-f-1

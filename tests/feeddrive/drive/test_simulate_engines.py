@@ -157,3 +157,58 @@ def test_compiled_and_scalar_engines_equal_bit_for_bit(kp_scale, kd, kff, imax, 
     for name in METRICS:
         np.testing.assert_array_equal(getattr(b.metrics, name), getattr(a.metrics, name),
                                       err_msg=name)
+
+
+# ------------------------------------------------------------------ the engine of a short run
+
+def _program_run(monkeypatch, *, short: bool):
+    from feeddrive.cnc.gcode import read_gcode
+    from feeddrive.cnc.plan import plan_program
+    from feeddrive.cnc.reference import sample_plan
+    from feeddrive.drive import simulate as sim_module
+    from feeddrive.machine.params import load_machine
+    from feeddrive.studies.program import simulate_program
+    from metro.resources import data_path
+
+    chosen = []
+    real = sim_module._Setup.__init__
+
+    def spy(self, *args, **kwargs):
+        real(self, *args, **kwargs)
+        chosen.append(self.engine)
+
+    monkeypatch.setattr(sim_module._Setup, "__init__", spy)
+    if short:
+        monkeypatch.setattr(sim_module, "_numba_loaded", lambda: False)
+    else:
+        monkeypatch.setattr(sim_module, "SCALAR_WORK", 0)
+    machine = load_machine("mazak-stx48")
+    plan = plan_program(read_gcode(data_path("samples/testpart1.nc")), machine)
+    run = simulate_program(plan, sample_plan(plan, ts_s=machine.cnc.ts_s), machine, kp=2730.7)
+    return chosen, run
+
+
+def test_a_short_program_runs_in_the_python_engine_and_equals_the_compiled_one(monkeypatch):
+    # the choice (SCALAR_WORK) saves numba's start-up on short runs; it changes no number
+    with pytest.MonkeyPatch.context() as m:
+        chosen_short, short = _program_run(m, short=True)
+    with pytest.MonkeyPatch.context() as m:
+        chosen_long, long = _program_run(m, short=False)
+    assert set(chosen_short) == {"scalar"} and set(chosen_long) == {"compiled"}
+    for name in ("x_mm", "y_mm", "following_error_um", "current_a", "contour_error_um"):
+        np.testing.assert_array_equal(getattr(short, name), getattr(long, name), err_msg=name)
+
+
+def test_the_cli_simulates_a_short_program_without_loading_numba(tmp_path):
+    import subprocess
+    import sys
+
+    prog = tmp_path / "tiny.nc"
+    prog.write_text("G21 G90 F1000 M3 S1\nG1 X10\nG1 Y5\nM2\n")
+    code = ("import sys\nfrom feeddrive.cli import main\n"
+            f"sys.argv = ['feeddrive', 'simulate', 'program', {str(prog)!r}]\n"
+            "try:\n    main()\nexcept SystemExit as exc:\n    assert exc.code in (0, None), exc\n"
+            "print('numba loaded:', 'numba' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=120, check=True).stdout
+    assert out.strip().endswith("numba loaded: False"), out
