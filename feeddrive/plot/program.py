@@ -208,3 +208,21 @@ def plot_program_path(program: Any, *, ax: Any = None) -> Any:
     ax.set_title(f"{program.source}: programmed path")
     ax.legend(loc="upper right", fontsize="small")
     return ax
+
+
+def plot_feed_profiles(references: dict[str, Any], *, t_range_s: tuple[float, float] | None = None,
+                       ax: Any = None) -> Any:
+    """Path speed [mm/min] against time of sampled feed plans, one line each: how corner
+    rules shape the feed (``references``: label -> :class:`feeddrive.cnc.reference.
+    ReferencePath`); ``t_range_s`` zooms on a stretch."""
+    ax = _axes(ax)
+    for label, ref in references.items():
+        t = np.asarray(ref.t_s)
+        sel = slice(None) if t_range_s is None else (t >= t_range_s[0]) & (t <= t_range_s[1])
+        ax.plot(t[sel], np.asarray(ref.speed_mm_s)[sel] * 60.0, lw=1.0, label=label)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("path speed [mm/min]")
+    ax.set_title("Feed profile by corner rule")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return ax.figure
