@@ -49,6 +49,27 @@ def controller_options(func: Callable) -> Callable:
                         help="Proportional constant Kp [bit/mm] (3.22); default: preset.")(func)
 
 
+KD_READINGS = ("eq-3.23", "x1000")       # = feeddrive.machine.units.KD_READINGS (kept light)
+KFF_READINGS = ("eq-3.23", "fraction")   # = feeddrive.machine.units.KFF_READINGS
+
+
+def reading_options(func: Callable) -> Callable:
+    """``--kd-reading eq-3.23|x1000`` and ``--kff-reading eq-3.23|fraction``: how the
+    ``--kd``/``--kff`` given are read (:mod:`feeddrive.machine.units`); pass them to
+    :func:`panel_settings`."""
+    func = click.option(
+        "--kff-reading", type=click.Choice(KFF_READINGS), default="eq-3.23",
+        show_default=True,
+        help="How --kff is read: 'eq-3.23', Kff*Kc % of the feed-rate voltage F*Umax/Fmax "
+             "(3.23 as written); 'fraction', a fraction of the ideal feed-forward 1/(K1 Kg) "
+             "(0.08 = 8 %).")(func)
+    return click.option(
+        "--kd-reading", type=click.Choice(KD_READINGS), default="eq-3.23", show_default=True,
+        help="How --kd is read: 'eq-3.23', Td = 10 ms Kd/Kp (3.23 as written: Kd = 10 at "
+             "Kp = 20480 is 4.9 us); 'x1000', Td = 10 s Kd/Kp (the mm/m slip of Kp's "
+             "label: 4.9 ms).")(func)
+
+
 def load(preset: str, overrides: tuple[str, ...]) -> Any:
     """Load the machine (raises feeddrive InputError, exit 3, on any problem)."""
     from feeddrive.machine.params import load_machine
@@ -58,16 +79,30 @@ def load(preset: str, overrides: tuple[str, ...]) -> Any:
 
 def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | None,
                    kff: float | None, kv_per_s: float | None, td_s: float | None,
-                   ff_percent: float | None) -> dict[str, float | None]:
-    """Panel kp, kd, kff from the controller options (None: the preset's value).
+                   ff_percent: float | None, kd_reading: str = "eq-3.23",
+                   kff_reading: str = "eq-3.23") -> dict[str, float | None]:
+    """Panel kp, kd, kff (eq.-3.23 values) from the controller options (None: the preset's
+    value).
 
-    Conventional options are converted with :mod:`feeddrive.machine.units`; giving both forms
-    of one parameter is a usage error (exit 2).
+    ``--kd``/``--kff`` are read with ``kd_reading``/``kff_reading``
+    (:func:`feeddrive.studies.readings.panel_for_readings`; the preset's values are eq.-3.23
+    values); conventional options are converted with :mod:`feeddrive.machine.units`; giving
+    both forms of one parameter is a usage error (exit 2).
     """
     for a, b, x, y in (("--kp", "--kv", kp, kv_per_s), ("--kd", "--td", kd, td_s),
                        ("--kff", "--ff-percent", kff, ff_percent)):
         if x is not None and y is not None:
             raise click.UsageError(f"give {a} or {b}, not both")
+    if (kd is not None and kd_reading != "eq-3.23") or (
+            kff is not None and kff_reading != "eq-3.23"):
+        from feeddrive.studies.readings import panel_for_readings
+
+        kd_eq, kff_eq = panel_for_readings(machine, kd=0.0 if kd is None else kd,
+                                           kff=0.0 if kff is None else kff,
+                                           kd_reading=kd_reading, kff_reading=kff_reading,
+                                           axis=axis)
+        kd = None if kd is None else kd_eq
+        kff = None if kff is None else kff_eq
     if kv_per_s is None and td_s is None and ff_percent is None:
         return {"kp": kp, "kd": kd, "kff": kff}
     from feeddrive.machine import derived, units

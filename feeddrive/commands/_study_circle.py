@@ -17,6 +17,7 @@ from feeddrive.commands._machine_options import (
     load,
     panel_settings,
     preset_options,
+    reading_options,
 )
 from feeddrive.commands._output import thesis_lines, thesis_rows
 from metro.atomic import check_new_output
@@ -75,6 +76,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--feed", "feed_mm_min", type=float, default=2000.0, show_default=True,
               help="Feed F [mm/min].")
 @controller_options
+@reading_options
 @click.option("--kpy", type=float, default=None, help="Kp of Y [bit/mm]; default: --kp.")
 @click.option("--direction", type=click.Choice(["ccw", "cw"]), default="ccw",
               show_default=True, help="Sense of travel (G3 = ccw, G2 = cw).")
@@ -95,7 +97,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_mm: float,
             feed_mm_min: float, kp: float | None, kd: float | None, kff: float | None,
             kv_per_s: float | None, td_s: float | None, ff_percent: float | None,
-            kpy: float | None, direction: str, ideal: bool, inertia: str, method: str,
+            kd_reading: str, kff_reading: str, kpy: float | None, direction: str,
+            ideal: bool, inertia: str, method: str,
             revolutions: float, accdec: str, t1_s: float, as_json: bool, out_dir: Any,
             overwrite: bool) -> None:
     from feeddrive.studies.circle import CircleSettings, circle_study
@@ -103,7 +106,8 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
     gains = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
-                           ff_percent=ff_percent)  # --kv/--td/--ff-percent -> panel units
+                           ff_percent=ff_percent, kd_reading=kd_reading,
+                           kff_reading=kff_reading)  # --kv/--td/--ff-percent -> panel units
     kp, kd, kff = gains["kp"], gains["kd"], gains["kff"]
     settings = CircleSettings(radius_mm=radius_mm, feed_mm_min=feed_mm_min, kp=kp, kpy=kpy,
                               kd=kd, kff=kff, direction=direction, ideal=ideal,
@@ -113,6 +117,7 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], radius_
                  ideal=ideal)
     study = circle_study(machine, settings, progress=progress_wanted(ctx))
     doc = study.to_dict()
+    doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 

@@ -17,6 +17,7 @@ from feeddrive.commands._machine_options import (
     load,
     panel_settings,
     preset_options,
+    reading_options,
 )
 from feeddrive.commands._output import fmt_value, thesis_lines, thesis_rows
 from metro.atomic import check_new_output
@@ -47,7 +48,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"{'ideal (linear) loop' if s['ideal'] else 'nonlinear loop'}, "
         f"Ts = {doc['ts_s'] * 1e3:g} ms",
         f"  Kp x/y = {c['kp']['x']:g}/{c['kp']['y']:g} bit/mm, Kd = {c['kd']:g} "
-        f"(Td = {c['td_s']['x'] * 1e6:.3g} us), Kff = {c['kff']:g} "
+        f"(Td = {c['td_s']['x'] * 1e6:.3g} µs), Kff = {c['kff']:g} "
         f"({c['ff_percent']['x']:.3g} % of ideal feed-forward); Kv x/y = "
         f"{doc['kv_per_s']['x']:.4g}/{doc['kv_per_s']['y']:.4g} 1/s, tau = "
         f"{doc['tau_s']['x'] * 1e3:.4g} ms, damping ratio {cf['damping_ratio']['x']:.3g}",
@@ -93,6 +94,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.option("--feed", "feed_mm_min", type=float, default=15000.0, show_default=True,
               help="Programmed feed F [mm/min].")
 @controller_options
+@reading_options
 @click.option("--kpy", type=float, default=None, help="Kp of Y [bit/mm]; default: --kp.")
 @click.option("--inner/--outer", "inner", default=False, show_default=True,
               help="Inner corner (material outside the turn) or outer (inside).")
@@ -115,7 +117,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
 @click.pass_context
 def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm_min: float,
             kp: float | None, kd: float | None, kff: float | None, kv_per_s: float | None,
-            td_s: float | None, ff_percent: float | None, kpy: float | None, inner: bool,
+            td_s: float | None, ff_percent: float | None, kd_reading: str,
+            kff_reading: str, kpy: float | None, inner: bool,
             mode: str, leg_mm: float, accel_mm_s2: float | None,
             in_position_um: float | None, ideal: bool, inertia: str,
             as_json: bool, out_dir: Any, overwrite: bool) -> None:
@@ -125,15 +128,18 @@ def command(ctx: click.Context, preset: str, overrides: tuple[str, ...], feed_mm
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
     gains = panel_settings(machine, "x", kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
-                           ff_percent=ff_percent)
+                           ff_percent=ff_percent, kd_reading=kd_reading,
+                           kff_reading=kff_reading)
     settings = CornerSettings(feed_mm_min=feed_mm_min, kp=gains["kp"], kpy=kpy, kd=gains["kd"],
                               kff=gains["kff"], corner="inner" if inner else "outer",
                               mode=mode, leg_mm=leg_mm, accel_mm_s2=accel_mm_s2, ideal=ideal,
-                              inertia=inertia, in_position_um=in_position_um)
+                              inertia=inertia, in_position_um=in_position_um,
+                              kd_reading=kd_reading, kff_reading=kff_reading)
     check_stable(machine, kp=gains["kp"], kpy=kpy, kd=gains["kd"], kff=gains["kff"],
                  inertia=inertia, ideal=ideal)
     study = corner_study(machine, settings, progress=progress_wanted(ctx))
     doc = study.to_dict()
+    doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 

@@ -15,6 +15,7 @@ from feeddrive.commands._machine_options import (
     load,
     panel_settings,
     preset_options,
+    reading_options,
 )
 from metro.atomic import check_new_output
 from metro.clikit import EXIT_CODES_HELP, json_option, out_options
@@ -118,6 +119,7 @@ def report_markdown(doc: dict[str, Any], plots: list[str]) -> str:
 @preset_options
 @axis_option
 @controller_options
+@reading_options
 @click.option("--distance", "distance_mm", type=float, default=200.0, show_default=True,
               help="Move length [mm].")
 @click.option("--step-rad-s", "step_rad_s", type=float, default=None, metavar="RAD_S",
@@ -137,7 +139,8 @@ def positioning(preset: str, overrides: tuple[str, ...], axis: str, distance_mm:
                 substeps: int, as_json: bool, out_dir: Any, overwrite: bool,
                 **controller: Any) -> None:
     """Run the study and print or write the report."""
-    from feeddrive.studies.positioning import run_positioning
+    from feeddrive.machine.units import kd_for_reading
+    from feeddrive.studies.positioning import THESIS, run_positioning
 
     if step_rad_s is not None and speed_step is not None and step_rad_s != speed_step:
         raise click.UsageError("--step-rad-s and --speed-step (its older name) differ; "
@@ -145,14 +148,18 @@ def positioning(preset: str, overrides: tuple[str, ...], axis: str, distance_mm:
     speed_step = step_rad_s if step_rad_s is not None else speed_step
     check_new_output(out_dir, overwrite)  # fail before the study runs
     machine = load(preset, overrides)
+    kd_reading, kff_reading = controller["kd_reading"], controller["kff_reading"]
     controller = panel_settings(machine, axis, **controller)  # --kv/--td/--ff-percent -> panel
+    companion = kd_for_reading(THESIS["kd_removing_oscillation"], reading=kd_reading)
     check_stable(machine, axes=(axis,), kp=controller.get("kp"), kd=controller.get("kd"),
                  kff=controller.get("kff"), inertia=inertia, ideal=ideal)
     study = run_positioning(machine, axis=axis, distance_mm=distance_mm,
                             kp=controller.get("kp"), kd=controller.get("kd"),
                             kff=controller.get("kff"), speed_step_rad_s=speed_step,
-                            ideal=ideal, inertia=inertia, substeps=substeps)
+                            ideal=ideal, inertia=inertia, substeps=substeps,
+                            kd_companion=companion)
     doc = study.to_dict()
+    doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,
          out_dir=out_dir, overwrite=overwrite, write=lambda rep: _write_report(rep, study, doc))
 

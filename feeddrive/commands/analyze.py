@@ -14,6 +14,7 @@ from feeddrive.commands._machine_options import (
     load,
     panel_settings,
     preset_options,
+    reading_options,
 )
 from metro.clikit import json_option, out_options
 from metro.output import emit
@@ -78,6 +79,7 @@ def _approximation_lines(c: dict[str, Any] | None) -> list[str]:
 @preset_options
 @axis_option
 @controller_options
+@reading_options
 @click.option("--continuous", is_flag=True, default=False,
               help="Analyse the continuous approximation instead of the sampled loop the "
                    "simulator runs (the CNC law every Ts behind a zero-order hold).")
@@ -91,14 +93,16 @@ def _approximation_lines(c: dict[str, Any] | None) -> list[str]:
 @out_options
 def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
             kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
-            ff_percent: float | None, continuous: bool, delay: bool, pade_order: int,
-            inertia: str, as_json: bool, out_dir: Any, overwrite: bool) -> None:
+            ff_percent: float | None, kd_reading: str, kff_reading: str, continuous: bool,
+            delay: bool, pade_order: int, inertia: str, as_json: bool, out_dir: Any,
+            overwrite: bool) -> None:
     from feeddrive.drive import model
     from feeddrive.machine import derived, units
 
     machine = load(preset, overrides)
     ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
-                         ff_percent=ff_percent)
+                         ff_percent=ff_percent, kd_reading=kd_reading,
+                         kff_reading=kff_reading)
     drive = model.drive_model(machine, axis, delay=delay, pade_order=pade_order,
                               inertia=inertia, sampled=not continuous, **ctl)
     result = model.analyze(drive)
@@ -107,6 +111,7 @@ def command(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None
                                  fmax_mm_min=machine.cnc.fmax_mm_min)
     doc = {"machine": machine.name, "source": machine.source, "axis": drive.axis,
            "panel": panel.to_dict(), "analysis": result.to_dict()}
+    doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     doc["sampled_loop"] = {"ts_s": machine.cnc.ts_s,
                            "stable": _sampled_stable(machine, axis, ctl, inertia)}
     emit(doc, schema=SCHEMA, units=UNITS, as_json=as_json, summary_lines=summary_lines,

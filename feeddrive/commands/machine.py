@@ -13,6 +13,7 @@ from feeddrive.commands._machine_options import (
     load,
     panel_settings,
     preset_options,
+    reading_options,
 )
 from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.output import echo_json
@@ -91,17 +92,21 @@ def _fmt(v: Any) -> str:
 @preset_options
 @axis_option
 @controller_options
+@reading_options
 @click.option("--feed", "feed_mm_min", type=float, default=None,
               help="Feed [mm/min] for 'Kp for feed' (3.22) and v/Kv; default: the axis's "
                    "maximum cutting feed.")
 @json_option
 def show_cmd(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
              kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
-             ff_percent: float | None, feed_mm_min: float | None, as_json: bool) -> None:
+             ff_percent: float | None, kd_reading: str, kff_reading: str,
+             feed_mm_min: float | None, as_json: bool) -> None:
     machine = load(preset, overrides)
     ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
-                         ff_percent=ff_percent)
+                         ff_percent=ff_percent, kd_reading=kd_reading,
+                         kff_reading=kff_reading)
     doc = show_payload(machine, axis, feed_mm_min=feed_mm_min, **ctl)
+    doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     if as_json:
         echo_json(doc, schema=SCHEMA_SHOW, units=SHOW_UNITS)
         return

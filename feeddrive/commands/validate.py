@@ -44,6 +44,8 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
              + (" (quick: shorter circle runs)" if doc["quick"] else "")]
     for kind, c in doc["counts"].items():
         lines.append(f"  {kind}: {c['agrees']} agree, {c['differs']} differ")
+    for label, c in doc.get("claim_counts_by_reading", {}).items():
+        lines.append(f"  claim, {label}: {c['agrees']} agree, {c['differs']} differ")
     lines.append("")
     for r in doc["rows"]:
         def val(x: Any, r: dict = r) -> str:
@@ -53,6 +55,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         origin = "derived" if r.get("thesis_origin") == "derived" else "thesis"
         lines.append(f"{r['verdict']:8s} {r['id']:22s} {origin} {val(r['thesis'])}; ours "
                      f"{val(r['ours'])}" + (f"  [{r['reason']}]" if r["reason"] else ""))
+        sec = r.get("second")
+        if sec:
+            lines.append(f"{sec['verdict']:8s} {'':22s} {sec['reading']}: ours "
+                         f"{val(sec['ours'])}" + (f"  [{sec['reason']}]" if sec["reason"]
+                                                  else ""))
     for n in doc["notes"]:
         lines.append(f"note: {n}")
     return lines
@@ -79,7 +86,12 @@ def markdown(doc: dict[str, Any]) -> str:
            "text: it is computed here from the text's data (docs/thesis.md).", "",
            "| kind | agrees | differs |", "|---|---|---|"]
     out += [f"| {k} | {c['agrees']} | {c['differs']} |" for k, c in doc["counts"].items()]
-    out += ["", "![verdicts](verdicts.png)", ""]
+    out += [f"| claim, {k} | {c['agrees']} | {c['differs']} |"
+            for k, c in doc.get("claim_counts_by_reading", {}).items()]
+    out += ["", "Claims are judged under two readings of the panel Kd and Kff: as eq. 3.23 "
+            "defines them (the columns *ours* and *verdict*), and Kd x1000 with Kff as a "
+            "fraction of the ideal feed-forward (the last two columns; "
+            "docs/guide/feeddrive-validate.md).", "", "![verdicts](verdicts.png)", ""]
     titles = {"input": "Machine data (sec. 4.1, 4.3, table 5.1) in the preset",
               "constant": "Constants (chapters 3-4)", "claim": "Claims (chapters 4-5)",
               "measurement": "Measurements (tables 5.4-5.5)"}
@@ -87,12 +99,17 @@ def markdown(doc: dict[str, Any]) -> str:
         rows = [r for r in doc["rows"] if r["kind"] == kind]
         if not rows:
             continue
+        two = kind == "claim" and any(r.get("second") for r in rows)
         out += [f"## {title}", "",
                 "| id | quantity | source | thesis | ours | unit | difference | verdict | "
-                "reason |", "|---|---|---|---|---|---|---|---|---|"]
+                "reason |" + (" ours (Kd x1000, Kff fraction) | verdict (Kd x1000, Kff "
+                              "fraction) |" if two else ""),
+                "|---|---|---|---|---|---|---|---|---|" + ("---|---|" if two else "")]
         out += [f"| {r['id']} | {_md_cell(r['quantity'])} | {r['source']} | "
                 f"{_thesis_cell(r)} | {_md_cell(r['ours'])} | {_unit(r['unit'])} | "
                 f"{_md_cell(r['difference'])} | {r['verdict']} | {_md_cell(r['reason'])} |"
+                + (f" {_md_cell((r.get('second') or {}).get('ours'))} | "
+                   f"{(r.get('second') or {}).get('verdict', '-')} |" if two else "")
                 for r in rows]
         out.append("")
         if kind == "constant":

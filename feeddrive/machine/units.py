@@ -48,6 +48,10 @@ Readings of Kd and Kff (issue 15; a named, documented choice):
     (Kff as a fraction of the ideal feed-forward ``1/(K1 Kg)``: 0.08 = 8 %).
     :func:`kff_for_reading` gives the eq.-3.23 panel value.
 
+The readings are options of the commands that take ``--kd``/``--kff`` (``--kd-reading``,
+``--kff-reading``; :func:`feeddrive.studies.readings.panel_for_readings` applies them to a
+machine), and ``feeddrive validate thesis`` judges every claim under both (issue 15).
+
 Simple scalings: ``mm_min_to_m_s``, ``m_s_to_mm_min``, ``m_to_um``, ``um_to_m``,
 ``rpm_to_rad_s``, ``rad_s_to_rpm``.
 

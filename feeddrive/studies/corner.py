@@ -102,6 +102,7 @@ from feeddrive.studies.corner_reference import (
 )
 from feeddrive.studies.corner_result import CornerRun, CornerStudy
 from feeddrive.studies.corner_settings import IN_POSITION_PROBE_S, THESIS_SETS, CornerSettings
+from feeddrive.studies.readings import panel_for_readings
 
 __all__ = ["corner_study", "oscillation"]
 
@@ -231,7 +232,10 @@ def corner_study(machine: Any, settings: CornerSettings | None = None, *,
     kd_req = st.kd if st.kd is not None else machine.axis("x").controller.kd
     kff_req = st.kff if st.kff is not None else machine.axis("x").controller.kff
     sets = [("requested", st.kd, st.kff, kd_req, kff_req)]
-    sets += [(lab, kd, kff, kd, kff) for lab, (kd, kff) in THESIS_SETS.items()]
+    for lab, (kd, kff) in THESIS_SETS.items():      # as printed, under the readings
+        kd_eq, kff_eq = panel_for_readings(machine, kd=kd, kff=kff, kd_reading=st.kd_reading,
+                                           kff_reading=st.kff_reading)
+        sets.append((lab, kd_eq, kff_eq, kd_eq, kff_eq))
     drives = DriveArrays.stack([
         drives_from_machine(machine, axes=("x", "y"), kp=kp_map, kd=kd, kff=kff,
                             duty="cutting", inertia=st.inertia) for _, kd, kff, _, _ in sets])

@@ -58,6 +58,11 @@ class CornerSettings:
         simulation with a probe standstill (:data:`IN_POSITION_PROBE_S`) at the corner.
         None (default): the thesis's reading, the second block starts when the first
         block's reference has stopped.
+    kd_reading, kff_reading : str
+        How the Kd and Kff of the thesis's sets (:data:`THESIS_SETS`, the ``sweep``) are
+        read (:mod:`feeddrive.machine.units`: ``eq-3.23``, ``x1000``; ``eq-3.23``,
+        ``fraction``); the labels stay the printed values. ``kd``/``kff`` above are
+        always eq.-3.23 values (the CLI converts its own options).
     """
 
     feed_mm_min: float = THESIS_FEED
@@ -73,9 +78,14 @@ class CornerSettings:
     inertia: str = "motor"
     dwell_s: float | None = None
     in_position_um: float | None = None
+    kd_reading: str = "eq-3.23"
+    kff_reading: str = "eq-3.23"
 
     def __post_init__(self) -> None:
-        for name, valid in (("corner", CORNERS), ("mode", MODES), ("inertia", INERTIAS)):
+        from feeddrive.machine.units import KD_READINGS, KFF_READINGS
+
+        for name, valid in (("corner", CORNERS), ("mode", MODES), ("inertia", INERTIAS),
+                            ("kd_reading", KD_READINGS), ("kff_reading", KFF_READINGS)):
             if getattr(self, name) not in valid:
                 raise InputError(f"{name}: expected one of {', '.join(valid)}, got "
                                  f"{getattr(self, name)!r}")
@@ -100,7 +110,8 @@ class CornerSettings:
         """JSON-safe (an infinite acceleration as the string "inf")."""
         out = {k: getattr(self, k) for k in (
             "feed_mm_min", "kp", "kpy", "kd", "kff", "corner", "mode", "leg_mm",
-            "accel_mm_s2", "ideal", "inertia", "dwell_s", "in_position_um")}
+            "accel_mm_s2", "ideal", "inertia", "dwell_s", "in_position_um", "kd_reading",
+            "kff_reading")}
         if out["accel_mm_s2"] is not None and math.isinf(out["accel_mm_s2"]):
             out["accel_mm_s2"] = "inf"
         return out

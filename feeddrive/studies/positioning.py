@@ -145,7 +145,8 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
                     kp: float | None = None, kd: float | None = None, kff: float | None = None,
                     speed_step_rad_s: float | None = None, ideal: bool = False,
                     dwell_s: float = 0.3, step_duration_s: float = 0.06, substeps: int = 4,
-                    inertia: str = "total") -> PositioningStudy:
+                    inertia: str = "total", kd_companion: float | None = None
+                    ) -> PositioningStudy:
     """Simulate the fast-positioning study 4.5 (or its speed-step test) on ``machine``.
 
     Parameters
@@ -170,6 +171,9 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
         Sub-steps per CNC period for friction and the current clamp.
     inertia : {"total", "motor"}
         Inertia of the mechanics (see :func:`feeddrive.drive.simulate.drives_from_machine`).
+    kd_companion : float, optional
+        The eq.-3.23 Kd of the companion run beside a Kd = 0 run (default: the thesis's
+        Kd = 10 as eq. 3.23 defines it; 10000 is its x1000 reading).
 
     Returns
     -------
@@ -191,7 +195,9 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     if not math.isfinite(distance_mm):
         raise InputError(f"distance_mm: expected a finite distance, got {distance_mm!r}")
     kd_main = ax.controller.kd if kd is None else float(kd)
-    kd_other = 0.0 if kd_main > 0 else THESIS["kd_removing_oscillation"]
+    companion = THESIS["kd_removing_oscillation"] if kd_companion is None \
+        else float(kd_companion)
+    kd_other = 0.0 if kd_main > 0 else companion
     sets = [drives_from_machine(machine, axes=(ax.name,), kp=kp, kd=k, kff=kff,
                                 inertia=inertia) for k in (kd_main, kd_other)]
     drives = DriveArrays.stack(sets, labels=[f"kd={kd_main:g}", f"kd={kd_other:g}"])

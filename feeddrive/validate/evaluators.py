@@ -45,13 +45,20 @@ def _cmp(study: Any, prefix: str) -> Any:
     raise InputError(f"positioning study: no comparison {prefix!r}")
 
 
-def _td_note(machine: Any, kd: float, kp: float) -> str:
+def _td_note(machine: Any, kd: float, kp: float, s: dict | None = None) -> str:
+    """Kd as the text prints it, read as the studies ``s`` read it (``s["readings"]``)."""
     from feeddrive.machine import derived
+    from feeddrive.machine.units import kd_for_reading
 
+    reading = (s or {}).get("readings", {}).get("kd", "eq-3.23")
+    kd_eq = kd_for_reading(kd, reading=reading)
     c0 = derived.axis_constants(machine, "x", kp=kp, kd=0.0, kff=0.0)
-    c1 = derived.axis_constants(machine, "x", kp=kp, kd=kd, kff=0.0)
-    return (f"Kd = {kd:g} read as 3.23 defines it is Td = 10 ms Kd/Kp = {c1.td_s * 1e6:.3g} µs: "
-            f"damping {c0.damping_ratio:.3f} -> {c1.damping_ratio:.3f}")
+    c1 = derived.axis_constants(machine, "x", kp=kp, kd=kd_eq, kff=0.0)
+    how = "as 3.23 defines it is Td = 10 ms Kd/Kp" if reading == "eq-3.23" else \
+        "x1000 is Td = 10 s Kd/Kp"
+    td = f"{c1.td_s * 1e6:.3g} µs" if c1.td_s < 1e-3 else f"{c1.td_s * 1e3:.3g} ms"
+    return (f"Kd = {kd:g} read {how} = {td}: linear-loop damping (motor inertia) "
+            f"{c0.damping_ratio:.3f} -> {c1.damping_ratio:.3f}")
 
 
 def _pos_final_error(s: dict, m: Any) -> Result:
@@ -84,14 +91,26 @@ def _step_osc(s: dict, m: Any) -> Result:
     return float(ov), "%", ov >= 10.0, "speed overshoot >= 10 % counts as a strong oscillation"
 
 
+def _step_others(s: dict, key: str, unit: str) -> str:
+    """The Kd = 10 run's ``key`` in the linear loop and at a 10 rad/s step, when run."""
+    parts = []
+    for name, what in (("speed_step_ideal", "the linear loop"),
+                       ("speed_step_10", "a 10 rad/s step (above the encoder's velocity "
+                                         "resolution)")):
+        if name in s and s[name].speed_metrics[1][key] is not None:
+            parts.append(f"{what}: {float(s[name].speed_metrics[1][key]):.3g} {unit}")
+    return ("; with Kd = 10 " + ", ".join(parts)) if parts else ""
+
+
 def _step_kd10(s: dict, m: Any) -> Result:
     st = s["speed_step"]
     ov = st.speed_metrics[1]["speed_overshoot_percent"]
     ok = ov < 5.0
     return float(ov), "%", ok, ("speed overshoot < 5 % counts as removed; "
-                                + _td_note(m, st.kd_values[1], KP_15000)
+                                + _td_note(m, 10.0, KP_15000, s)
                                 + ("" if ok else "; critical damping needs Kd = "
-                                   f"{st.derived['kd_for_critical_damping']:.4g}"))
+                                   f"{st.derived['kd_for_critical_damping']:.4g}")
+                                + _step_others(s, "speed_overshoot_percent", "%"))
 
 
 def _step_delay(s: dict, m: Any) -> Result:
@@ -100,7 +119,8 @@ def _step_delay(s: dict, m: Any) -> Result:
     rise = float("nan") if rise is None else float(rise)
     return rise, "ms", rise < 2.0, (
         "90 % rise time of the motor speed with Kd = 10 below 2 ms; the loop's time "
-        f"scale is 1/Kv = {1e3 / st.derived['kv_per_s']:.3g} ms")
+        f"scale is 1/Kv = {1e3 / st.derived['kv_per_s']:.3g} ms"
+        + _step_others(s, "rise_time_90_ms", "ms"))
 
 
 def _pos_kd10_error(s: dict, m: Any) -> Result:
@@ -145,7 +165,7 @@ def _circle_kd1(s: dict, m: Any) -> Result:
     d = s["circle_kd1"].summary
     peak = float(max(d["peak_current_a"].values()))
     return peak, "A", peak >= d["imax_a"] * (1 - 1e-9), (
-        "peak motor current of either axis >= Imax; " + _td_note(m, 1.0, KP_2000))
+        "peak motor current of either axis >= Imax; " + _td_note(m, 1.0, KP_2000, s))
 
 
 def _pos_torque(s: dict, m: Any) -> Result:
@@ -297,7 +317,7 @@ def _corner_kd10(s: dict, m: Any) -> Result:
     ok = n0 >= 2 and n1 < 2
     return n1, "reversals", ok, (
         ("" if n0 >= 2 else f"no oscillation to remove (Kd = 0: {n0} reversals); ")
-        + _td_note(m, 10.0, KP_15000) + "; " + _ideal_corner_note(s))
+        + _td_note(m, 10.0, KP_15000, s) + "; " + _ideal_corner_note(s))
 
 
 def _corner_kd10_dev(s: dict, m: Any) -> Result:

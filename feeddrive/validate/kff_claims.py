@@ -34,15 +34,18 @@ def _judge(values: dict[float, float], what: str, pct: float) -> tuple[Any, bool
         f"{pct:.2g} % of the ideal feed-forward")
 
 
-def _pct(study: Any) -> float:
-    return study.summary["controller"]["ff_percent_per_kff"]["x"] * 0.08
+def _pct(s: dict, name: str) -> float:
+    """Kff = 0.08 in % of the ideal feed-forward, under the studies' reading of Kff."""
+    if s.get("readings", {}).get("kff") == "fraction":
+        return 8.0
+    return s[name].summary["controller"]["ff_percent_per_kff"]["x"] * 0.08
 
 
 def corner_kff(s: dict, m: Any, name: str = "corner_outer") -> tuple[Any, str, bool, str]:
     """``corner-kff``: the Y following error of the exact stop."""
     sw = {r["label"]: r for r in s[name].summary["sweep"]["exact_stop"]}
     y = {k: float(sw[lab]["following_error_um"]["y_max"]) for k, lab in _SETS}
-    ours, ok, reason = _judge(y, "largest Y following error, exact stop,", _pct(s[name]))
+    ours, ok, reason = _judge(y, "largest Y following error, exact stop,", _pct(s, name))
     return ours, "1", ok, reason
 
 
@@ -55,5 +58,5 @@ def corner_kff_contour(s: dict, m: Any, name: str = "corner_outer"
     sw = {r["label"]: r for r in sweep["continuous"]}
     c = {k: float(sw[lab]["corner_deviation_um"]) for k, lab in _SETS}
     ours, ok, reason = _judge(c, "max |contour error| at the corner, continuous mode,",
-                              _pct(s[name]))
+                              _pct(s, name))
     return ours, "1", ok, reason

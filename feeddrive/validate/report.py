@@ -113,6 +113,10 @@ class Row:
         ``"printed"``: ``thesis`` is in the text; ``"derived"``: the text prints no such
         value, ``thesis`` is computed here from the text's data (alpha, tau, K1, Kv, zeta;
         the ``origin`` column of ``chapter4-numbers.csv``).
+    second : dict, optional
+        A claim under the second reading of Kd and Kff (issue 15 item 4): ``reading``
+        (``"Kd x1000, Kff fraction"``), ``kd_reading``, ``kff_reading``, ``ours``,
+        ``verdict``, ``reason``. The row's own ``ours``/``verdict`` are under eq. 3.23.
     """
 
     id: str
@@ -126,8 +130,12 @@ class Row:
     reason: str = ""
     difference: float | None = None
     thesis_origin: str = "printed"
+    second: dict[str, Any] | None = None
 
     def __post_init__(self) -> None:
+        if self.second is not None and self.second.get("verdict") not in VERDICTS:
+            raise InputError(f"second: verdict expected one of {', '.join(VERDICTS)}, got "
+                             f"{self.second.get('verdict')!r}")
         if self.thesis_origin not in THESIS_ORIGINS:
             raise InputError(f"thesis_origin: expected one of {', '.join(THESIS_ORIGINS)}, "
                              f"got {self.thesis_origin!r}")
@@ -148,7 +156,8 @@ class Row:
                 "source": self.source, "thesis": conv(self.thesis),
                 "thesis_origin": self.thesis_origin, "ours": conv(self.ours),
                 "unit": self.unit, "difference": self.difference, "verdict": self.verdict,
-                "reason": self.reason}
+                "reason": self.reason, "second": None if self.second is None else {
+                    **self.second, "ours": conv(self.second["ours"])}}
 
 
 def _is_num(x: Any) -> bool:
@@ -336,6 +345,24 @@ class ValidationReport:
             d[r.verdict] += 1
         return out
 
+    def counts_by_reading(self) -> dict[str, dict[str, int]]:
+        """Verdict counts of the claims under each reading of Kd and Kff (the rows' own
+        verdicts are eq. 3.23's, ``second`` the other reading's; a claim without
+        ``second`` does not depend on the reading and counts its own verdict in both)."""
+        claims = [r for r in self.rows if r.kind == "claim"]
+        labels = list(dict.fromkeys(r.second["reading"] for r in claims if r.second))
+        if not labels:
+            return {}
+        out = {"Kd eq-3.23, Kff eq-3.23": {"agrees": 0, "differs": 0}}
+        out.update({label: {"agrees": 0, "differs": 0} for label in labels})
+        for r in claims:
+            out["Kd eq-3.23, Kff eq-3.23"][r.verdict] += 1
+            for label in labels:
+                v = r.second["verdict"] if r.second and r.second["reading"] == label \
+                    else r.verdict
+                out[label][v] += 1
+        return out
+
     @property
     def constants_agree(self) -> bool:
         """All input and constant rows agree (the CLI's exit status)."""
@@ -344,6 +371,7 @@ class ValidationReport:
     def to_dict(self) -> dict[str, Any]:
         """The ``--json`` document (without the envelope)."""
         return {"machine": self.machine, "quick": self.quick, "counts": self.counts(),
+                "claim_counts_by_reading": self.counts_by_reading(),
                 "constants_agree": self.constants_agree,
                 "rows": [r.to_dict() for r in self.rows],
                 "table_5_5_fits": self.circles, "notes": list(self.notes)}

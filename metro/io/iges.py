@@ -36,7 +36,7 @@ US PRO/IPO-100, Initial Graphics Exchange Specification 5.3 (1996), sections 2.2
 
 from __future__ import annotations
 
-import re
+import os
 from os import PathLike
 from pathlib import Path
 
@@ -56,8 +56,12 @@ from metro.io.iges_format import (
     to_float,
     tokenize,
 )
+from metro.io.iges_points import _assemble, _batch_points, _check_coordinates
 from metro.io.nurbs import arc_length_samples, bspline_points
 
+#: Largest IGES file read, in bytes (512 MiB: about two million points written one entity
+#: 116 per point, three 81-byte lines each, as CMMs export them).
+MAX_IGES_BYTES = 512 * 2**20
 #: Highest B-spline degree read (entity 126; CAD systems write at most about 25): evaluation
 #: costs degree squared per point.
 MAX_BSPLINE_DEGREE = 50
@@ -66,51 +70,23 @@ _COPIOUS_ANNOTATION = {20: "centerline", 21: "centerline", 31: "section", 32: "s
                        33: "section", 34: "section", 35: "section", 36: "section",
                        37: "section", 38: "section", 40: "witness line"}
 
-def _batch_points(dir_entries: dict[int, dict], plines, pd: str, rd: str
-                  ) -> dict[int, tuple[float, float, float]]:
-    """Many one-line point entities (116) read in one pass; {} when anything is unusual
-    (Hollerith text, ``D`` exponents, blanks...), so that the careful path reports it."""
-    cand = [seq for seq, e in dir_entries.items() if e["type"] == 116 and not e["xform"]
-            and e["use"] not in ("01", "05") and e["pcount"] == 1]
-    if len(cand) < 64:
-        return {}
-    rows = plines.rows[np.array([dir_entries[q]["pptr"] - 1 for q in cand]), :64]
-    text = np.hstack([rows, np.full((len(cand), 1), 10, np.uint8)]).tobytes().decode("latin-1")
-    if any(c in text for c in "HhDd_"):
-        return {}
-    p, r = re.escape(pd), re.escape(rd)
-    field = rf"([^{p}{r}\n]*)"
-    found = re.findall(rf"^\s*116\s*{p}{field}{p}{field}{p}{field}[{p}{r}]", text, re.M)
-    if len(found) != len(cand):
-        return {}
+def _file_bytes(path: Path, name: str) -> bytes:
+    """The file's bytes, at most :data:`MAX_IGES_BYTES`.
+
+    ``read_file_bytes`` allocates its limit before it reads: it is asked first for the
+    file's size, then (a file over the limit, one that grew, one that is not a regular file)
+    once more with the limit, whose message is then the one raised.
+    """
+    from metro.io import read_file_bytes
+
     try:
-        values = np.array(found, dtype=float)
-    except ValueError:
-        return {}
-    if not np.all(np.isfinite(values)):
-        return {}
-    return dict(zip(cand, map(tuple, values.tolist()), strict=True))
-
-
-def _check_coordinates(p3: NDArray[np.float64], cid: NDArray[np.int64],
-                       entities: list[EntityRecord], unit_mm: float | None, units: str | None,
-                       err: _Err) -> None:
-    """Refuse non-finite coordinates and those beyond +/-MAX_COORDINATE_MM (in mm), naming the
-    first entity that has one."""
-    from metro.io.cloud import UNITS_TO_MM
-    from metro.io.csv import MAX_COORDINATE_MM
-
-    mm = UNITS_TO_MM[units] if unit_mm is None else unit_mm
-    with np.errstate(all="ignore"):
-        bad = ~(np.abs(p3 * mm) <= MAX_COORDINATE_MM).all(axis=1)
-    if bad.any():
-        i = int(np.argmax(bad))
-        rec = entities[int(cid[i])]
-        v = p3[i][~(np.abs(p3[i] * mm) <= MAX_COORDINATE_MM)][0]
-        what = "beyond" if np.isfinite(v * mm) else "not finite, or beyond"
-        raise err("D", rec.d_sequence, f"entity {rec.entity_type} (D {rec.d_sequence}): "
-                                       f"coordinate {v:g} {what} +/-{MAX_COORDINATE_MM:g} mm "
-                                       "(metro.io.csv.MAX_COORDINATE_MM); not read")
+        size = min(os.stat(path).st_size, MAX_IGES_BYTES)
+    except OSError:
+        size = MAX_IGES_BYTES
+    try:
+        return read_file_bytes(path, max_bytes=size, name=name)
+    except InputError:
+        return read_file_bytes(path, max_bytes=MAX_IGES_BYTES, name=name)
 
 
 def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | None = None,
@@ -148,19 +124,14 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
         raise InputError(f"curve_points must be >= 2, got {curve_points}")
     if curve_step_mm is not None and not curve_step_mm > 0:
         raise InputError(f"curve_step_mm must be > 0, got {curve_step_mm}")
-    from metro.io import MAX_CSV_BYTES, read_file_bytes
-
-    sections, plines, d_rows = _read_lines(read_file_bytes(path, max_bytes=MAX_CSV_BYTES,
-                                                           name=name), err)
+    # the bytes are only referenced by the line arrays: freed once those are dropped below
+    sections, sizes, plines, d_rows = _read_lines(_file_bytes(path, name), err)
     problems: list[Problem] = []
-    sizes = {k: len(v) for k, v in sections.items()}
-    sizes["P"] = len(plines)
     if not sizes["T"]:
         last = next(s for s in reversed(_SECTIONS) if sizes[s])
         raise err(last, sizes[last], "file ends here without a T section (truncated)")
-    dlines = sections["D"]
-    if len(dlines) % 2:
-        raise err("D", len(dlines), "directory entry has only its first line (truncated)")
+    if sizes["D"] % 2:
+        raise err("D", sizes["D"], "directory entry has only its first line (truncated)")
     pd, rd, gfields = _parse_global(sections["G"], err)
     _check_counts(sections, sizes, err)
     unit_name, unit_mm, stated = _units_from_global(gfields, problems)
@@ -174,6 +145,7 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                                         "(coordinates read as model units)"))
 
     dir_entries = _directory(d_rows, plines, err)
+    del d_rows
 
     def raw_text(seq: int) -> str:
         e = dir_entries[seq]
@@ -253,24 +225,17 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             xform_cache[s] = (r2, t2)
         return r2, t2
 
-    chunks: list[NDArray[np.float64]] = []
-    pending: list[tuple[float, float, float]] = []    # points of 116 entities, batched
-    counts: list[int] = []
-    entities: list[EntityRecord] = []
-    last_point: tuple[float, ...] | NDArray[np.float64] | None = None
     step_model = None if curve_step_mm is None else curve_step_mm / unit_mm
-    referenced_xforms = {e["xform"] for e in dir_entries.values() if e["xform"]}
-    batch = _batch_points(dir_entries, plines, pd, rd)
-    for seq, e in dir_entries.items():
+    referenced_xforms = set(np.unique(dir_entries.xform[dir_entries.xform != 0]).tolist())
+    batch_k, batch_xyz = _batch_points(dir_entries, plines, pd, rd)
+    rest = np.ones(len(dir_entries), dtype=bool)
+    rest[batch_k] = False
+    others: list[tuple[int, NDArray[np.float64], EntityRecord]] = []   # entry, points, record
+    last_k, last_point = -1, None          # the last entity read one by one, its last point
+    for ek in np.flatnonzero(rest).tolist():
+        seq = 2 * ek + 1
+        e = dir_entries[seq]
         etype, form = e["type"], e["form"]
-        if seq in batch:
-            xyz = batch[seq]
-            pending.append(xyz)
-            counts.append(1)
-            entities.append(EntityRecord(entity_type=116, form=form, d_sequence=seq,
-                                         n_points=1, name="point"))
-            last_point = xyz
-            continue
         if etype == 116 and not e["xform"] and e["use"] not in ("01", "05"):
             f = params(seq)
             if len(f) < 4:
@@ -280,11 +245,10 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
                 xyz = (to_float(f[1]), to_float(f[2]), to_float(f[3]))
             except ValueError as exc:
                 raise err("P", e["pptr"], f"entity 116 (D {seq}): {exc}") from None
-            pending.append(xyz)
-            counts.append(1)
-            entities.append(EntityRecord(entity_type=116, form=form, d_sequence=seq,
-                                         n_points=1, name="point"))
-            last_point = xyz
+            others.append((ek, np.array([xyz], dtype=float),
+                           EntityRecord(entity_type=116, form=form, d_sequence=seq,
+                                        n_points=1, name="point")))
+            last_k, last_point = ek, xyz
             continue
         label = f"{etype} ({ENTITY_NAMES.get(etype, 'unknown entity')})"
         where = f"D {seq}"
@@ -404,25 +368,20 @@ def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | No
             r, tr = matrix(e["xform"], (seq,))
             with np.errstate(all="ignore"):
                 pts = pts @ r.T + tr
-        if etype == 110 and last_point is not None and \
-                np.array_equal(np.asarray(last_point), pts[0]):
-            pts = pts[1:]
+        if etype == 110:
+            j = int(np.searchsorted(batch_k, ek)) - 1     # the last point entity read at once
+            prev = batch_xyz[j] if j >= 0 and batch_k[j] > last_k else last_point
+            if prev is not None and np.array_equal(np.asarray(prev), pts[0]):
+                pts = pts[1:]
         if len(pts) == 0:
             problems.append(Problem(code="empty-entity", where=where,
                                     message=f"entity {label} has no points"))
             continue
-        if pending:
-            chunks.append(np.array(pending, dtype=float))
-            pending.clear()
-        chunks.append(pts)
-        counts.append(len(pts))
-        last_point = pts[-1]
-        entities.append(EntityRecord(entity_type=etype, form=form, d_sequence=seq,
-                                     n_points=len(pts), name=ename))
-    if pending:
-        chunks.append(np.array(pending, dtype=float))
-    p3 = np.concatenate(chunks) if chunks else np.zeros((0, 3))
-    cid = np.repeat(np.arange(len(counts), dtype=np.int64), counts)
+        others.append((ek, pts, EntityRecord(entity_type=etype, form=form, d_sequence=seq,
+                                            n_points=len(pts), name=ename)))
+        last_k, last_point = ek, pts[-1]
+    plines.release()    # the last reference to the file's bytes
+    p3, cid, entities = _assemble(batch_k, batch_xyz, dir_entries.form[batch_k], others)
     _check_coordinates(p3, cid, entities, unit_mm if units is None else None, units, err)
     has_z = bool(np.any(p3[:, 2] != 0))
     if units is not None:

@@ -3,9 +3,10 @@
 :func:`_check_counts` compares the T section's S, G, D, P counts with the lines the file
 has; :func:`_directory` reads the two-line directory entries (entity type, parameter
 pointer and line count, transformation pointer, form, use flag), checks them against the
-P section and each P line's pointer back at its entry. :data:`ENTITY_NAMES` names the
-entity types. Used by :func:`metro.io.iges.read_iges`; errors name the section and
-sequence number.
+P section and each P line's pointer back at its entry, and returns them as a
+:class:`_Directory` of arrays (one row per entry: files with millions of entries hold no
+Python object per entry). :data:`ENTITY_NAMES` names the entity types. Used by
+:func:`metro.io.iges.read_iges`; errors name the section and sequence number.
 
 References
 ----------
@@ -63,9 +64,39 @@ def _check_counts(sections: dict[str, list[tuple[int, str]]], sizes: dict[str, i
                               f"{sizes[letter]} (truncated or edited)")
 
 
-def _directory(d_rows: NDArray[np.uint8], plines: _PSection, err: _Err) -> dict[int, dict]:
-    """The directory entries by D sequence number (of their first line), checked."""
-    dir_entries: dict[int, dict] = {}
+class _Directory:
+    """The directory entries as arrays; entry ``k`` has the D sequence number ``2 k + 1``.
+
+    ``directory[seq]`` gives one entry as a dict (``type``, ``pptr``, ``pcount``, ``form``,
+    ``xform``, ``use`` as two digits, e.g. ``"01"``); ``seq in directory`` is True for the
+    sequence number of an entry's first line.
+    """
+
+    def __init__(self, fields: dict[str, NDArray[np.int64]]) -> None:
+        self.type = fields["type"]
+        self.pptr = fields["pptr"]
+        self.pcount = fields["pcount"]
+        self.form = fields["form"]
+        self.xform = fields["xform"]
+        self.use = (fields["status"] // 100) % 100
+
+    def __len__(self) -> int:
+        return len(self.type)
+
+    def __contains__(self, seq: object) -> bool:
+        return isinstance(seq, int) and seq % 2 == 1 and 1 <= seq < 2 * len(self)
+
+    def __getitem__(self, seq: int) -> dict:
+        if seq not in self:
+            raise KeyError(seq)
+        k = (seq - 1) // 2
+        return {"type": int(self.type[k]), "pptr": int(self.pptr[k]),
+                "pcount": int(self.pcount[k]), "form": int(self.form[k]),
+                "xform": int(self.xform[k]), "use": f"{int(self.use[k]):02d}"}
+
+
+def _directory(d_rows: NDArray[np.uint8], plines: _PSection, err: _Err) -> _Directory:
+    """The directory entries (a :class:`_Directory`), checked."""
     line1, line2 = d_rows[0::2], d_rows[1::2]
     fields = {}
     for field_name, rows, j in (("type", line1, 0), ("pptr", line1, 1), ("xform", line1, 6),
@@ -104,11 +135,4 @@ def _directory(d_rows: NDArray[np.uint8], plines: _PSection, err: _Err) -> dict[
         shown = str(int(back[j])) if back_ok[j] else "?"
         raise err("P", j + 1, f"belongs to D {shown}, expected D {owner[j]} "
                               "(inconsistent D-entry pointer)")
-    use_flags = (fields["status"] // 100) % 100
-    for k, (etype, pptr, pcount, form, xform, use) in enumerate(zip(
-            fields["type"].tolist(), fields["pptr"].tolist(), fields["pcount"].tolist(),
-            fields["form"].tolist(), fields["xform"].tolist(), use_flags.tolist(),
-            strict=True)):
-        dir_entries[2 * k + 1] = {"type": etype, "pptr": pptr, "pcount": pcount, "form": form,
-                                  "xform": xform, "use": f"{use:02d}"}
-    return dir_entries
+    return _Directory(fields)

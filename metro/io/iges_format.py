@@ -139,33 +139,87 @@ def _global_delimiters(g: str, err: _Err) -> tuple[str, str, int]:
     return pd, rd, pos
 
 
-_LETTER_INDEX = np.full(256, -1, dtype=np.int64)
+_LETTER_INDEX = np.full(256, -1, dtype=np.int8)
 for _k, _c in enumerate(_SECTIONS):
     _LETTER_INDEX[ord(_c)] = _k
 
 
-def _parse_ints(cols: NDArray[np.uint8]) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
-    """Right-justified integers in fixed columns (rows of bytes); and which rows are valid.
+def _weights(**weight: int) -> bytes:
+    """A bytes.translate table giving each character class its weight: ``digit``,
+    ``blank``, ``minus``, ``other`` (a row's eight weights are then summed at once)."""
+    def w(c: int) -> int:
+        kind = "digit" if c in _DIGITS else "blank" if c == 32 else "minus" if c == 45 \
+            else "other"
+        return weight.get(kind, 0)
+    return bytes(w(c) for c in range(256))
+
+
+_DIGITS = b"0123456789"
+_AS_DIGIT = bytes(c if c in _DIGITS else 48 for c in range(256))   # anything else: "0"
+# sums of eight weights < 256: "other" weighs more than eight of the rest together
+_FIELD_CLASSES = _weights(minus=1, other=16)   # D field: minus signs + 16 x others
+_NUMBER_CLASSES = _weights(digit=1, minus=16, other=16)   # digits + 16 x non-blanks
+_ZEROS = np.uint64(0x3030303030303030)
+_ONES = np.uint64(0x0101010101010101)
+
+
+def _words(block: NDArray[np.uint8]) -> bytes:
+    """The rows of an (n, 8) byte block as n * 8 bytes (one 8-byte load per row)."""
+    if block.shape[1] != 8:
+        raise ValueError(f"expected 8 columns, got {block.shape[1]}")
+    try:
+        words = block.view(">u8")[:, 0]
+    except ValueError:
+        words = np.ascontiguousarray(block).view(">u8")[:, 0]
+    return words.tobytes()
+
+
+def _mask(skip: int) -> np.uint64:
+    return np.uint64((1 << (64 - 8 * skip)) - 1)       # the columns after the first skip
+
+
+def _digits(raw: bytes, skip: int) -> NDArray[np.int64]:
+    """Eight columns per row read as one decimal number, eight bytes as one 64-bit word
+    (every character but a digit, and the first ``skip`` columns, count as "0")."""
+    w = np.frombuffer(raw.translate(_AS_DIGIT), dtype=">u8").astype(np.uint64)
+    x = (w & _mask(skip)) | (_ZEROS & ~_mask(skip))
+    x -= _ZEROS                                              # each byte 0-9
+    x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) * np.uint64(10) \
+        + (x & np.uint64(0x00FF00FF00FF00FF))                # pairs of digits: 0-99
+    x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) * np.uint64(100) \
+        + (x & np.uint64(0x0000FFFF0000FFFF))                # four digits: 0-9999
+    x = (x >> np.uint64(32)) * np.uint64(10000) + (x & np.uint64(0xFFFFFFFF))
+    return x.astype(np.int64)
+
+
+def _sum(raw: bytes, table: bytes, skip: int) -> NDArray[np.int64]:
+    """Per row of eight bytes: the sum of the table's weights of its columns after ``skip``."""
+    w = np.frombuffer(raw.translate(table), dtype=">u8").astype(np.uint64) & _mask(skip)
+    return ((w * _ONES) >> np.uint64(56)).astype(np.int64)    # the sum of the eight bytes
+
+
+def _parse_ints(cols: NDArray[np.uint8], *, skip: int = 0
+                ) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
+    """Right-justified integers in 8 fixed columns (rows of bytes); which rows are valid.
 
     Blanks count as zeros (a number not right-justified reads wrong, which the sequence
-    checks then report); a row of blanks or with another character is invalid.
+    checks then report); a row of blanks or with another character is invalid. The first
+    ``skip`` columns are not part of the number.
     """
-    digit = (cols >= 48) & (cols <= 57)
-    valid = np.all(digit | (cols == 32), axis=1) & np.any(digit, axis=1)
-    weights = 10 ** np.arange(cols.shape[1] - 1, -1, -1, dtype=np.int64)
-    values = np.where(digit, cols, 48).astype(np.int64) - 48
-    return values @ weights, valid
+    raw = _words(cols)
+    classes = _sum(raw, _NUMBER_CLASSES, skip)
+    return _digits(raw, skip), (classes >= 1) & (classes < 16)
 
 
 def _field_ints(block: NDArray[np.uint8]) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
-    """Signed integers in 8-column D-section fields (blank = 0); and which are valid."""
-    minus = block == 45
-    space = block == 32
-    digit = (block >= 48) & (block <= 57)
-    valid = np.all(digit | space | minus, axis=1) & (np.count_nonzero(minus, axis=1) <= 1)
-    weights = 10 ** np.arange(block.shape[1] - 1, -1, -1, dtype=np.int64)
-    values = (np.where(digit, block, 48).astype(np.int64) - 48) @ weights
-    return np.where(np.any(minus, axis=1), -values, values), valid
+    """Signed integers in 8-column D-section fields (blank = 0); and which are valid.
+
+    A minus sign anywhere makes the number negative; more than one makes it invalid.
+    """
+    raw = _words(block)
+    values = _digits(raw, 0)
+    classes = _sum(raw, _FIELD_CLASSES, 0)       # the minus signs when below 16
+    return np.where(classes > 0, -values, values), classes <= 1
 
 
 class _PSection:
@@ -179,6 +233,10 @@ class _PSection:
 
     def text(self, a: int, b: int) -> str:
         return self.rows[a:b, :64].tobytes().decode("latin-1")
+
+    def release(self) -> None:
+        """Drop the rows (and with them the file's bytes they view)."""
+        self.rows = np.zeros((0, 80), dtype=np.uint8)
 
     def back_pointers(self, a: int, b: int) -> tuple[NDArray[np.int64], NDArray[np.bool_]]:
         return _parse_ints(self.rows[a:b, 64:72])
@@ -208,7 +266,13 @@ def _line_array(data: bytes, err: _Err) -> NDArray[np.uint8]:
 
 
 def _read_lines(data: bytes, err: _Err
-                ) -> tuple[dict[str, list[tuple[int, str]]], _PSection, NDArray[np.uint8]]:
+                ) -> tuple[dict[str, list[tuple[int, str]]], dict[str, int], _PSection,
+                           NDArray[np.uint8]]:
+    """The S, G, T lines (sequence number, text), the line count of each section, the P
+    section and the D section's rows; letters and sequence numbers checked.
+
+    The D and P rows are views of one (n, 80) array over ``data`` (no copy).
+    """
     if data[:1] == b"\x00" or b"\x00" in data[:4096]:
         raise InputError(f"{err.name}: binary IGES is not supported; export fixed ASCII IGES")
     arr = _line_array(data, err)
@@ -221,39 +285,39 @@ def _read_lines(data: bytes, err: _Err
         k = int(bad[0])
         raise InputError(f"{err.name}: line {k + 1}: column 73 is {chr(letters[k])!r}, "
                          "expected one of S, G, D, P, T")
-    seq, valid = _parse_ints(arr[:, 73:80])
+    seq, valid = _parse_ints(arr[:, 72:80], skip=1)    # column 73: the letter
     back = np.flatnonzero(np.diff(idx) < 0)
     if len(back):
         k = int(back[0]) + 1
         letter, prev = _SECTIONS[idx[k]], _SECTIONS[idx[k - 1]]
         raise err(letter, int(seq[k]), f"{letter} line after the {prev} section (sections "
                                         "must come in the order S G D P T)")
+    # the sections come in order: each one is a slice of the lines
+    bounds = np.searchsorted(idx, np.arange(len(_SECTIONS) + 1)).tolist()
     sections: dict[str, list[tuple[int, str]]] = {}
-    p_rows = None
-    d_rows = np.zeros((0, 80), np.uint8)
+    sizes: dict[str, int] = {}
+    p_rows = d_rows = arr[:0]
     for i, letter in enumerate(_SECTIONS):
-        rows = np.flatnonzero(idx == i)
-        if len(rows) and not np.all(valid[rows]):
-            k = int(rows[np.flatnonzero(~valid[rows])[0]])
+        a, b = bounds[i], bounds[i + 1]
+        sizes[letter] = b - a
+        if not np.all(valid[a:b]):
+            k = a + int(np.flatnonzero(~valid[a:b])[0])
             text = arr[k, 73:80].tobytes().decode("latin-1").strip()
             raise err(letter, text or "?", f"line {k + 1}: sequence number {text!r} is not "
                                            "an integer")
-        wrong = np.flatnonzero(seq[rows] != np.arange(1, len(rows) + 1))
+        wrong = np.flatnonzero(seq[a:b] != np.arange(1, b - a + 1))
         if len(wrong):
             j = int(wrong[0])
-            raise err(letter, int(seq[rows[j]]), f"expected sequence number {j + 1} "
-                                                 "(lines missing or out of order)")
+            raise err(letter, int(seq[a + j]), f"expected sequence number {j + 1} "
+                                               "(lines missing or out of order)")
         if letter == "P":
-            p_rows = arr[rows]
-            sections[letter] = []
+            p_rows = arr[a:b]
         elif letter == "D":
-            d_rows = arr[rows]
-            sections[letter] = [(j + 1, "") for j in range(len(rows))]
+            d_rows = arr[a:b]
         else:
             sections[letter] = [(j + 1, arr[r, :72].tobytes().decode("latin-1"))
-                                for j, r in enumerate(rows)]
-    p_section = _PSection(p_rows if p_rows is not None else np.zeros((0, 80), np.uint8))
-    return sections, p_section, d_rows
+                                for j, r in enumerate(range(a, b))]
+    return sections, sizes, _PSection(p_rows), d_rows
 
 
 def _parse_global(glines: list[tuple[int, str]], err: _Err) -> tuple[str, str, list[str]]:

@@ -66,10 +66,8 @@ def test_huge_matrix_refused(tmp_path):
 
 
 def test_byte_cap_and_regular_files(tmp_path, monkeypatch):
-    import metro.io
-
     path = _write(tmp_path, _iges([(116, 0, "0.,0.,0.", 0)]))
-    monkeypatch.setattr(metro.io, "MAX_CSV_BYTES", 100)
+    monkeypatch.setattr(iges_module, "MAX_IGES_BYTES", 100)
     with pytest.raises(InputError, match="t.igs.*100"):
         read_iges(path)
     monkeypatch.undo()
