@@ -121,7 +121,12 @@ def read_file_bytes(path: str | PathLike, *, max_bytes: int, name: str | None = 
             raise error(f"{name}: {st.st_size} bytes, more than the limit of "
                         f"{_size_text(max_bytes)}; not read")
         try:
-            data = fh.read(max_bytes + 1)
+            # read what the file holds (a read of n bytes allocates n at once), and then, if
+            # it grew meanwhile, on up to the limit
+            want = min(max_bytes, st.st_size) + 1
+            data = fh.read(want)
+            if len(data) == want and want <= max_bytes:
+                data += fh.read(max_bytes + 1 - want)
         except OSError as exc:
             raise error(f"{name}: cannot read ({exc.strerror or exc})") from None
     if len(data) > max_bytes:

@@ -36,7 +36,6 @@ US PRO/IPO-100, Initial Graphics Exchange Specification 5.3 (1996), sections 2.2
 
 from __future__ import annotations
 
-import os
 from os import PathLike
 from pathlib import Path
 
@@ -71,22 +70,10 @@ _COPIOUS_ANNOTATION = {20: "centerline", 21: "centerline", 31: "section", 32: "s
                        37: "section", 38: "section", 40: "witness line"}
 
 def _file_bytes(path: Path, name: str) -> bytes:
-    """The file's bytes, at most :data:`MAX_IGES_BYTES`.
-
-    ``read_file_bytes`` allocates its limit before it reads: it is asked first for the
-    file's size, then (a file over the limit, one that grew, one that is not a regular file)
-    once more with the limit, whose message is then the one raised.
-    """
+    """The file's bytes, at most :data:`MAX_IGES_BYTES`."""
     from metro.io import read_file_bytes
 
-    try:
-        size = min(os.stat(path).st_size, MAX_IGES_BYTES)
-    except OSError:
-        size = MAX_IGES_BYTES
-    try:
-        return read_file_bytes(path, max_bytes=size, name=name)
-    except InputError:
-        return read_file_bytes(path, max_bytes=MAX_IGES_BYTES, name=name)
+    return read_file_bytes(path, max_bytes=MAX_IGES_BYTES, name=name)
 
 
 def read_iges(path: str | PathLike, *, units: str | None = None, plane: str | None = None,

@@ -10,8 +10,9 @@ fuzzed in a subprocess under memory and CPU limits in ``test_fuzz_cli.py``.
 Derandomized in CI (``tests/conftest.py``); the example counts keep the whole suite near a
 minute on two cores.
 
-Not fuzzed here (next step, once the readers others are changing now have settled): IGES,
-DXF and the raster images (PNG/TIFF/JPEG/BMP).
+IGES, DXF and the raster images have their own modules (test_fuzz_iges.py, test_fuzz_dxf.py,
+test_fuzz_images.py); the commands that read them are fuzzed in a subprocess under resource
+limits (test_fuzz_cli.py).
 """
 
 from __future__ import annotations
