@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from feeddrive.drive.loop_analysis import LoopAnalysis
 from feeddrive.errors import ComputationError, InputError
 from feeddrive.machine import derived, moments, units
 from feeddrive.machine.params import Machine
@@ -201,85 +202,6 @@ def discrete_closed_loop(model: DriveModel):  # noqa: ANN201
     return control.minreal((_controller_z(model) + kff) * gz / (1 + loop), verbose=False)
 
 
-@dataclass(frozen=True, kw_only=True, eq=False)
-class LoopAnalysis:
-    """Poles, damping, margins, bandwidth and step figures of one position loop.
-
-    ``damping_ratio`` and ``natural_frequency_rad_s`` belong to the dominant (slowest)
-    closed-loop pole or pair (1.0 for a real pole); ``loop_damping_ratio`` is
-    (1 + Kv Td) / (2 sqrt(Kv tau)) of the second-order loop without delay, which exceeds 1
-    when the loop is overdamped. Margins as python-control's ``stability_margins``
-    (``returnall=True``), taking the smallest margin over all crossovers (python-control's
-    own choice can pick a later crossover on an unstable loop); infinite gain margin when
-    the phase never crosses -180 degrees.
-    """
-
-    model: DriveModel
-    poles: NDArray[np.complex128]
-    stable: bool
-    damping_ratio: float
-    natural_frequency_rad_s: float
-    loop_damping_ratio: float
-    gain_margin: float
-    gain_margin_db: float
-    phase_margin_deg: float
-    gain_crossover_rad_s: float
-    phase_crossover_rad_s: float
-    bandwidth_rad_s: float
-    overshoot_percent: float
-    rise_time_s: float
-    settling_time_s: float
-    omega_rad_s: NDArray[np.float64]
-    open_loop_mag: NDArray[np.float64]
-    open_loop_phase_deg: NDArray[np.float64]
-    closed_loop_mag: NDArray[np.float64]
-    step_t_s: NDArray[np.float64]
-    step_y: NDArray[np.float64]
-    #: z-plane poles of the sampled loop (``poles`` are then their s equivalents ln(z)/Ts)
-    poles_z: NDArray[np.complex128] | None = None
-    #: the continuous approximation's figures, beside the sampled loop's (labelled)
-    continuous: dict[str, Any] | None = None
-
-    @property
-    def sampled(self) -> bool:
-        """Figures of the sampled loop (ZOH at Ts), as the simulator runs it."""
-        return self.model.ts_s > 0
-
-    @property
-    def bandwidth_hz(self) -> float:
-        """-3 dB bandwidth [Hz]."""
-        return self.bandwidth_rad_s / (2 * math.pi)
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe summary (no curves). Infinite margins become null in JSON."""
-        return {
-            "model": self.model.to_dict(),
-            "poles": [[float(p.real), float(p.imag)] for p in self.poles],
-            "stable": self.stable,
-            "damping_ratio": self.damping_ratio,
-            "natural_frequency_rad_s": self.natural_frequency_rad_s,
-            "loop_damping_ratio": self.loop_damping_ratio,
-            "gain_margin": self.gain_margin, "gain_margin_db": self.gain_margin_db,
-            "phase_margin_deg": self.phase_margin_deg,
-            "gain_crossover_rad_s": self.gain_crossover_rad_s,
-            "phase_crossover_rad_s": self.phase_crossover_rad_s,
-            "bandwidth_rad_s": self.bandwidth_rad_s, "bandwidth_hz": self.bandwidth_hz,
-            "overshoot_percent": self.overshoot_percent, "rise_time_s": self.rise_time_s,
-            "settling_time_s": self.settling_time_s,
-            "loop": ("sampled (ZOH at Ts, as simulated)" if self.sampled
-                     else "continuous approximation"),
-            "poles_z": (None if self.poles_z is None else
-                        [[float(p.real), float(p.imag)] for p in self.poles_z]),
-            "continuous_approximation": self.continuous,
-        }
-
-    def plot(self, *, ax=None):  # noqa: ANN001, ANN201
-        """Bode plot of the loop (see :func:`feeddrive.plot.model.plot_bode`)."""
-        from feeddrive.plot.model import plot_bode
-
-        return plot_bode(self, ax=ax)
-
-
 def _smallest(margins: Any, freqs: Any) -> tuple[float, float]:
     """The smallest margin of all crossovers and its frequency (inf, nan if none)."""
     m = np.atleast_1d(np.asarray(margins, dtype=float))
@@ -344,8 +266,18 @@ def analyze(model: DriveModel) -> LoopAnalysis:
     >>> round(a.damping_ratio, 2)
     0.5
     """
-    if model.ts_s > 0:
-        return _analyze_sampled(model)
+    try:
+        return _analyze_sampled(model) if model.ts_s > 0 else _analyze_continuous(model)
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        if isinstance(exc, ComputationError | InputError):
+            raise
+        raise ComputationError(
+            f"the loop cannot be analysed numerically (Kv = {model.kv_per_s:.4g} 1/s, speed "
+            f"loop tau = {model.tau_s:.4g} s, Ts = {model.ts_s:g} s): {exc}; check the gains "
+            "and the motor and mechanics values for magnitudes no drive has") from None
+
+
+def _analyze_continuous(model: DriveModel) -> LoopAnalysis:
     import control
 
     loop = open_loop(model)
@@ -360,18 +292,35 @@ def analyze(model: DriveModel) -> LoopAnalysis:
     mag, phase, cl_mag = _responses(loop, cl, omega)
 
     if stable:
-        bw = float(control.bandwidth(cl))
+        try:
+            bw = float(control.bandwidth(cl))
+        except ValueError:  # its root search found no -3 dB point (an absurdly slow loop)
+            bw = math.nan
         sigma = float(np.min(np.abs(poles.real)))
         t = np.linspace(0.0, min(12.0 / sigma, 10.0), 3000)
         step = control.step_response(cl, t)
         y = np.asarray(step.outputs, dtype=float).ravel()
-        info = control.step_info(cl, timepts=t)
-        overshoot, rise, settle = (float(info["Overshoot"]), float(info["RiseTime"]),
-                                   float(info["SettlingTime"]))
+        try:
+            info = control.step_info(cl, timepts=t)
+            overshoot, rise, settle = (float(info["Overshoot"]), float(info["RiseTime"]),
+                                       float(info["SettlingTime"]))
+        except IndexError:  # no rise within the 10 s shown (an absurdly slow loop)
+            overshoot = rise = settle = math.nan
     else:
         bw = overshoot = rise = settle = math.nan
         t = np.linspace(0.0, 0.1, 200)
         y = np.full_like(t, np.nan)
+    return _result(model, poles, stable, zeta, wn, (gm, gm_db, wpc, pm, wgc), bw,
+                   (overshoot, rise, settle), (omega, mag, phase, cl_mag), (t, y))
+
+
+def _result(model: DriveModel, poles: Any, stable: bool, zeta: float, wn: float,
+            margins: tuple, bw: float, step_info: tuple, responses: tuple, step: tuple,
+            **sampled: Any) -> LoopAnalysis:
+    """The :class:`LoopAnalysis` of both analyses (``sampled``: its z poles, the continuous
+    approximation)."""
+    gm, gm_db, wpc, pm, wgc = margins
+    (overshoot, rise, settle), (omega, mag, phase, cl_mag) = step_info, responses
     return LoopAnalysis(
         model=model, poles=poles, stable=stable, damping_ratio=zeta,
         natural_frequency_rad_s=wn,
@@ -381,8 +330,8 @@ def analyze(model: DriveModel) -> LoopAnalysis:
         phase_margin_deg=float(pm), gain_crossover_rad_s=float(wgc),
         phase_crossover_rad_s=float(wpc), bandwidth_rad_s=bw, overshoot_percent=overshoot,
         rise_time_s=rise, settling_time_s=settle, omega_rad_s=omega, open_loop_mag=mag,
-        open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=t, step_y=y,
-    )
+        open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=step[0],
+        step_y=step[1], **sampled)
 
 
 def _analyze_sampled(model: DriveModel) -> LoopAnalysis:
@@ -434,18 +383,9 @@ def _sampled_figures(model: DriveModel) -> LoopAnalysis:
     cont = analyze(dataclasses.replace(model, ts_s=0.0, delay_periods=0)).to_dict()
     for key in ("model", "loop", "poles_z", "continuous_approximation"):
         cont.pop(key, None)
-    return LoopAnalysis(
-        model=model, poles=sp, stable=stable, damping_ratio=zeta,
-        natural_frequency_rad_s=wn,
-        loop_damping_ratio=derived.damping_ratio(model.kv_per_s, model.tau_s,
-                                                 td_s=model.gains.td_s),
-        gain_margin=gm, gain_margin_db=gm_db,
-        phase_margin_deg=float(pm), gain_crossover_rad_s=float(wgc),
-        phase_crossover_rad_s=float(wpc), bandwidth_rad_s=bw, overshoot_percent=overshoot,
-        rise_time_s=rise, settling_time_s=settle, omega_rad_s=omega, open_loop_mag=mag,
-        open_loop_phase_deg=phase, closed_loop_mag=cl_mag, step_t_s=t, step_y=y,
-        poles_z=zp, continuous=cont,
-    )
+    return _result(model, sp, stable, zeta, wn, (gm, gm_db, wpc, pm, wgc), bw,
+                   (overshoot, rise, settle), (omega, mag, phase, cl_mag), (t, y),
+                   poles_z=zp, continuous=cont)
 
 
 def analyze_axis(machine: Machine, axis: str, **kwargs: Any) -> LoopAnalysis:

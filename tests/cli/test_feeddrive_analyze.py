@@ -90,3 +90,28 @@ def test_bad_preset_exit_3():
 def test_conventional_kv_option():
     doc = json.loads(run("--kv", "100", "--json").stdout)
     assert doc["analysis"]["model"]["kv_per_s"] == pytest.approx(100.0, rel=1e-12)
+
+
+# scipy warns of badly conditioned coefficients on these loops: the CLI shows it as one line
+# of ours (metro.cliwarnings) where the suite's filter would make it an exception
+@pytest.mark.filterwarnings("default::scipy.signal.BadCoefficients")
+@pytest.mark.parametrize("args", [("--set", "x.motor.j_kgm2=1e-300"),
+                                  ("--set", "x.motor.j_kgm2=1e300")])
+def test_values_no_drive_has_fail_as_a_computation_not_an_internal_error(args):
+    # a speed-loop time constant of 1e-300 s or 1e300 s: the ZOH discretisation is not
+    # finite; exit 4 naming the loop's constants, never 70
+    result = run(*args)
+    assert result.exit_code == 4, result.output
+    assert "cannot be analysed numerically" in result.stderr
+    assert "tau = 1.154e" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.filterwarnings("default::scipy.signal.BadCoefficients")
+def test_an_absurdly_slow_loop_is_analysed_with_what_can_be_said():
+    # Kp 1e-9 bit/mm: Kv = 1.6e-11 1/s; stable, no -3 dB point or rise within range
+    result = run("--kp", "1e-9", "--json")
+    assert result.exit_code == 0, result.output
+    a = json.loads(result.stdout)["analysis"]
+    assert a["stable"] is True
+    cont = a["continuous_approximation"]["bandwidth_rad_s"]
+    assert cont is None or math.isnan(cont)  # python-control finds no -3 dB point
