@@ -113,6 +113,16 @@ def _positive(name: str, value: float) -> float:
     return value
 
 
+def _finite(name: str, value: float) -> float:
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected a number, got {value!r}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{name}: expected a finite number, got {value!r}")
+    return value
+
+
 def _nonneg(name: str, value: float) -> float:
     value = float(value)
     if not math.isfinite(value) or value < 0.0:
@@ -201,7 +211,9 @@ def trapezoidal(distance_mm: float, *, feed_mm_min: float, accel_mm_s2: float,
     a = _positive("accel_mm_s2", accel_mm_s2)
     ts_s = _positive("ts_s", ts_s)
     dwell_s = _nonneg("dwell_s", dwell_s)
-    d = abs(float(distance_mm))
+    distance_mm = _finite("distance_mm", distance_mm)
+    start_mm = _finite("start_mm", start_mm)
+    d = abs(distance_mm)
     sign = 1.0 if distance_mm >= 0 else -1.0
     if d >= v * v / a:
         ta, tc, vp = v / a, (d - v * v / a) / v, v
@@ -252,7 +264,9 @@ def s_curve(distance_mm: float, *, feed_mm_min: float, accel_mm_s2: float, jerk_
     j = _positive("jerk_mm_s3", jerk_mm_s3)
     ts_s = _positive("ts_s", ts_s)
     dwell_s = _nonneg("dwell_s", dwell_s)
-    d = abs(float(distance_mm))
+    distance_mm = _finite("distance_mm", distance_mm)
+    start_mm = _finite("start_mm", start_mm)
+    d = abs(distance_mm)
     sign = 1.0 if distance_mm >= 0 else -1.0
 
     def ramp_distance(vp: float) -> float:
@@ -300,9 +314,8 @@ def speed_step(velocity_mm_s: float, *, duration_s: float, ts_s: float, step_tim
     ts_s = _positive("ts_s", ts_s)
     duration_s = _positive("duration_s", duration_s)
     step_time_s = _nonneg("step_time_s", step_time_s)
-    vel = float(velocity_mm_s)
-    if not math.isfinite(vel):
-        raise InputError(f"velocity_mm_s: expected a finite number, got {vel!r}")
+    vel = _finite("velocity_mm_s", velocity_mm_s)
+    start_mm = _finite("start_mm", start_mm)
     t = _sample_times(duration_s, ts_s, 0.0)
     on = t >= step_time_s
     return Profile(

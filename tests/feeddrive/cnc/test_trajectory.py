@@ -98,3 +98,16 @@ def test_speed_step_is_a_ramp():
 def test_bad_limits_name_the_field(kwargs, field):
     with pytest.raises(InputError, match=f"^{field}: expected"):
         trapezoidal(10.0, **kwargs)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf, "ten", None])
+def test_non_finite_distances_velocities_and_starts_are_refused(bad):
+    # #18: trapezoidal(nan, ...) returned a NaN profile; the API checks what the CLI checks
+    with pytest.raises(InputError, match="distance_mm: expected a"):
+        trapezoidal(bad, feed_mm_min=6000, accel_mm_s2=1500, ts_s=1e-3)
+    with pytest.raises(InputError, match="distance_mm: expected a"):
+        s_curve(bad, feed_mm_min=6000, accel_mm_s2=1500, jerk_mm_s3=1e5, ts_s=1e-3)
+    with pytest.raises(InputError, match="start_mm: expected a"):
+        trapezoidal(10.0, feed_mm_min=6000, accel_mm_s2=1500, ts_s=1e-3, start_mm=bad)
+    with pytest.raises(InputError, match="velocity_mm_s: expected a"):
+        speed_step(bad, duration_s=0.1, ts_s=1e-3)
