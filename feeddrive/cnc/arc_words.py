@@ -73,14 +73,15 @@ def centre_arc(modal, b: Block, direction: str, p0: tuple[float, float],  # noqa
     unit = MM_PER_INCH if modal.inch else 1.0  # modal.mm, inline: the hot path
     i = None if i_word is None else i_word * unit
     j = None if j_word is None else j_word * unit
-    base = (programmed[0], programmed[1])
     if modal.arc_incremental:
-        c = (base[0] + (i or 0.0), base[1] + (j or 0.0))
+        c = (programmed[0] + (i or 0.0), programmed[1] + (j or 0.0))
     else:  # G90.1: absolute centre in program coordinates
         off = modal.offset()
-        c = (base[0] if i is None else i + off[0], base[1] if j is None else j + off[1])
+        c = (programmed[0] if i is None else i + off[0],
+             programmed[1] if j is None else j + off[1])
     ij = "I" if i_word is not None else "J"
-    if not (abs(c[0]) <= MAX_COORDINATE_MM and abs(c[1]) <= MAX_COORDINATE_MM):
+    if not (-MAX_COORDINATE_MM <= c[0] <= MAX_COORDINATE_MM
+            and -MAX_COORDINATE_MM <= c[1] <= MAX_COORDINATE_MM):
         raise modal.err(b, _pos(b, arcw, ij), f"arc centre at X {c[0]:g} Y {c[1]:g} mm: "
                         "beyond 1000 m, not a machine coordinate; check I/J and the units")
     r0 = math.hypot(p0[0] - c[0], p0[1] - c[1])
@@ -95,12 +96,12 @@ def centre_arc(modal, b: Block, direction: str, p0: tuple[float, float],  # noqa
                      direction=direction, source_line=b.line)
         return [circle] * turns
     r1 = math.hypot(p1[0] - c[0], p1[1] - c[1])
-    if abs(r1 - r0) > tol:
-        raise modal.err(b, _pos(b, arcw, ij), f"arc end point is {r1:.6g} mm from the "
-                        f"centre, the start point {r0:.6g} mm (difference {abs(r1 - r0):.3g} mm"
-                        f" > {tol:g} mm); check I/J and G90.1/G91.1")
-    arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
     off = abs(r1 - r0)
+    if off > tol:
+        raise modal.err(b, _pos(b, arcw, ij), f"arc end point is {r1:.6g} mm from the "
+                        f"centre, the start point {r0:.6g} mm (difference {off:.3g} mm > "
+                        f"{tol:g} mm); check I/J and G90.1/G91.1")
+    arc = Arc.trusted_from_centre(p0, p1, c, r0, direction, b.line)
     if off > 1e-9:
         motion.arc_off_circle(off, b.line)
     return [arc] if turns == 1 else _with_turns(arc, turns, b.line)
