@@ -1,8 +1,12 @@
-"""Benchmark: a DXF nesting plan with 5000 parts analysed (target: under 5 s).
+"""Benchmark: a DXF nesting plan with 5000 parts analysed (targets: under 5 s, and at most
+2.5 x the baseline).
 
 Baseline, measured in the same process: ``ezdxf.readfile`` of the same file (parsing only,
 the lower bound of any DXF analysis). Prints the best of ``--repeat`` runs of each and their
-ratio.
+ratio, in wall-clock time and in CPU time of this process (``time.process_time``: on a shared
+machine the wall-clock ratio swings with the other jobs, the CPU ratio much less). Each timed
+run starts with ``gc.collect()``, so that no run pays for collecting the previous one's garbage
+(an ezdxf document is full of reference cycles).
 
 Run: python benchmarks/bench_nesting_dxf.py [--parts 5000]
 """
@@ -10,6 +14,7 @@ Run: python benchmarks/bench_nesting_dxf.py [--parts 5000]
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import tempfile
 import time
@@ -47,29 +52,37 @@ def make_plan(path: Path, n_parts: int) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", type=int, default=5000)
-    ap.add_argument("--repeat", type=int, default=3, help="best of N runs")
+    ap.add_argument("--repeat", type=int, default=5, help="best of N runs")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "plan.dxf"
         make_plan(path, args.parts)
-        t_base = t_read = t_metrics = float("inf")
+        inf = float("inf")
+        best = {"base": [inf, inf], "read": [inf, inf], "metrics": [inf, inf]}
+
+        def timed(name, fn):
+            gc.collect()
+            t0, c0 = time.perf_counter(), time.process_time()
+            out = fn()
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            best[name] = [min(best[name][0], wall), min(best[name][1], cpu)]
+            return out
+
         for _ in range(args.repeat):  # best of N: the machine may be shared
-            t0 = time.perf_counter()
-            ezdxf.readfile(path)
-            t_base = min(t_base, time.perf_counter() - t0)
-            t0 = time.perf_counter()
-            plan = read_dxf(path)
-            t_read = min(t_read, time.perf_counter() - t0)
-            t0 = time.perf_counter()
-            u = utilisation(plan)
-            t_metrics = min(t_metrics, time.perf_counter() - t0)
-    total = t_read + t_metrics
+            timed("base", lambda: ezdxf.readfile(path))
+            plan = timed("read", lambda: read_dxf(path))
+            u = timed("metrics", lambda plan=plan: utilisation(plan))
     print(f"DXF with {u.part_count} parts, {u.hole_count} holes: g = {u.utilisation * 100:.3f} %")
-    print(f"baseline ezdxf.readfile (parse only): {t_base:.2f} s")
-    print(f"read_dxf (parse, flatten, chain, classify): {t_read:.2f} s")
-    print(f"utilisation (metrics + largest free rectangle): {t_metrics:.2f} s")
-    print(f"total {total:.2f} s = {total / t_base:.2f} x baseline; target < 5 s: "
-          f"{'met' if total < 5 else 'NOT met'}")
+    print("                                      wall [s]   CPU [s]")
+    for label, name in (("baseline ezdxf.readfile (parse only)", "base"),
+                        ("read_dxf (parse, flatten, chain, classify)", "read"),
+                        ("utilisation (metrics + largest free rectangle)", "metrics")):
+        print(f"{label:46s} {best[name][0]:6.2f}    {best[name][1]:6.2f}")
+    total = [best["read"][k] + best["metrics"][k] for k in (0, 1)]
+    ratio = [total[k] / best["base"][k] for k in (0, 1)]
+    print(f"total {total[0]:.2f} s = {ratio[0]:.2f} x baseline (CPU: {total[1]:.2f} s = "
+          f"{ratio[1]:.2f} x); target < 5 s: {'met' if total[0] < 5 else 'NOT met'}; "
+          f"target <= 2.5 x: {'met' if ratio[1] <= 2.5 else 'NOT met'} (CPU)")
 
 
 if __name__ == "__main__":

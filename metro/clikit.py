@@ -220,8 +220,11 @@ class ToolkitGroup(click.Group):
             raise _one_line_usage(exc, info_name or self.name or "") from None
 
     def invoke(self, ctx: click.Context) -> Any:
+        from metro.cliwarnings import routed
+
         try:
-            return super().invoke(ctx)
+            with routed(debug=lambda: bool(getattr(ctx.obj, "debug", False))):
+                return super().invoke(ctx)
         except click.UsageError as exc:
             raise _one_line_usage(exc, _deepest_path(ctx)) from None
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):

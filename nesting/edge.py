@@ -53,11 +53,11 @@ def clip_to_sheet(loops: list[Loop], outline: Polygon, *, tolerance_mm: float,
     polys[:] = [lp.polygon for lp in loops]
     covered = shapely.covers(outline, polys) if len(loops) else np.zeros(0, dtype=bool)
     for loop, cov in zip(loops, covered.tolist(), strict=True):
-        b = loop.polygon.bounds
         if loop is skip or cov:
             out.append(loop)
             on_sheet.append(True)
             continue
+        b = loop.polygon.bounds
         near = b[0] >= minx - t and b[1] >= miny - t and b[2] <= maxx + t and b[3] <= maxy + t
         d = overhang(loop, outline) if near else np.inf
         inside = near and outline.contains(loop.polygon.point_on_surface())

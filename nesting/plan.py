@@ -340,7 +340,7 @@ class Part:
     @property
     def polygon(self) -> Polygon:
         """The part as one shapely polygon with interiors (outer minus holes)."""
-        return Polygon(self.outer.exterior.coords, [h.exterior.coords for h in self.holes])
+        return Polygon(self.outer.exterior, [h.exterior for h in self.holes])
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)

@@ -35,6 +35,7 @@ from shapely.geometry import Polygon
 from nesting.errors import InputError
 
 METHODS = ("vertex-grid", "uniform-grid")
+_CELLS_PER_BATCH = 1 << 20  # grid cells tested against obstacles per vectorised call
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -68,6 +69,18 @@ def _rings(geom: Any) -> list[NDArray[np.float64]]:
         out.append(np.asarray(poly.exterior.coords))
         out.extend(np.asarray(r.coords) for r in poly.interiors)
     return out
+
+
+def _all_rings(geoms: NDArray[Any]) -> list[NDArray[np.float64]]:
+    """:func:`_rings` of each geometry, in order, from one coordinate array."""
+    if not len(geoms):
+        return []
+    parts = shapely.get_parts(geoms)
+    parts = parts[~shapely.is_empty(parts)]
+    rings = shapely.get_rings(parts)
+    coords, ring = shapely.get_coordinates(rings, return_index=True)
+    cut = np.flatnonzero(np.diff(ring)) + 1
+    return np.split(coords, cut) if len(coords) else []
 
 
 def _blocked_by_edges(rings: list[NDArray[np.float64]], xs: NDArray[np.float64],
@@ -204,10 +217,7 @@ def largest_free_rectangle(sheet: Polygon, obstacles: Sequence[Polygon], *,
             bad = shapely.is_empty(simple) | ~shapely.is_valid(simple)
             simple[bad] = shapely.envelope(obs[bad])  # collapsed: use the bounding box
             grid_obs = shapely.buffer(simple, tol, quad_segs=1, join_style="mitre")
-    rings = list(sheet_rings)
-    for g in grid_obs:
-        rings.extend(_rings(g))
-    blocked = _blocked_by_edges(rings, xs, ys)
+    blocked = _blocked_by_edges(list(sheet_rings) + _all_rings(grid_obs), xs, ys)
     cx = 0.5 * (xs[:-1] + xs[1:])
     cy = 0.5 * (ys[:-1] + ys[1:])
     gx, gy = np.meshgrid(cx, cy, indexing="ij")
@@ -221,9 +231,21 @@ def largest_free_rectangle(sheet: Polygon, obstacles: Sequence[Polygon], *,
         i1 = np.searchsorted(cx, ob[:, 2], "right")
         j0 = np.searchsorted(cy, ob[:, 1], "left")
         j1 = np.searchsorted(cy, ob[:, 3], "right")
-        for k in np.flatnonzero((i1 > i0) & (j1 > j0)):
-            sub = (slice(i0[k], i1[k]), slice(j0[k], j1[k]))
-            ok[sub] &= ~shapely.contains_xy(grid_obs[k], gx[sub], gy[sub])
+        k = np.flatnonzero((i1 > i0) & (j1 > j0))
+        nj = j1[k] - j0[k]
+        per = (i1[k] - i0[k]) * nj  # cells in each obstacle's box
+        # obstacles in batches of about _CELLS_PER_BATCH cells: one contains_xy call each
+        batch = np.cumsum(per) // _CELLS_PER_BATCH
+        for sel in np.split(np.arange(len(k)), np.flatnonzero(np.diff(batch)) + 1):
+            if not len(sel):
+                continue
+            n = per[sel]
+            own = np.repeat(sel, n)
+            local = np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)
+            ci = i0[k][own] + local // nj[own]
+            cj = j0[k][own] + local % nj[own]
+            hit = shapely.contains_xy(grid_obs[k[own]], cx[ci], cy[cj])
+            ok[ci[hit], cj[hit]] = False
     area, j, c0, c1, height = _largest(ok, np.diff(xs), np.diff(ys))
     if j < 0:
         return FreeRectangle(x_mm=minx, y_mm=miny, width_mm=0.0, height_mm=0.0, method=method,

@@ -14,6 +14,11 @@ parts' rightmost point, as strip-packing nesters such as sparrow report density)
 Overlapping parts are counted once: ``AP = P - G - overlap``, the overlap being the material
 two or more parts share (:mod:`nesting.overlap`; reported as ``overlap_area_mm2``).
 
+An image plan also has the pixel ratio (P - G) / S counted in pixels; ``utilisation_percent``
+in :meth:`Utilisation.to_dict` is the headline g -- the scaled one unless the two disagree
+beyond the scale's uncertainty (:mod:`nesting.headline`) -- and ``utilisation_scaled_percent``
+is always AP / S.
+
 Cut length is the length of all part outlines and holes; the pierce count is one per closed
 contour (each outline and each hole). Scrap is ``S - AP``. The usable remnant is the largest
 free axis-parallel rectangle (:mod:`nesting.remnant`).
@@ -35,6 +40,7 @@ from typing import Any
 import numpy as np
 import shapely
 
+from nesting.headline import Headline, choose_headline
 from nesting.overlap import overlap_groups
 from nesting.plan import Plan
 from nesting.remnant import FreeRectangle, largest_free_rectangle
@@ -97,6 +103,12 @@ class Utilisation:
         return self.used_area_mm2 / self.sheet_area_mm2
 
     @property
+    def headline(self) -> Headline:
+        """The g a report leads with: the scaled one or, for an image whose two disagree
+        beyond the scale's uncertainty, the pixel ratio (:mod:`nesting.headline`)."""
+        return choose_headline(self.plan, self.utilisation)
+
+    @property
     def utilisation_outer_only(self) -> float:
         """P / S (holes not subtracted)."""
         return self.parts_area_mm2 / self.sheet_area_mm2
@@ -121,11 +133,13 @@ class Utilisation:
         plan = self.plan
         sheet = plan.sheet
         pct = _pct
+        head = self.headline
         return {
             "source": plan.source,
             "kind": plan.kind,
             "definition": DEFINITION,
-            "utilisation_percent": pct(self.utilisation),
+            "utilisation_percent": pct(head.utilisation),
+            "utilisation_scaled_percent": pct(self.utilisation),
             "sheet": {"width_mm": sheet.width_mm, "height_mm": sheet.height_mm,
                       "area_mm2": self.sheet_area_mm2, "source": sheet.source},
             "parts_area_mm2": self.parts_area_mm2,
@@ -142,7 +156,8 @@ class Utilisation:
             "utilisation_strip_percent": pct(self.utilisation_strip),
             "largest_free_rectangle": (None if self.free_rectangle is None
                                        else self.free_rectangle.to_dict()),
-            "headline": "scaled",
+            "headline": head.kind,
+            "headline_reason": head.reason,
             "utilisation_pixel_ratio_percent": _pct(plan.info.get("utilisation_pixel_ratio")),
             "scale_px_per_mm": None if plan.scale is None else plan.scale.px_per_mm,
             "scale": None if plan.scale is None else plan.scale.to_dict(),
@@ -176,6 +191,17 @@ def _centroids(plan: Plan) -> np.ndarray:
     return c / a[:, None]
 
 
+def _materials(plan: Plan) -> np.ndarray:
+    """Each part's material as one polygon (:attr:`nesting.plan.Part.polygon`), made in one
+    vectorised call: outer ring, then its holes' rings."""
+    rings = [r for p in plan.parts for r in (p.outer, *p.holes)]
+    if not rings:
+        return np.empty(0, dtype=object)
+    owner = np.repeat(np.arange(len(plan.parts)), [1 + len(p.holes) for p in plan.parts])
+    exteriors = shapely.get_exterior_ring(np.array(rings, dtype=object))
+    return shapely.polygons(exteriors, indices=owner)
+
+
 def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 256) -> Utilisation:
     """Compute the utilisation metrics of ``plan``.
 
@@ -196,21 +222,23 @@ def utilisation(plan: Plan, *, remnant: bool = True, max_grid_lines: int = 256) 
     Thesis section 5.6, eqs. (5.4) g = AP / S x 100 % and (5.5) AP = P - G.
     """
     metrics = []
-    centroids = _centroids(plan)
-    for p, c in zip(plan.parts, centroids, strict=True):
+    centroids = _centroids(plan).tolist()
+    outers = np.array([p.outer for p in plan.parts], dtype=object)
+    bboxes = shapely.bounds(outers).tolist() if len(outers) else []
+    for p, c, bb in zip(plan.parts, centroids, bboxes, strict=True):
+        holes_area = p.holes_area_mm2
         metrics.append(PartMetrics(
             id=p.id, outer_area_mm2=p.outer_area_mm2, hole_count=len(p.holes),
-            holes_area_mm2=p.holes_area_mm2, net_area_mm2=p.net_area_mm2,
-            perimeter_mm=p.perimeter_mm, bbox_mm=tuple(float(v) for v in p.outer.bounds),
-            centroid_mm=(float(c[0]), float(c[1])), depth=p.depth))
+            holes_area_mm2=holes_area, net_area_mm2=p.outer_area_mm2 - holes_area,
+            perimeter_mm=p.perimeter_mm, bbox_mm=tuple(bb), centroid_mm=(c[0], c[1]),
+            depth=p.depth))
     P = math.fsum(m.outer_area_mm2 for m in metrics)
     G = math.fsum(m.holes_area_mm2 for m in metrics)
     holes = sum(m.hole_count for m in metrics)
-    overlap = math.fsum(g.area_mm2 for g in overlap_groups([p.polygon for p in plan.parts]))
+    overlap = math.fsum(g.area_mm2 for g in overlap_groups(_materials(plan)))
     sheet = plan.sheet
     sminx, sminy, smaxx, smaxy = sheet.outline.bounds
     if metrics:
-        outers = np.array([p.outer for p in plan.parts], dtype=object)
         minx, miny, maxx, maxy = (float(v) for v in shapely.total_bounds(outers))
         bbox_area = (maxx - minx) * (maxy - miny)
         strip_area = (maxx - sminx) * sheet.height_mm

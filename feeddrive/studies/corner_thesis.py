@@ -56,7 +56,7 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
                kd10["oscillation_count"] < 2 if base["oscillation_count"] >= 2 else None,
                ("" if base["oscillation_count"] >= 2 else "no oscillation with Kd = 0 to "
                 "remove; ") + "Kd = 10 is a derivative time Td = 10 ms * Kd / Kp = "
-               f"{0.01 * 10.0 / kpx * 1e6:.3g} us (feeddrive.machine.units)"),
+               f"{0.01 * 10.0 / kpx * 1e6:.3g} µs (feeddrive.machine.units)"),
         _entry("corner deviation, Kd = 10 vs 0 [µm]", kd10["corner_deviation_um"],
                f"unchanged (Kd = 0: {base['corner_deviation_um']:.3g})",
                abs(kd10["corner_deviation_um"] - base["corner_deviation_um"])

@@ -6,7 +6,14 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-__all__ = ["csv_text", "markdown", "plot_trend", "stat_line"]
+__all__ = ["csv_text", "features", "markdown", "plot_trend", "stat_line"]
+
+
+def features(part: dict[str, Any]) -> list[tuple[str, dict[str, Any]]]:
+    """(feature label, its values) of one part row: the circle when it was evaluated (its
+    values are the row's own), then each corner."""
+    out = [(part["feature"], part)] if part.get("diameter_mm") is not None else []
+    return out + [(c["feature"], c) for c in part.get("corners") or []]
 
 
 def _fmt(v: Any, digits: int = 4) -> str:
@@ -69,9 +76,9 @@ def plot_trend(doc: dict[str, Any]) -> Any:
                              squeeze=False, constrained_layout=True)
     names = [p["part"] for p in doc["parts"]]
     for ax, s in zip(axes[:, 0], stats, strict=False):
-        pts = [(i, p[s["characteristic"]]) for i, p in enumerate(doc["parts"])
-               if p["status"] != "failed" and p.get(s["characteristic"]) is not None
-               and p["feature"] == s["feature"]]
+        pts = [(i, v[s["characteristic"]]) for i, p in enumerate(doc["parts"])
+               if p["status"] != "failed" for f, v in features(p)
+               if f == s["feature"] and v.get(s["characteristic"]) is not None]
         ax.plot(*zip(*pts, strict=True), "o-", label=s["characteristic"])
         ax.axhline(s["mean"], color="k", lw=0.8, ls=":", label="mean")
         for lim, name in ((s["lsl"], "LSL"), (s["usl"], "USL")):

@@ -5,6 +5,10 @@ parts (mean, σ, min/max, Cp/Cpk against the tolerance) and a trend plot.
 Characteristics of each part's circle and their limits: ``diameter_mm`` (LSCI, nominal ±
 ``diameter_tol_um``), ``ront_um`` (MZCI RONt ≤ ``tolerance_um``), ``profile_um`` (max
 |deviation from the nominal| ≤ t/2), ``center_offset_um`` (no limit). See :func:`capability`.
+Of each 90° corner (``--corner X,Y[:inner|outer]``, as ``metro report`` measures it; no
+limits, as in ``metro report``): ``angle_deg``, ``bisector_deviation_um``,
+``rounding_radius_mm``, ``inscribed_d4_deviation_um`` and ``vertex_offset_um`` (fitted
+vertex from the nominal one).
 """
 
 from __future__ import annotations
@@ -22,16 +26,20 @@ from metro.clikit import (
     json_option,
     out_options,
 )
-from metro.commands._batch_report import csv_text, markdown, plot_trend, stat_line
+from metro.commands._batch_report import csv_text, features, markdown, plot_trend, stat_line
 
 SCHEMA = "metro.batch/1"
 UNITS = {"diameter_mm": "mm", "ront_um": "µm", "profile_um": "µm", "center_offset_um": "µm",
-         "tolerance_um": "µm", "diameter_tol_um": "µm", "feed_mm_min": "mm/min"}
+         "tolerance_um": "µm", "diameter_tol_um": "µm", "feed_mm_min": "mm/min",
+         "angle_deg": "deg", "bisector_deviation_um": "µm", "rounding_radius_mm": "mm",
+         "inscribed_d4_deviation_um": "µm", "vertex_offset_um": "µm"}
 POINT_SUFFIXES = (".csv", ".txt", ".dat", ".xyz", ".asc", ".igs", ".iges")
 #: Columns a manifest may have (``file`` is required; an empty cell takes the option's value).
-MANIFEST_COLUMNS = ("file", "part", "circle", "tolerance_um", "diameter_tol_um", "direction",
-                    "feed_mm_min", "filter", "units", "plane")
+MANIFEST_COLUMNS = ("file", "part", "circle", "corner", "tolerance_um", "diameter_tol_um",
+                    "direction", "feed_mm_min", "filter", "units", "plane")
 CHARACTERISTICS = ("diameter_mm", "ront_um", "profile_um", "center_offset_um")
+CORNER_CHARACTERISTICS = ("angle_deg", "bisector_deviation_um", "rounding_radius_mm",
+                          "inscribed_d4_deviation_um", "vertex_offset_um")
 PART_COLUMNS = ("part", "file", "status", *CHARACTERISTICS, "n_points", "failed_checks",
                 "error")
 STAT_COLUMNS = ("feature", "characteristic", "unit", "n", "mean", "std", "min", "max",
@@ -91,19 +99,20 @@ def statistics(parts: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for p in parts:
         if p["status"] == "failed":
             continue
-        for char in CHARACTERISTICS:
-            v = p.get(char)
-            if v is None:
-                continue
-            key = (p["feature"], char, *_limits(char, p["spec"], p.get("nominal_diameter_mm")))
-            groups.setdefault(key, []).append(float(v))
+        for feature, values in features(p):
+            for char in (*CHARACTERISTICS, *CORNER_CHARACTERISTICS):
+                v = values.get(char)
+                if v is None:
+                    continue
+                key = (feature, char, *_limits(char, p["spec"], p.get("nominal_diameter_mm")))
+                groups.setdefault(key, []).append(float(v))
     rows = []
     for (feature, char, nominal, lsl, usl), values in groups.items():
         row = {"feature": feature, "characteristic": char, "unit": UNITS[char],
                "nominal": nominal, "lsl": lsl, "usl": usl}
         row.update(capability(values, lsl=lsl, usl=usl))
         rows.append(row)
-    order = {c: i for i, c in enumerate(CHARACTERISTICS)}
+    order = {c: i for i, c in enumerate((*CHARACTERISTICS, *CORNER_CHARACTERISTICS))}
     return sorted(rows, key=lambda r: (r["feature"], order[r["characteristic"]]))
 
 
@@ -142,10 +151,14 @@ def _check_spec(spec: dict[str, Any], where: str) -> dict[str, Any]:
     from metro.errors import InputError
     from metro.evaluate.filter import parse_filter
     from metro.evaluate.roundness import parse_nominal
+    from metro.fit.corner import parse_corner_spec
 
     try:
         if spec.get("circle"):
             parse_nominal(spec["circle"])
+        for corner in _corner_specs(spec):
+            if corner.lower() != "auto":
+                parse_corner_spec(corner)
         parse_filter(spec.get("filter"))
     except InputError as exc:
         raise InputError(f"{where}: {exc}") from None
@@ -157,6 +170,11 @@ def _check_spec(spec: dict[str, Any], where: str) -> dict[str, Any]:
     if spec.get("diameter_tol_um") is not None and not spec.get("circle"):
         raise InputError(f"{where}: diameter_tol_um needs a nominal circle (circle, e.g. D44)")
     return spec
+
+
+def _corner_specs(spec: dict[str, Any]) -> list[str]:
+    """The corners of a part's spec: ``X,Y[:inner|outer]`` or ``auto``, ``;`` between them."""
+    return [c.strip() for c in (spec.get("corner") or "").split(";") if c.strip()]
 
 
 def read_manifest(path: Path, defaults: dict[str, Any]) -> list[dict[str, Any]]:
@@ -197,7 +215,8 @@ def read_manifest(path: Path, defaults: dict[str, Any]) -> list[dict[str, Any]]:
                 f = Path(value)
                 spec["file"] = str(f if f.is_absolute() else path.parent / f)
             else:
-                spec[key] = value if key in ("part", "circle", "filter") else value.lower()
+                spec[key] = value if key in ("part", "circle", "corner", "filter") \
+                    else value.lower()
         specs.append(_check_spec(spec, where))
     if not specs:
         raise InputError(f"{path.name}: no parts listed (only a header)")
@@ -240,6 +259,12 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
     nominal = parse_nominal(spec["circle"]) if spec.get("circle") else None
     cloud = read_cloud(path, units=spec.get("units"), plane=spec.get("plane"), quiet=True,
                        min_points=4)
+    corners = _measure_corners(cloud.points, _corner_specs(spec))
+    base = {"n_points": cloud.n_points, "corners": corners, "error": "",
+            "warnings": [f"{path.name} {p.where}: {p.message}" for p in cloud.skipped]}
+    if nominal is None and corners:  # as metro report: corners only, no circle
+        return {**base, "status": "ok", "ok": True, "failed_checks": [],
+                **dict.fromkeys((*CHARACTERISTICS, "nominal_diameter_mm"))}
     ev = evaluate_circle(cloud.points, nominal=nominal, filter_upr=parse_filter(spec.get("filter")),
                          tolerance_um=spec.get("tolerance_um"), direction=spec.get("direction"),
                          feed_mm_min=spec.get("feed_mm_min"))
@@ -251,14 +276,29 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
     if nominal is not None and dtol is not None \
             and abs(diameter - nominal.diameter_mm) * 1e3 > dtol:
         failed.append("diameter")
-    return {"status": "out_of_tolerance" if failed else "ok", "ok": not failed,
+    return {**base, "status": "out_of_tolerance" if failed else "ok", "ok": not failed,
             "diameter_mm": diameter, "ront_um": d["mzci"]["ront_um"], "profile_um": profile,
             "center_offset_um": (d["center_offset_um"] if nominal is not None
                                  and nominal.center_mm is not None else None),
             "nominal_diameter_mm": None if nominal is None else nominal.diameter_mm,
-            "n_points": cloud.n_points, "failed_checks": failed,
-            "warnings": [f"{path.name} {p.where}: {p.message}" for p in cloud.skipped],
-            "error": ""}
+            "failed_checks": failed}
+
+
+def _measure_corners(points: Any, specs: list[str]) -> list[dict[str, Any]]:
+    """The corner characteristics of ``metro report --corner`` for each spec."""
+    if not specs:
+        return []
+    from metro.report.report import measure_corners
+
+    out = []
+    for f in measure_corners(points, specs):
+        d = f.to_dict()
+        nominal = d.get("nominal_vertex_mm")
+        offset = None if nominal is None else 1e3 * math.dist(d["vertex_mm"], nominal)
+        out.append({"feature": d["label"], "corner_kind": d.get("corner_kind"),
+                    "vertex_mm": d["vertex_mm"], "vertex_offset_um": offset,
+                    **{k: d[k] for k in CORNER_CHARACTERISTICS[:-1]}})
+    return out
 
 
 @click.command(name="batch", epilog=EXIT_CODES_HELP, help=(
@@ -268,7 +308,11 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
     "Parts come from a folder or glob of point files (the same --circle and tolerances for "
     "all) or from --manifest CSV: one row per file with columns "
     + ", ".join(MANIFEST_COLUMNS) + " (file required; empty cells take the options' "
-    "values). --tolerance-um T: MZCI RONt <= T and |deviation| <= T/2 (as metro report); "
+    "values). --corner X,Y[:inner|outer] (repeatable; in a manifest: ';' between corners) "
+    "adds each part's 90 degree corners as metro report measures them (angle, bisector "
+    "deviation, rounding, D4 deviation, vertex offset; no limits), and without --circle "
+    "only the corners are evaluated. "
+    "--tolerance-um T: MZCI RONt <= T and |deviation| <= T/2 (as metro report); "
     "--diameter-tol-um T: LSCI diameter within nominal ± T. Goes on past a failed file "
     "(named on stderr) and exits at the end with its code (3 input, 4 computation; the "
     "worst one), else 1 if a part is out of tolerance.\n\n"
@@ -280,6 +324,8 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
               help="Parts listed one per row with their features and tolerances.")
 @click.option("--circle", "circle_spec", default=None, metavar="D44[@X,Y]",
               help="Nominal circle of every part (diameter mm, optional centre).")
+@click.option("--corner", "corners", multiple=True, metavar="X,Y[:inner|outer]|auto",
+              help="A 90 degree corner of every part (repeatable), as in metro report.")
 @click.option("--tolerance-um", type=click.FloatRange(min=0, min_open=True), default=None,
               help="Zone width t, µm: RONt <= t and, with --circle, |deviation| <= t/2.")
 @click.option("--diameter-tol-um", type=click.FloatRange(min=0, min_open=True), default=None,
@@ -299,7 +345,7 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
 @out_options
 @click.pass_context
 def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
-            circle_spec: str | None, tolerance_um: float | None,
+            circle_spec: str | None, corners: tuple[str, ...], tolerance_um: float | None,
             diameter_tol_um: float | None, filter_text: str | None, direction: str | None,
             feed_mm_min: float | None, units: str | None, csv_path: Path | None,
             backend: str, workers: int | None, scheduler: str | None, as_json: bool,
@@ -318,7 +364,8 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
         raise click.UsageError("give either DIR_OR_GLOB or --manifest CSV (one of them)")
     check_output_target(out_dir, overwrite)
     check_output_target(csv_path, overwrite, option="--csv")
-    defaults = {"circle": circle_spec, "tolerance_um": tolerance_um, "plane": None,
+    defaults = {"circle": circle_spec, "corner": ";".join(corners) or None,
+                "tolerance_um": tolerance_um, "plane": None,
                 "diameter_tol_um": diameter_tol_um, "filter": filter_text, "units": units,
                 "direction": direction, "feed_mm_min": feed_mm_min}
     if manifest is not None:
@@ -348,7 +395,8 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
     n_failed = sum(p["status"] == "failed" for p in parts)
     n_out = sum(p["status"] == "out_of_tolerance" for p in parts)
     public = [{k: v for k, v in p.items() if k not in ("spec", "warnings", "exit_code")}
-              | {k: p["spec"].get(k) for k in ("circle", "tolerance_um", "diameter_tol_um")}
+              | {k: p["spec"].get(k) for k in ("circle", "corner", "tolerance_um",
+                                               "diameter_tol_um")}
               for p in parts]
     doc = {"input": {"manifest": None if manifest is None else str(manifest), "pattern": pattern},
            "n_files": len(parts), "n_ok": len(parts) - n_failed - n_out,
@@ -373,10 +421,15 @@ def command(ctx: click.Context, pattern: str | None, manifest: Path | None,
             if p["status"] == "failed":
                 click.echo(f"{p['part']}: FAILED ({p['error']})")
                 continue
-            line = (f"{p['part']}: D {p['diameter_mm']:.4f} mm, RONt {p['ront_um']:.2f} µm"
+            line = (f"{p['part']}:" if p["diameter_mm"] is None else
+                    f"{p['part']}: D {p['diameter_mm']:.4f} mm, RONt {p['ront_um']:.2f} µm"
                     + ("" if p["profile_um"] is None else f", profile {p['profile_um']:.2f} µm"))
             click.echo(line + (f"  OUT OF TOLERANCE ({', '.join(p['failed_checks'])})"
                                if p["status"] == "out_of_tolerance" else ""))
+            for c in p.get("corners", []):
+                click.echo(f"  {c['feature']}: angle {c['angle_deg']:.3f} deg, bisector "
+                           f"deviation {c['bisector_deviation_um']:+.2f} µm, rounding "
+                           f"{c['rounding_radius_mm']:.3f} mm")
         click.echo("")
         for row in stats:
             click.echo(stat_line(row))

@@ -146,7 +146,7 @@ def command(ctx: click.Context, points_file: Path, units: str | None, plane: str
     if corners:
         from metro.report.report import measure_corners
 
-        features += measure_corners(cloud.points, corners)
+        features += measure_corners(cloud.points, corners, source=Path(points_file).name)
     input_block = cloud.to_dict()
     doc = report_document(features, input_block=input_block)
     text = json_document(doc, schema=SCHEMA, units=UNITS)

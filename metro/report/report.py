@@ -311,18 +311,26 @@ class CornerFeature:
         return plot_corner(self.result, self.points_mm, ax=ax, label=self.label)
 
 
-def measure_corners(points: ArrayLike, specs: list[str] | tuple[str, ...]) -> list[CornerFeature]:
+def measure_corners(points: ArrayLike, specs: list[str] | tuple[str, ...], *,
+                    source: str | None = None) -> list[CornerFeature]:
     """Measure the corners ``specs`` (``"X,Y[:inner|outer]"``, or ``"auto"``) of a contour.
 
-    Uses :func:`metro.fit.corner.measure_corner`; ``"auto"`` finds the corner itself.
+    Uses :func:`metro.fit.corner.measure_corner`; ``"auto"`` finds the corner itself. The
+    specs are all checked first; a corner its points cannot give is an
+    :class:`~metro.errors.InputError` naming ``source`` (the points' file), when given.
     """
     from metro.fit.corner import measure_corner, parse_corner_spec
 
     pts = as_points_2d(points, min_points=3)
+    nominal = [None if s.strip().lower() == "auto" else parse_corner_spec(s) for s in specs]
     out = []
-    for i, spec in enumerate(specs, start=1):
-        corner = None if spec.strip().lower() == "auto" else parse_corner_spec(spec)
-        out.append(CornerFeature(result=measure_corner(pts, corner=corner), points_mm=pts,
-                                 label=f"corner {i}"))
+    for i, corner in enumerate(nominal, start=1):
+        try:
+            result = measure_corner(pts, corner=corner)
+        except InputError as exc:
+            if source is None:
+                raise
+            raise InputError(f"{source}: corner {i}: {exc}") from None
+        out.append(CornerFeature(result=result, points_mm=pts, label=f"corner {i}"))
     return out
 

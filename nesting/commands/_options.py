@@ -85,11 +85,14 @@ class PlanOptions:
     max_pixels: int | None = None
     dpi_scale: str | None = None
     max_entities: int | None = None
+    screenshot: bool = False
+    sheet_colour: str | None = None
+    part_colours: tuple[str, ...] | None = None
 
 
 _KEYS = ("sheet", "units", "sheet_layer", "part_layers", "ignore_layers", "open_loops",
          "chord_tol", "join_tol", "edge_tol_mm", "px_per_mm", "reference", "style", "max_pixels",
-         "dpi_scale", "max_entities")
+         "dpi_scale", "max_entities", "screenshot", "sheet_colour", "part_colour")
 
 
 def plan_options(func: Callable) -> Callable:
@@ -105,7 +108,9 @@ def plan_options(func: Callable) -> Callable:
             join_tolerance_mm=v["join_tol"], edge_tolerance_mm=v["edge_tol_mm"],
             px_per_mm=v["px_per_mm"],
             reference=v["reference"], style=v["style"], max_pixels=v["max_pixels"],
-            dpi_scale=v["dpi_scale"], max_entities=v["max_entities"])
+            dpi_scale=v["dpi_scale"], max_entities=v["max_entities"],
+            screenshot=v["screenshot"], sheet_colour=v["sheet_colour"],
+            part_colours=tuple(v["part_colour"]) or None)
         return func(*args, **kwargs)
 
     opts = [
@@ -145,6 +150,15 @@ def plan_options(func: Callable) -> Callable:
         click.option("--dpi-scale", default=None, metavar="1:N",
                      help="Image scale from the file's DPI metadata and the drawing's print "
                           "scale (e.g. 1:10)."),
+        click.option("--screenshot", is_flag=True, default=False,
+                     help="A colour screenshot of CAM software: parts and sheet told apart by "
+                          "colour (found by clustering), labels and grid lines on top ignored."),
+        click.option("--sheet-colour", default=None, metavar="#RRGGBB",
+                     help="Screenshot: the sheet's colour (#RRGGBB or R,G,B); implies "
+                          "--screenshot."),
+        click.option("--part-colour", multiple=True, metavar="#RRGGBB",
+                     help="Screenshot: a part fill colour (#RRGGBB or R,G,B); repeat for "
+                          "several; implies --screenshot."),
     ]
     for opt in reversed(opts):
         wrapper = opt(wrapper)
@@ -175,7 +189,11 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
         image_only = [n for n, v in (("--px-per-mm", opts.px_per_mm),
                                      ("--reference", opts.reference),
                                      ("--max-pixels", opts.max_pixels),
-                                     ("--dpi-scale", opts.dpi_scale)) if v is not None]
+                                     ("--dpi-scale", opts.dpi_scale),
+                                     ("--sheet-colour", opts.sheet_colour),
+                                     ("--part-colour", opts.part_colours)) if v is not None]
+        if opts.screenshot:
+            image_only.append("--screenshot")
         if opts.style != "auto":
             image_only.append("--style")
         if image_only:
@@ -201,7 +219,9 @@ def load_plan(path: str | Path, opts: PlanOptions) -> Any:
 
     kwargs: dict[str, Any] = {"style": opts.style, "sheet_mm": opts.sheet,
                               "px_per_mm": opts.px_per_mm, "reference": opts.reference,
-                              "dpi_scale": opts.dpi_scale}
+                              "dpi_scale": opts.dpi_scale, "screenshot": opts.screenshot,
+                              "sheet_colour": opts.sheet_colour,
+                              "part_colours": opts.part_colours}
     if opts.max_pixels is not None:
         kwargs["max_pixels"] = opts.max_pixels
     return raster.read_plan_image(path, **kwargs)

@@ -197,30 +197,26 @@ def bulge_polylines(polylines: list[tuple[Any, Any, bool]], *,
         phi = sw / k
         seg_corr[arcs] = np.sign(ba) * k * 0.5 * radius * radius * (phi - np.sin(phi))
         seg_len[arcs] = sw * radius
-    total = int(m.sum())
-    seg = np.repeat(np.arange(segs), m)
-    j = np.arange(total) - np.repeat(np.cumsum(m) - m, m)
-    out = p0[seg]
-    if arcs.any():
-        arc_id = np.full(segs, -1)
-        arc_id[arcs] = np.arange(int(arcs.sum()))
-        inner = (j > 0) & arcs[seg]
-        a = arc_id[seg[inner]]
-        t = start[a] + sweep[a] * (j[inner] / m[seg[inner]])
-        out[inner, 0] = centre[a, 0] + radius[a] * np.cos(t)
-        out[inner, 1] = centre[a, 1] + radius[a] * np.sin(t)
     corr = np.bincount(poly, weights=seg_corr, minlength=len(pts))
     length = np.bincount(poly, weights=seg_len, minlength=len(pts))
-    # points per polyline, plus its final end point (the last segment's end)
-    per_poly = np.bincount(poly, weights=m, minlength=len(pts)).astype(np.int64)
-    # one array with each polyline's final end point after its own points
-    size = per_poly + 1
+    # one array: each polyline's points (m per segment, its end excluded), then its final end
+    # point (the last segment's end); a segment's first point sits at seg_first
+    size = np.bincount(poly, weights=m, minlength=len(pts)).astype(np.int64) + 1
     ends = np.cumsum(size)
+    seg_first = np.cumsum(m) - m + poly
     full = np.empty((int(ends[-1]), 2))
-    slot = np.ones(len(full), dtype=bool)
-    slot[ends - 1] = False
-    full[slot] = out
+    full[seg_first] = p0
     full[ends - 1] = p1[np.cumsum(nseg) - 1]
+    if arcs.any():
+        inner = k - 1  # points inside each arc
+        n_inner = int(inner.sum())
+        if n_inner:
+            arc_of = np.repeat(np.arange(len(k)), inner)
+            j = np.arange(n_inner) - np.repeat(np.cumsum(inner) - inner, inner) + 1
+            t = start[arc_of] + sweep[arc_of] * (j / k[arc_of])
+            at = seg_first[arcs][arc_of] + j
+            full[at, 0] = centre[arc_of, 0] + radius[arc_of] * np.cos(t)
+            full[at, 1] = centre[arc_of, 1] + radius[arc_of] * np.sin(t)
     starts = (ends - size).tolist()
     stops = ends.tolist()
     cl, ll = corr.tolist(), length.tolist()

@@ -108,6 +108,12 @@ def _has_header(path: str) -> bool:
     return False
 
 
+def _one_line(text: str) -> str:
+    """``text`` on one line: ezdxf quotes the damaged file's text, line breaks and all
+    (``\\r``, ``\\x85``, ``\\u2028``, ...)."""
+    return " ".join(text.splitlines())
+
+
 def _load(path: str) -> tuple[Any, list[Problem]]:
     """The document (``ezdxf.readfile``, ``ezdxf.recover`` after any read error)."""
     import ezdxf
@@ -121,15 +127,15 @@ def _load(path: str) -> tuple[Any, list[Problem]]:
         doc = ezdxf.readfile(path)
         return doc, []
     except OSError as exc:
-        raise InputError(f"{path}: not a readable DXF file ({exc})") from exc
+        raise InputError(f"{path}: not a readable DXF file ({_one_line(str(exc))})") from exc
     except Exception as exc:  # any read error: DXFStructureError, DXFTypeError, ValueError, ...
-        first = f"{type(exc).__name__}: {exc}"
+        first = _one_line(f"{type(exc).__name__}: {exc}")
         log.info("%s: %s; reading again with ezdxf.recover", path, first)
     try:
         doc, auditor = recover.readfile(path)
     except Exception as exc:
         raise InputError(f"{path}: not a readable DXF file ({first}; ezdxf.recover: "
-                         f"{type(exc).__name__}: {exc})") from exc
+                         f"{_one_line(f'{type(exc).__name__}: {exc}')})") from exc
     problems = [Problem(code="recovered",
                         message=f"the file was damaged ({first}); read with ezdxf.recover")]
     for fix in auditor.fixes:

@@ -108,6 +108,10 @@ def _xy(v: Any) -> tuple[float, float]:
     return (float(v[0]), float(v[1]))
 
 
+def _xyz(v: Any) -> tuple[float, ...]:
+    return tuple(float(c) for c in v)
+
+
 def _planar(e: Any) -> bool:
     ext = e.dxf.get("extrusion", (0.0, 0.0, 1.0))
     return abs(ext[0]) < 1e-9 and abs(ext[1]) < 1e-9
@@ -124,6 +128,19 @@ def _numbers(values: Any, factor: float, what: str = "coordinate") -> None:
                          f"(nesting.read.dxf_entities.MAX_COORDINATE_MM)")
 
 
+def _floats(values: list[float], factor: float, what: str) -> None:
+    """:func:`_numbers` for a flat list of Python floats (the same checks and messages,
+    without numpy's per-call cost on a few values)."""
+    for x in values:
+        if not math.isfinite(x):
+            raise InputError(f"{what} {x} is not a finite number")
+    if values:
+        m = max(map(abs, values))
+        if m * factor > MAX_COORDINATE_MM:
+            raise InputError(f"{what} {m:g} beyond +/-{MAX_COORDINATE_MM:g} mm "
+                             f"(nesting.read.dxf_entities.MAX_COORDINATE_MM)")
+
+
 def _flatten(e: Any, tol: float, factor: float = 1.0) -> tuple[curves.Flat | _Raw, bool] | None:
     """(flat piece, closed) for a supported entity; None for a degenerate one.
 
@@ -133,20 +150,23 @@ def _flatten(e: Any, tol: float, factor: float = 1.0) -> tuple[curves.Flat | _Ra
     t = e.dxftype()
     if t == "LINE":
         p0, p1 = _xy(e.dxf.start), _xy(e.dxf.end)
-        _numbers([p0, p1], factor)
+        _floats([*p0, *p1], factor, "coordinate")
         return (curves.line(p0, p1), False) if p0 != p1 else None
     if t in ("ARC", "CIRCLE"):
         r = float(e.dxf.radius)
-        _numbers([r, *e.dxf.center], factor, "radius or centre")
+        _floats([r, *_xyz(e.dxf.center)], factor, "radius or centre")
         if t == "ARC":
-            _numbers([e.dxf.start_angle, e.dxf.end_angle], 0.0, "angle")
+            _floats([float(e.dxf.start_angle), float(e.dxf.end_angle)], 0.0, "angle")
         if r <= 0:
             return None
         if r * factor < MIN_RADIUS_MM:
             raise InputError(f"radius {r:g} below {MIN_RADIUS_MM:g} mm "
                              f"(nesting.read.dxf_entities.MIN_RADIUS_MM)")
-        sign = 1.0 if e.dxf.extrusion[2] >= 0 else -1.0
-        center = _xy(e.ocs().to_wcs(e.dxf.center))
+        ext = e.dxf.extrusion
+        sign = 1.0 if ext[2] >= 0 else -1.0
+        # OCS = WCS for the default extrusion: ezdxf's to_wcs returns the point itself
+        center = _xy(e.dxf.center if tuple(ext) == (0.0, 0.0, 1.0) else
+                     e.ocs().to_wcs(e.dxf.center))
         if t == "CIRCLE":
             cx, cy = center
             return _Raw(points=np.array([(cx + r, cy), (cx - r, cy)]),
@@ -156,13 +176,13 @@ def _flatten(e: Any, tol: float, factor: float = 1.0) -> tuple[curves.Flat | _Ra
         start = math.atan2(sp[1] - center[1], sp[0] - center[0])
         return curves.arc(center, r, start, sign * sweep, tol=tol, endpoints=(sp, ep)), False
     if t == "LWPOLYLINE":
+        rows = e.lwpoints.values.tolist()  # x, y, start width, end width, bulge (OCS)
         if e.dxf.extrusion[2] > 0 and tuple(e.dxf.extrusion) == (0.0, 0.0, 1.0):
-            xyb = e.get_points("xyb")  # OCS = WCS in XY
-            pts = [(float(x), float(y)) for x, y, _ in xyb]
-            bulges = [float(b) for _, _, b in xyb]
+            pts = [(r[0], r[1]) for r in rows]  # OCS = WCS in XY
+            bulges = [r[4] for r in rows]
         else:
             pts = [_xy(v) for v in e.vertices_in_wcs()]
-            bulges = [-float(b) for (b,) in e.get_points("b")]  # mirrored OCS (0, 0, -1)
+            bulges = [-r[4] for r in rows]  # mirrored OCS (0, 0, -1)
         return _poly(pts, bulges, bool(e.closed), tol, factor)
     if t == "POLYLINE":
         if e.is_poly_face_mesh or e.is_polygon_mesh:
@@ -217,8 +237,8 @@ class _Raw:
 
 def _poly(pts: list[tuple[float, float]], bulges: list[float], closed: bool,
           tol: float, factor: float = 1.0) -> tuple[_Raw, bool] | None:
-    _numbers(pts, factor, "vertex coordinate")
-    _numbers(bulges, 0.0, "bulge")
+    _floats([c for p in pts for c in p], factor, "vertex coordinate")
+    _floats(bulges, 0.0, "bulge")
     big = [b for b in bulges if abs(b) > MAX_BULGE]
     if big:
         raise InputError(f"bulge {big[0]:g} beyond +/-{MAX_BULGE:g} "

@@ -188,13 +188,16 @@ def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
         if len(pts) > 1 and pts[0, 0] == pts[-1, 0] and pts[0, 1] == pts[-1, 1]:
             pts = pts[:-1]
         rings.append(pts)
-    counts = np.array([len(r) for r in rings])
+    counts = np.array([len(r) for r in rings])  # each >= 1
     coords = np.vstack(rings)
     ring_of = np.repeat(np.arange(len(rings)), counts)
-    first = np.cumsum(counts) - counts
-    rel = coords - coords[first][ring_of]
-    cross = rel[:-1, 0] * rel[1:, 1] - rel[1:, 0] * rel[:-1, 1]
-    cross[ring_of[:-1] != ring_of[1:]] = 0.0  # the closing term vanishes about the first point
+    stop = np.cumsum(counts)
+    first = stop - counts
+    # about each ring's first point (x and y apart: contiguous, and no row gathers)
+    x = coords[:, 0] - np.repeat(coords[first, 0], counts)
+    y = coords[:, 1] - np.repeat(coords[first, 1], counts)
+    cross = x[:-1] * y[1:] - x[1:] * y[:-1]
+    cross[stop[:-1] - 1] = 0.0  # across two rings; the closing term vanishes about the first point
     signed = np.bincount(ring_of[:-1], weights=cross, minlength=len(rings)) * 0.5
     signed += np.array([f.area_correction_mm2 for f, *_ in pending])
     ok = (counts >= 3) & (signed != 0)
@@ -202,9 +205,12 @@ def _loops_from(pending: list[tuple[curves.Flat, str, str, bool]],
     polys = np.full(len(rings), None, dtype=object)
     if ok.any():
         sel = np.flatnonzero(ok)
-        keep = ok[ring_of]
-        dense = np.cumsum(ok) - 1  # shapely wants the ring indices 0..n-1 without gaps
-        lr = shapely.linearrings(coords[keep], indices=dense[ring_of[keep]])
+        if len(sel) == len(rings):
+            lr = shapely.linearrings(coords, indices=ring_of)
+        else:
+            keep = ok[ring_of]
+            dense = np.cumsum(ok) - 1  # shapely wants the ring indices 0..n-1 without gaps
+            lr = shapely.linearrings(coords[keep], indices=dense[ring_of[keep]])
         polys[sel] = shapely.polygons(lr)
         convex = np.array([c for *_, c in pending], dtype=bool)
         check = sel[~convex[sel]]

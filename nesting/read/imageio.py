@@ -322,12 +322,14 @@ class DecodedImage:
     """One grey channel, the header, and what the decoder reported while decoding.
 
     ``decoder_messages`` holds the lines libpng, libtiff, libjpeg or OpenCV wrote on stderr
-    (caught, never shown): a corruption the decoder noticed and worked around.
+    (caught, never shown): a corruption the decoder noticed and worked around without
+    losing pixels (those that lose pixels are refused by :func:`decode_grey`).
     """
 
     grey: NDArray[Any]
     header: ImageHeader
     decoder_messages: tuple[str, ...] = ()
+    colour: NDArray[Any] | None = None  # 8-bit BGR (alpha over white), when asked for
 
 
 def _decode_quietly(data: NDArray[Any], flags: int) -> tuple[Any, tuple[str, ...]]:
@@ -348,12 +350,26 @@ def _decode_quietly(data: NDArray[Any], flags: int) -> tuple[Any, tuple[str, ...
             os.close(saved)
         tmp.seek(0)
         text = tmp.read(1 << 16).decode("utf-8", "replace")
-    lines = dict.fromkeys(" ".join(ln.split()) for ln in text.splitlines())
+    from nesting.read.decoder_messages import clean
+
+    lines = dict.fromkeys(clean(ln) for ln in text.splitlines())
     return img, tuple(ln for ln in lines if ln)
 
 
-def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
-                ) -> DecodedImage:
+def _bgr8(img: NDArray[Any]) -> NDArray[Any] | None:
+    """8-bit BGR of a decoded colour image (alpha over white), or None for a grey one."""
+    if img.ndim != 3 or img.shape[2] not in (3, 4) or img.dtype not in (np.uint8, np.uint16):
+        return None
+    full = 255.0 if img.dtype == np.uint8 else 65535.0
+    bgr = img[:, :, :3].astype(np.float32) * (255.0 / full)
+    if img.shape[2] == 4:
+        alpha = img[:, :, 3:4].astype(np.float32) / full
+        bgr = bgr * alpha + 255.0 * (1.0 - alpha)
+    return np.round(bgr).astype(np.uint8)
+
+
+def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS,
+                colour: bool = False) -> DecodedImage:
     """Check the header against ``max_pixels``, then decode one grey channel.
 
     Parameters
@@ -364,6 +380,8 @@ def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
         Largest width x height accepted; larger images, or images whose decoded size is more
         than ``max_pixels *`` :data:`BYTES_PER_ALLOWED_PIXEL` bytes, are refused before
         decoding.
+    colour : bool
+        Also keep the colour image (8-bit BGR) for a colour screenshot.
 
     Returns
     -------
@@ -374,10 +392,13 @@ def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
     Raises
     ------
     InputError
-        Unreadable or unknown file, too large, or the decoder cannot decode it (its message
-        is in ours).
+        Unreadable or unknown file, too large, the decoder cannot decode it, or it reports
+        lost data (:func:`nesting.read.decoder_messages.lost_data`: a truncated or damaged
+        stream); its message is in ours.
     """
     import cv2
+
+    from nesting.read.decoder_messages import lost_data
 
     name = os.fspath(path)
     header = read_header(path)
@@ -389,6 +410,11 @@ def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
         said = f" ({'; '.join(messages)})" if messages else ""
         raise InputError(f"{name}: OpenCV could not decode this {header.format.upper()} "
                          f"file{said}")
+    lost = lost_data(messages)
+    if lost:  # the decoder filled in or skipped pixels: the plan would be wrong
+        raise InputError(f"{name}: the {header.format.upper()} decoder lost image data "
+                         f"({'; '.join(lost)}); the file is damaged or truncated: export it "
+                         "again (PNG carries checksums)")
     if img.shape[0] != header.height_px or img.shape[1] != header.width_px:
         raise InputError(f"{name}: decoded size {img.shape[1]}x{img.shape[0]} differs from the "
                          f"header's {header.width_px}x{header.height_px}")
@@ -396,7 +422,8 @@ def decode_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS
         grey = to_grey(img)
     except InputError as exc:
         raise InputError(f"{name}: {exc}") from None
-    return DecodedImage(grey=grey, header=header, decoder_messages=messages)
+    return DecodedImage(grey=grey, header=header, decoder_messages=messages,
+                        colour=_bgr8(img) if colour else None)
 
 
 def read_grey(path: str | os.PathLike, *, max_pixels: int = DEFAULT_MAX_PIXELS

@@ -126,6 +126,7 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
     seg = segment(grey, style=style_, min_blob_px=min_blob_mm2 * sx * sy, name=name,
                   sheet_index=sheet_i, prepared=prepared)
     # origin: lower-left corner of the sheet
+    sheet_size_px = None
     if seg.sheet is not None:
         sheet_px = _region_polygon(seg.sheet)
         minx, _miny, _maxx, maxy = sheet_px.bounds
@@ -134,8 +135,9 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
         area = tf.area(seg.sheet.area_px)
         if scale.method == "sheet":  # the user's W x H is the sheet: S = W x H exactly
             area = sheet_wh[0] * sheet_wh[1]
-        w_mm, h_mm = _sheet_size_px(seg, sheet_px, grey)
-        w_mm, h_mm = w_mm / sx, h_mm / sy
+        w_px, h_px = _sheet_size_px(seg, sheet_px, grey)
+        sheet_size_px = [float(w_px), float(h_px)]
+        w_mm, h_mm = w_px / sx, h_px / sy
         if sheet_wh is not None and scale.method != "sheet":
             for label, got, want in (("width", w_mm, sheet_wh[0]), ("height", h_mm, sheet_wh[1])):
                 dev = (got - want) / want * 100
@@ -172,7 +174,8 @@ def plan_from_grey(grey: NDArray, *, px_per_mm: float | None = None, reference: 
             "stroke_px": round(seg.stroke_px, 3), "paper_level": seg.levels.paper,
             "ink_level": seg.levels.ink, "px_origin": [tf.x0, tf.y0],
             "px_per_mm_xy": [sx, sy], "frame": seg.frame, "sheet_is_page": seg.sheet_is_page,
-            "min_blob_mm2": min_blob_mm2, "blob_count": len(seg.blobs)}
+            "min_blob_mm2": min_blob_mm2, "blob_count": len(seg.blobs),
+            "sheet_px": sheet_size_px}
     if header is not None:
         info["image"] = header.to_dict()
     return Plan(sheet=sheet, parts=parts, source=name, kind="image", ignored=ignored,
@@ -237,7 +240,8 @@ def _notched_sheet(tree: Any, seg: Segmentation, name: str) -> list[Problem]:
 def read_plan_image(path: str | os.PathLike, *, px_per_mm: float | None = None,
                     reference: Any = None, sheet_mm: Any = None, dpi_scale: Any = None,
                     style: str = "auto", max_pixels: int = DEFAULT_MAX_PIXELS,
-                    min_blob_mm2: float = DEFAULT_MIN_BLOB_MM2) -> Plan:
+                    min_blob_mm2: float = DEFAULT_MIN_BLOB_MM2, screenshot: bool = False,
+                    sheet_colour: Any = None, part_colours: Any = None) -> Plan:
     """Read a plan image and return its :class:`~nesting.plan.Plan` in mm.
 
     Parameters
@@ -259,6 +263,14 @@ def read_plan_image(path: str | os.PathLike, *, px_per_mm: float | None = None,
         Images with more pixels are refused before decoding.
     min_blob_mm2 : float
         Regions smaller than this (mm^2) are left out and listed as blobs.
+    screenshot : bool
+        A colour screenshot of CAM software: pixels classified by colour (parts, sheet,
+        labels and grid lines on top; :mod:`nesting.read.raster_colour`) into a filled plan.
+        Implied by ``sheet_colour`` or ``part_colours``.
+    sheet_colour : str or (R, G, B), optional
+        The sheet's colour (``"#d2d2d2"`` or ``"210,210,210"``); default: by clustering.
+    part_colours : sequence of colours, optional
+        The parts' fill colours; default: by clustering.
 
     Returns
     -------
@@ -275,16 +287,35 @@ def read_plan_image(path: str | os.PathLike, *, px_per_mm: float | None = None,
     name = os.fspath(path)
     if not isinstance(max_pixels, int) or max_pixels <= 0:
         raise InputError(f"max_pixels: expected an integer > 0, got {max_pixels!r}")
-    decoded = decode_grey(path, max_pixels=max_pixels)
-    plan = plan_from_grey(decoded.grey, px_per_mm=px_per_mm, reference=reference,
+    screenshot = screenshot or sheet_colour is not None or part_colours is not None
+    decoded = decode_grey(path, max_pixels=max_pixels, colour=screenshot)
+    grey, colours = decoded.grey, None
+    if screenshot:
+        from nesting.read.raster_colour import screenshot_grey
+
+        if decoded.colour is None:
+            raise InputError(f"{name}: a colour screenshot was asked for (--screenshot, "
+                             "--sheet-colour, --part-colour) but the image is grey")
+        if style == "line":
+            raise InputError(f"{name}: a colour screenshot is read as a filled plan; "
+                             "--style line does not apply")
+        grey, colours = screenshot_grey(decoded.colour, sheet_colour=sheet_colour,
+                                        part_colours=part_colours, name=name)
+        style = "filled"
+    plan = plan_from_grey(grey, px_per_mm=px_per_mm, reference=reference,
                           sheet_mm=sheet_mm, dpi_scale=dpi_scale, style=style,
                           min_blob_mm2=min_blob_mm2, name=name, header=decoded.header)
-    if not decoded.decoder_messages:
-        return plan
+    if colours is not None:
+        plan = dataclasses.replace(plan, info={**plan.info, "colours": colours})
     said = tuple(Problem(code="decoder_warning", message=f"the image decoder reported: {m}; "
                          "the file may be damaged and the result wrong (check the overlay)",
-                         where=name) for m in decoded.decoder_messages)
-    return dataclasses.replace(plan, problems=said + plan.problems)
+                         where="") for m in decoded.decoder_messages)
+    if decoded.header.format != "png":  # issue #18: damage no decoder can see
+        said += (Problem(code="no_checksum", where="", message=(
+            f"{decoded.header.format.upper()} files carry no checksum: a damaged byte can "
+            "change the image, and the result, without any error; check the overlay, or "
+            "use PNG")),)
+    return dataclasses.replace(plan, problems=said + plan.problems) if said else plan
 
 
 def plot_overlay(plan: Plan, *, ax: Any = None, image: Any = None) -> Any:

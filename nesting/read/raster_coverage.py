@@ -129,8 +129,8 @@ def _line_terms(g: NDArray, lut: NDArray[np.float64], dark: NDArray[np.uint8],
         s_out = np.zeros(rr.size)
         rows, cols = z.shape
         for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
-            r2 = np.clip(rr + dr, 0, rows - 1)
-            c2 = np.clip(cc + dc, 0, cols - 1)
+            r2 = np.minimum(np.maximum(rr + dr, 0), rows - 1)  # np.clip, without its overhead
+            c2 = np.minimum(np.maximum(cc + dc, 0), cols - 1)
             cv = lut[g[r2, c2]]
             s_in += np.where(z[r2, c2] == 1, cv, 0.0)
             s_out += np.where(far[r2, c2] == 1, cv, 0.0)

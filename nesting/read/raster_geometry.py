@@ -8,9 +8,13 @@ to mm (y up) from the sheet's lower-left corner; the parts and the left-out mark
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
-from shapely import affinity, make_valid
+import numpy as np
+import shapely
+from shapely import affinity
 from shapely.geometry import MultiPolygon, Polygon, box
 
 from nesting.plan import Ignored, Part, reading_order
@@ -21,30 +25,58 @@ _SIMPLIFY_PX = 0.6  # polygon simplification: removes the pixel staircase (cut l
 
 def _region_polygon(region: Region) -> Polygon:
     """The region's contour as a polygon in continuous pixel coordinates, offset."""
-    pts = region.contour[:, 0, :].astype(float) + 0.5
-    if len(pts) >= 3:
-        poly = make_valid(Polygon(pts))
-        if isinstance(poly, Polygon):
-            pass
-        elif hasattr(poly, "geoms"):
-            polys = [g for g in poly.geoms if isinstance(g, Polygon)]
-            polys += [q for g in poly.geoms if isinstance(g, MultiPolygon) for q in g.geoms]
-            poly = max(polys, key=lambda g: g.area) if polys else Polygon()
-    else:
-        poly = Polygon()
-    if poly.is_empty or poly.area <= 0:
-        x0, y0 = pts.min(axis=0)
-        x1, y1 = pts.max(axis=0)
-        poly = box(x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5)
-    if region.offset_px:
-        buf = poly.buffer(region.offset_px, join_style="mitre", mitre_limit=3.0)
-        if isinstance(buf, MultiPolygon):
-            buf = max(buf.geoms, key=lambda g: g.area)
-        if isinstance(buf, Polygon) and not buf.is_empty and buf.area > 0:
-            poly = buf
-    poly = Polygon(poly.exterior.coords)
-    simple = poly.simplify(_SIMPLIFY_PX)
-    return simple if isinstance(simple, Polygon) and simple.area > 0 else poly
+    return _region_polygons([region])[0]
+
+
+def _largest_polygon(geom: Any) -> Polygon:
+    """``geom`` if a Polygon, else the largest polygon in it (empty when there is none)."""
+    if isinstance(geom, Polygon):
+        return geom
+    polys = [g for g in getattr(geom, "geoms", ()) if isinstance(g, Polygon)]
+    polys += [q for g in getattr(geom, "geoms", ()) if isinstance(g, MultiPolygon)
+              for q in g.geoms]
+    return max(polys, key=lambda g: g.area) if polys else Polygon()
+
+
+def _region_polygons(regions: Sequence[Region]) -> list[Polygon]:
+    """:func:`_region_polygon` of many regions, each step one vectorised shapely call: the
+    contour (pixel centres + 0.5) made valid (its largest polygon), offset by the region's
+    ``offset_px`` (mitre joins), without holes, and the pixel staircase simplified."""
+    n = len(regions)
+    if n == 0:
+        return []
+    pts = [r.contour[:, 0, :].astype(float) + 0.5 for r in regions]
+    counts = np.array([len(p) for p in pts])
+    polys = np.full(n, None, dtype=object)
+    ok = counts >= 3
+    if ok.any():
+        sel = np.flatnonzero(ok)
+        rings = shapely.linearrings(np.vstack([pts[k] for k in sel]),
+                                    indices=np.repeat(np.arange(len(sel)), counts[sel]))
+        polys[sel] = shapely.polygons(rings)
+        bad = sel[~shapely.is_valid(polys[sel])]
+        if len(bad):
+            polys[bad] = [_largest_polygon(g) for g in shapely.make_valid(polys[bad])]
+    for k in range(n):
+        p = polys[k]
+        if p is None or p.is_empty or p.area <= 0:
+            x0, y0 = pts[k].min(axis=0)
+            x1, y1 = pts[k].max(axis=0)
+            polys[k] = box(x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5)
+    offset = np.array([r.offset_px for r in regions], dtype=float)
+    grow = np.flatnonzero(offset != 0)
+    if len(grow):
+        buf = shapely.buffer(polys[grow], offset[grow], join_style="mitre", mitre_limit=3.0)
+        for k, b in zip(grow.tolist(), buf, strict=True):
+            if isinstance(b, MultiPolygon):
+                b = max(b.geoms, key=lambda g: g.area)
+            if isinstance(b, Polygon) and not b.is_empty and b.area > 0:
+                polys[k] = b
+    polys = shapely.polygons(shapely.get_exterior_ring(polys))
+    simple = shapely.simplify(polys, _SIMPLIFY_PX)
+    keep = (shapely.get_type_id(simple) == shapely.GeometryType.POLYGON) & (
+        shapely.area(simple) > 0)
+    return [s_ if k_ else p_ for s_, p_, k_ in zip(simple, polys, keep.tolist(), strict=True)]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -58,6 +90,21 @@ class _Transform:
         return affinity.affine_transform(
             p, [1.0 / self.sx, 0.0, 0.0, -1.0 / self.sy, -self.x0 / self.sx, self.y0 / self.sy])
 
+    def polys(self, ps: Sequence[Polygon]) -> list[Polygon]:
+        """:meth:`poly` of many polygons in one call."""
+        if not len(ps):
+            return []
+        arr = np.empty(len(ps), dtype=object)
+        arr[:] = list(ps)
+        a, e = 1.0 / self.sx, -1.0 / self.sy
+        xoff, yoff = -self.x0 / self.sx, self.y0 / self.sy
+
+        def affine(c: np.ndarray) -> np.ndarray:  # as shapely.affinity.affine_transform
+            x, y = c.T
+            return np.stack([a * x + 0.0 * y + xoff, 0.0 * x + e * y + yoff]).T
+
+        return list(shapely.transform(arr, affine))
+
     def point(self, x_px: float, y_px: float) -> tuple[float, float]:
         return (x_px - self.x0) / self.sx, (self.y0 - y_px) / self.sy
 
@@ -66,14 +113,18 @@ class _Transform:
 
 
 def _parts(seg: Segmentation, tf: _Transform) -> tuple[Part, ...]:
-    outers = [tf.poly(_region_polygon(r)) for r in seg.parts]
+    regions = [g for r in seg.parts for g in (r, *r.holes)]
+    polys = iter(tf.polys(_region_polygons(regions)))
+    outers, holes = [], []
+    for r in seg.parts:
+        outers.append(next(polys))
+        holes.append(tuple(next(polys) for _ in r.holes))
     order = reading_order(outers)
     parts = []
     for new_id, k in enumerate(order, start=1):
         r = seg.parts[k]
         parts.append(Part(
-            id=new_id, outer=outers[k], depth=r.depth,
-            holes=tuple(tf.poly(_region_polygon(h)) for h in r.holes),
+            id=new_id, outer=outers[k], depth=r.depth, holes=holes[k],
             outer_area_mm2_measured=tf.area(r.area_px),
             hole_areas_mm2_measured=tuple(tf.area(h.area_px) for h in r.holes)))
     return tuple(parts)

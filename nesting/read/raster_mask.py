@@ -134,8 +134,15 @@ class Tree:
     area: NDArray[np.float64]  # |contourArea| of each contour in px^2
 
     def children(self, i: int) -> NDArray[np.int64]:
-        """Indices of the direct children of contour ``i`` (-1: top level)."""
-        return np.nonzero(self.parent == i)[0]
+        """Indices of the direct children of contour ``i`` (-1: top level), ascending."""
+        kids = self.__dict__.get("_kids")
+        if kids is None:  # one grouping of all contours by parent, made on the first call
+            order = np.argsort(self.parent, kind="stable")
+            keys, first = np.unique(self.parent[order], return_index=True)
+            groups = np.split(order, first[1:]) if len(order) else []
+            kids = dict(zip(keys.tolist(), groups, strict=True))
+            object.__setattr__(self, "_kids", kids)
+        return kids.get(int(i), np.zeros(0, np.int64))
 
 
 def contour_tree(dark: NDArray[np.uint8]) -> Tree:

@@ -72,36 +72,37 @@ def coverage(polygons: Iterable[Polygon | MultiPolygon], shape: tuple[int, int],
     rows, cols = shape
     k = int(subrows)
     polygons = list(polygons)
-    sub_all, x_all = [], []
-    flat: list[NDArray[np.float64]] = []  # horizontal edges: (row, col_a, col_b)
-    for ring in _rings(polygons):
-        c = (ring[:, 0] - x0_mm) * px_per_mm
-        r = (y1_mm - ring[:, 1]) * px_per_mm
-        ca, ra, cb, rb = c[:-1], r[:-1], c[1:], r[1:]
-        horiz = (ra == rb) & (ca != cb)
-        if horiz.any():
-            flat.append(np.column_stack([ra[horiz], ca[horiz], cb[horiz]]))
-        keep = ra != rb
-        ca, ra, cb, rb = ca[keep], ra[keep], cb[keep], rb[keep]
-        lo, hi = np.minimum(ra, rb), np.maximum(ra, rb)
-        # sub-row s has its centre at (s + 0.5) / k + eps; an edge covers lo <= centre < hi
-        # (eps keeps edges at "round" rows, e.g. horizontal ones, off the sample centres)
-        s0 = np.ceil((lo - _EPS_ROW) * k - 0.5).astype(np.int64)
-        s1 = np.ceil((hi - _EPS_ROW) * k - 0.5).astype(np.int64)
-        s0 = np.clip(s0, 0, rows * k)
-        s1 = np.clip(s1, 0, rows * k)
-        n = np.maximum(s1 - s0, 0)
-        if not n.any():
-            continue
-        edge = np.repeat(np.arange(len(n)), n)
-        first = np.repeat(np.cumsum(n) - n, n)
-        s = s0[edge] + (np.arange(edge.size) - first)
-        yc = (s + 0.5) / k + _EPS_ROW
-        t = (yc - ra[edge]) / (rb[edge] - ra[edge])
-        sub_all.append(s)
-        x_all.append(ca[edge] + t * (cb[edge] - ca[edge]))
-    if not sub_all:
+    rings = _rings(polygons)
+    if not rings:
         return np.zeros(shape)
+    # all rings' edges at once (an edge joins consecutive points of one ring)
+    pts = np.vstack(rings)
+    last = np.cumsum([len(r) for r in rings]) - 1
+    inner = np.ones(len(pts) - 1, dtype=bool)
+    inner[last[:-1]] = False
+    c = (pts[:, 0] - x0_mm) * px_per_mm
+    r = (y1_mm - pts[:, 1]) * px_per_mm
+    ca, ra, cb, rb = c[:-1][inner], r[:-1][inner], c[1:][inner], r[1:][inner]
+    horiz = (ra == rb) & (ca != cb)
+    flat = [np.column_stack([ra[horiz], ca[horiz], cb[horiz]])] if horiz.any() else []
+    keep = ra != rb
+    ca, ra, cb, rb = ca[keep], ra[keep], cb[keep], rb[keep]
+    lo, hi = np.minimum(ra, rb), np.maximum(ra, rb)
+    # sub-row s has its centre at (s + 0.5) / k + eps; an edge covers lo <= centre < hi
+    # (eps keeps edges at "round" rows, e.g. horizontal ones, off the sample centres)
+    s0 = np.ceil((lo - _EPS_ROW) * k - 0.5).astype(np.int64)
+    s1 = np.ceil((hi - _EPS_ROW) * k - 0.5).astype(np.int64)
+    s0 = np.clip(s0, 0, rows * k)
+    s1 = np.clip(s1, 0, rows * k)
+    n = np.maximum(s1 - s0, 0)
+    if not n.any():
+        return np.zeros(shape)
+    edge = np.repeat(np.arange(len(n)), n)
+    first = np.repeat(np.cumsum(n) - n, n)
+    s = s0[edge] + (np.arange(edge.size) - first)
+    yc = (s + 0.5) / k + _EPS_ROW
+    t = (yc - ra[edge]) / (rb[edge] - ra[edge])
+    sub_all, x_all = [s], [ca[edge] + t * (cb[edge] - ca[edge])]
     s = np.concatenate(sub_all)
     x = np.concatenate(x_all)
     order = np.lexsort((x, s))

@@ -44,6 +44,12 @@ def report_markdown(doc: dict[str, Any], *, images: dict[str, str] | None = None
               f"| parts / holes | {doc['part_count']} / {doc['hole_count']} |",
               f"| cut length | {_f(doc['cut_length_mm'])} mm |",
               f"| pierces | {doc['pierce_count']} |"]
+    if doc.get("utilisation_pixel_ratio_percent") is not None:
+        lines.append(f"| pixel ratio (P - G) / S in pixels | "
+                     f"{doc['utilisation_pixel_ratio_percent']:.3f} % |")
+        lines.append(f"| scaled g = AP / S | {doc['utilisation_scaled_percent']:.3f} % |")
+        lines.append(f"| headline | {doc['headline'].replace('_', ' ')}: "
+                     f"{doc['headline_reason']} |")
     if doc.get("scale_px_per_mm") is not None:
         sc = doc["scale"]
         lines.append(f"| scale | {doc['scale_px_per_mm']:.4f} px/mm ({sc['method']}"

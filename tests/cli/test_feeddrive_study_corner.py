@@ -67,7 +67,7 @@ def test_text_summary_with_feed_forward_percent():
     assert res.exit_code == 0, res.output
     assert "90 deg inner corner, legs 20 mm, F = 15000 mm/min" in res.stdout
     assert "(100 % of ideal feed-forward)" in res.stdout
-    assert "Kd = 10 (Td = 4.88 us)" in res.stdout  # 10 ms * 10 / 20480
+    assert "Kd = 10 (Td = 4.88 µs)" in res.stdout  # 10 ms * 10 / 20480 (#16: µs, not us)
     assert "thesis (sec. 4.7):" in res.stdout
     assert "exact_stop sweep (Kd, Kff): (0, 0) dev" in res.stdout
 

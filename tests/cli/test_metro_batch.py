@@ -155,3 +155,73 @@ def test_batch_exit_code_rule(failed, verdict_failed, code):
     from metro.clikit import batch_exit_code
 
     assert batch_exit_code(failed, verdict_failed=verdict_failed) == code
+
+
+ROUNDING_MM = (0.25, 0.30, 0.50)  # the sampled arc has a point on the bisector (every 0.05 mm)
+
+
+@pytest.fixture
+def corners(tmp_path):
+    """Three noise-free inner corners at the nominal vertex (30, 20), rounding 0.25, 0.30 and
+    0.50 mm, straight legs."""
+    from metro.samples import CornerSample
+
+    folder = tmp_path / "corners"
+    folder.mkdir()
+    for i, r in enumerate(ROUNDING_MM, start=1):
+        s = CornerSample(rounding_radius_mm=r, overshoot_um=0.0, leg1_offset_um=0.0,
+                         noise_um=0.0, leg_length_mm=12)
+        np.savetxt(folder / f"corner{i}.csv", s.points(), delimiter=",", fmt="%.7f")
+    return folder
+
+
+def test_corner_statistics_match_the_generated_corners(corners):
+    # #16: metro batch evaluated circles only; corners as metro report --corner measures them
+    res = run(corners, "--corner", "30,20:inner", "--json", "--backend", "serial")
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert [s["feature"] for s in doc["statistics"]] == ["corner 1"] * 5  # no circle
+    # the rounding arc crosses the bisector R (sqrt 2 - 1) from the vertex: 103.55 ... 207.11
+    want = np.array(ROUNDING_MM) * (np.sqrt(2) - 1) * 1e3
+    b = _stat(doc, "bisector_deviation_um")
+    got = [p["corners"][0]["bisector_deviation_um"] for p in doc["parts"]]
+    assert got == pytest.approx(want, abs=0.01)  # noise-free; 7-decimal file: 0.1 nm
+    assert b["n"] == 3 and b["mean"] == pytest.approx(np.mean(want), abs=0.01)
+    assert b["std"] == pytest.approx(np.std(want, ddof=1), abs=0.01)
+    assert b["cp"] is None and b["usl"] is None  # no limits on corners, as in metro report
+    r = _stat(doc, "rounding_radius_mm")
+    assert r["mean"] == pytest.approx(np.mean(ROUNDING_MM), abs=0.005)
+    assert _stat(doc, "angle_deg")["mean"] == pytest.approx(90.0, abs=1e-3)
+    assert _stat(doc, "vertex_offset_um")["max"] == pytest.approx(0.0, abs=0.01)
+    # a nominal 3 µm left and 4 µm below the generated vertex: 5 µm off for every part
+    res = run(corners, "--corner", "29.997,19.996:inner", "--json", "--backend", "serial")
+    v = _stat(json.loads(res.stdout), "vertex_offset_um")
+    assert (v["min"], v["max"]) == pytest.approx((5.0, 5.0), abs=0.01)
+    # each part's values are metro report's for the same file
+    rep = CliRunner().invoke(cli, ["report", str(corners / "corner2.csv"), "--corner",
+                                   "30,20:inner", "--json"])
+    (feature,) = json.loads(rep.stdout)["features"]
+    assert got[1] == pytest.approx(feature["bisector_deviation_um"], abs=1e-12)
+
+
+def test_corners_from_a_manifest_beside_a_circle(corners, holes, tmp_path):
+    manifest = tmp_path / "parts.csv"
+    manifest.write_text("file,circle,corner\n"
+                        f"{holes / 'part1.csv'},D44@0,\n"
+                        f"{corners / 'corner1.csv'},,30,20:inner;auto\n".replace(
+                            "D44@0,", '"D44@0,0"').replace("30,20:inner;auto",
+                                                          '"30,20:inner;auto"'),
+                        encoding="utf-8")
+    res = run("--manifest", manifest, "--json", "--backend", "serial")
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    features = {s["feature"] for s in doc["statistics"]}
+    assert features == {"circle 1", "corner 1", "corner 2"}
+    assert doc["parts"][0]["corners"] == [] and len(doc["parts"][1]["corners"]) == 2
+    assert doc["parts"][1]["diameter_mm"] is None
+    bad = tmp_path / "bad.csv"
+    bad.write_text(f"file,corner\n{corners / 'corner1.csv'},30:inner\n", encoding="utf-8")
+    res = run("--manifest", bad)
+    assert res.exit_code == 3
+    assert res.stderr.strip() == ("metro: error: bad.csv line 2: --corner '30:inner': expected "
+                                  "X,Y or X,Y:inner or X,Y:outer (mm)")

@@ -170,3 +170,18 @@ def test_readme_example_unchanged():
 
     u = utilisation(read_dxf(data_path("samples/thesis-like.dxf")), remnant=False)
     assert round(100 * u.utilisation, 2) == 60.24
+
+
+def test_read_error_quoting_line_breaks_is_one_line(tmp_path):
+    # ezdxf quotes the bad group code with its line break; recover fails too: one line of ours
+    from metro.resources import data_path
+
+    raw = data_path("samples/thesis-like.dxf").read_bytes()
+    path = tmp_path / "broken.dxf"
+    path.write_bytes(raw.replace(b"SECTION\n  2\nHEADER", b"SECTION\n  1e308\nHEADER", 1))
+    with pytest.raises(InputError) as info:
+        read_dxf(path)
+    assert str(info.value) == (
+        f"{path}: not a readable DXF file (DXFStructureError: Invalid group code \"  1e308 \" "
+        "at line 3.; ezdxf.recover: DXFStructureError: missing 'AcDbPolyline' subclass in "
+        "LWPOLYLINE(#33))")

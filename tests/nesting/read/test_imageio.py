@@ -197,20 +197,54 @@ def test_tiff_zero_entry_count_is_an_input_error(tmp_path):
 
 
 def test_decoder_warning_is_returned_not_printed(tmp_path, capfd):
-    # issue #18: libjpeg printed "Corrupt JPEG data: ..." on stderr; it becomes our message
+    # issue #18: libpng printed "libpng warning: ..." on stderr; it becomes our message. An
+    # ancillary chunk with a bad CRC is skipped by libpng: the pixels stay as written.
     from nesting.read.imageio import decode_grey
 
+    good = tmp_path / "good.png"
+    cv2.imwrite(str(good), np.tile(_ramp(60, 80), (4, 4)))
+    data = good.read_bytes()
+    at = data.find(b"IDAT") - 4
+    text = struct.pack(">I", 5) + b"tEXt" + b"a\x00bcd" + b"\x00\x00\x00\x00"  # CRC 0: wrong
+    path = tmp_path / "x.png"
+    path.write_bytes(data[:at] + text + data[at:])
+    capfd.readouterr()
+    img = decode_grey(path)
+    out, err = capfd.readouterr()
+    assert err == "" and out == ""
+    assert img.decoder_messages == ("libpng warning: tEXt: CRC error",)
+    assert np.array_equal(img.grey, decode_grey(good).grey)
+
+
+def test_decoder_data_loss_is_refused(tmp_path, capfd):
+    # issue #18: libjpeg "premature end of data segment" (it fills the rest of the image with
+    # grey) was a warning, and the plan lost ~5 pp: the file is refused with the reason
     path = tmp_path / "x.jpg"
     cv2.imwrite(str(path), np.tile(_ramp(60, 80), (4, 4)))
     data = bytearray(path.read_bytes())
     data[-10] ^= 0xFF
     path.write_bytes(bytes(data))
     capfd.readouterr()
-    img = decode_grey(path)
-    out, err = capfd.readouterr()
-    assert err == "" and out == ""
-    assert img.grey.shape == (240, 320)
-    assert any("Corrupt JPEG data" in m for m in img.decoder_messages)
+    with pytest.raises(InputError, match=rf"^{path}: the JPEG decoder lost image data "
+                       r"\(Corrupt JPEG data: premature end of data segment\); the file is "
+                       "damaged or truncated"):
+        read_grey(path)
+    assert capfd.readouterr() == ("", "")
+
+
+def test_libtiff_error_is_refused_without_opencv_prefix(tmp_path):
+    # libtiff's LZW error came through OpenCV's logger as "[ERROR:0@0.2] global
+    # grfmt_tiff.cpp:117 TIFF_Error ..." while the damaged image was used
+    good = tmp_path / "good.tif"
+    cv2.imwrite(str(good), np.tile(_ramp(60, 80), (4, 4)), [cv2.IMWRITE_TIFF_COMPRESSION, 5])
+    data = good.read_bytes()
+    path = tmp_path / "x.tif"
+    path.write_bytes(data[:8] + bytes(200) + data[208:])  # the start of the LZW strip zeroed
+    with pytest.raises(InputError) as info:
+        read_grey(path)
+    message = str(info.value)
+    assert message.startswith(f"{path}: the TIFF decoder lost image data (libtiff error: ")
+    assert "[ERROR" not in message and "grfmt_tiff" not in message
 
 
 def test_decoder_error_names_the_file(tmp_path, capfd):
