@@ -42,10 +42,10 @@ _SIMPLE_WORD = re.compile(r"([A-NP-Z$])([+-]?(?:\d+\.?\d*|\.\d+))")
 PLAIN_LETTERS = "NGXYZIJRF"
 _PLAIN_SET = frozenset(PLAIN_LETTERS)
 _PLAIN_G = (0.0, 1.0, 2.0, 3.0)
-_NUMBER = r"([+-]?(?:\d+\.?\d*|\.\d+))"
-#: a plain motion block with its words in the usual order (N G X Y Z I J R F): one match
-_PLAIN_BLOCK = re.compile(r"(?:N(\d+))?(?:G(0*[0-3](?:\.0*)?))?"
-                          + "".join(f"(?:{k}{_NUMBER})?" for k in PLAIN_LETTERS[2:]))
+#: a plain motion block with its words in the usual order (N G X Y Z I J R F): one match;
+#: its numbers are matched loosely (digits and points) and checked by float()
+_PLAIN_BLOCK = re.compile(r"(?:N([0-9]+))?(?:G(0*[0-3](?:\.0*)?))?"
+                          + "".join(f"(?:{k}([-+]?[0-9.]+))?" for k in PLAIN_LETTERS[2:]))
 
 
 class Word:
@@ -263,10 +263,14 @@ def tokenize_line(text: str, *, line: int = 1, source: str = "<string>") -> Bloc
         m = _PLAIN_BLOCK.fullmatch(code) if len(code) <= 300 else None
         if m:  # numbers of at most 300 digits: finite
             n, g, x, y, z, i, j, r, f = m.groups()
-            return Block.plain_block(line, raw, code, (
-                n and float(n), g and float(g), x and float(x), y and float(y),
-                z and float(z), i and float(i), j and float(j), r and float(r),
-                f and float(f)))
+            try:
+                values = (n and float(n), g and float(g), x and float(x), y and float(y),
+                          z and float(z), i and float(i), j and float(j), r and float(r),
+                          f and float(f))
+            except ValueError:
+                pass  # a malformed number ("1.2.3", "."): the general reader names it
+            else:
+                return Block.plain_block(line, raw, code, values)
         pairs = _SIMPLE_WORD.findall(code)
         if pairs:
             values = {}
@@ -331,7 +335,10 @@ def _parse(block: Block, code: str, pos: int, comments: list[str], block_delete:
         while i < n and (code[i].isdigit() or code[i] == "."):
             i += 1
         if i > pos + 1:
-            words.append(Word("N", float(code[pos + 1:i]), pos))
+            try:
+                words.append(Word("N", float(code[pos + 1:i]), pos))
+            except ValueError:  # "N." or "N1.2.3"
+                raise ExprError(f"N{code[pos + 1:i]}: not a line number", pos) from None
             pos = i
     m = _OWORD.match(code, pos)
     if m:

@@ -58,6 +58,32 @@ def test_plain_blocks(line):
         (w.letter, w.value, w.pos) for w in general.words]
 
 
+@given(st.lists(st.tuples(st.sampled_from("NGXYZIJRFM"),
+                          st.text(alphabet="0123456789.+-", min_size=0, max_size=6)),
+                min_size=1, max_size=6))
+@settings(max_examples=400, deadline=None)
+def test_a_plain_block_reads_as_the_general_tokenizer_reads_it(words):
+    # the fast match takes numbers loosely and lets float() judge them: a line it takes
+    # must give the words, values and positions the general tokenizer gives (a comment
+    # sends a line there), and a line it leaves must not read differently
+    line = " ".join(k + v for k, v in words)
+    try:
+        general = tokenize_line(line + " (c)")
+    except InputError as exc:
+        with pytest.raises(InputError) as fast_exc:
+            tokenize_line(line)
+        # the same message; the column may differ only where it points at the line's end
+        assert str(fast_exc.value).split(": ", 1)[1] == str(exc).split(": ", 1)[1]
+        return
+    fast = tokenize_line(line)
+
+    def seen(block):  # an expression (N+5 is one) by its value: nodes compare by identity
+        return [(w.letter, w.value if type(w.value) is float else
+                 w.value.evaluate(lambda key: 0.0), w.pos) for w in block.words]
+
+    assert seen(fast) == seen(general)
+
+
 @pytest.mark.parametrize("line", ["G1 X1 X2", "G1 G0 X1", "G4 P1", "G90 X1", "M3 S100",
                                   "G1 X1 (cut)", "G1 X[1+2]", "G1 K1 X1", "G1 N10 X1",
                                   "G1 X1 ; c", "/G1 X1", "G1 X1 P2", "G1.5 X1", "T1 M6",
