@@ -1,8 +1,8 @@
 """Benchmark: the G-code reader stays linear in program length (10^6 lines in < 10 s).
 
 The programs: real CAM output from the corpus (tests/data/gcode/programs: CamBam, an
-Inkscape gcodetools engraving, the QtPlasmaC parameter program), repeated to 10^4, 10^5
-and 10^6 lines (every copy is run: a program that ended early would fail the benchmark). Baseline (named, measured in the same
+Inkscape gcodetools engraving), repeated to 10^4, 10^5 and 10^6 lines (every copy is run: a
+program that ended early would fail the benchmark). Baseline (named, measured in the same
 process): reading the text and splitting it into lines - what any reader must do. Printed:
 seconds, microseconds per line, the ratio to the baseline, and whether the per-line cost
 stays flat (linear) and the 10^6-line program reads in under 10 s.
