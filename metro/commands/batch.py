@@ -180,46 +180,21 @@ def _corner_specs(spec: dict[str, Any]) -> list[str]:
 def read_manifest(path: Path, defaults: dict[str, Any]) -> list[dict[str, Any]]:
     """The parts of a manifest CSV: one row per file (paths relative to the manifest's
     folder), its features and tolerances; an empty cell takes ``defaults``' value."""
-    import csv
-
     from metro.errors import InputError
+    from metro.manifest import manifest_rows
 
-    if not path.is_file():
-        raise InputError(f"{path}: no such manifest file")
-    text = path.read_text(encoding="utf-8-sig")
-    rows = list(csv.reader(line for line in text.splitlines()
-                           if line.strip() and not line.lstrip().startswith("#")))
-    if not rows:
-        raise InputError(f"{path.name}: empty manifest; expected a header line with "
-                         f"{', '.join(MANIFEST_COLUMNS)} (file required)")
-    header = [h.strip().lower() for h in rows[0]]
-    unknown = [h for h in header if h not in MANIFEST_COLUMNS]
-    if unknown or "file" not in header:
-        why = (f"unknown column(s) {', '.join(map(repr, unknown))}" if unknown
-               else "no 'file' column")
-        raise InputError(f"{path.name} line 1: {why}; expected columns "
-                         f"{', '.join(MANIFEST_COLUMNS)} (file required)")
     specs = []
-    for n, row in enumerate(rows[1:], start=2):
-        where = f"{path.name} line {n}"
-        if len(row) > len(header):
-            raise InputError(f"{where}: {len(row)} cells, the header has {len(header)}")
-        cells = {h: c.strip() for h, c in zip(header, row, strict=False) if c.strip()}
-        if "file" not in cells:
-            raise InputError(f"{where}: no file named")
+    for where, cells in manifest_rows(path, MANIFEST_COLUMNS, what="parts", error=InputError):
         spec = dict(defaults)
         for key, value in cells.items():
             if key in ("tolerance_um", "diameter_tol_um", "feed_mm_min"):
                 spec[key] = _number(value, f"{where}: {key}")
             elif key == "file":
-                f = Path(value)
-                spec["file"] = str(f if f.is_absolute() else path.parent / f)
+                spec["file"] = value
             else:
                 spec[key] = value if key in ("part", "circle", "corner", "filter") \
                     else value.lower()
         specs.append(_check_spec(spec, where))
-    if not specs:
-        raise InputError(f"{path.name}: no parts listed (only a header)")
     return specs
 
 

@@ -60,34 +60,15 @@ def read_manifest(path: Path, opts: Any) -> list[tuple[str, Any]]:
     """The plans of a manifest CSV: one row per file (a path relative to the manifest's
     folder) with its own ``sheet`` (WxH in mm) and DXF ``units``; an empty cell takes the
     option's value. Returns ``(file, PlanOptions)`` pairs; errors name the line."""
-    import csv
     import dataclasses
 
+    from metro.manifest import manifest_rows
     from nesting.commands._options import UNITS, SheetSize
     from nesting.errors import InputError
 
-    if not path.is_file():
-        raise InputError(f"{path}: no such manifest file")
-    text = path.read_text(encoding="utf-8-sig")
-    rows = [(n, r) for n, r in enumerate(csv.reader(text.splitlines()), start=1)
-            if any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
-    header = [h.strip().lower() for h in rows[0][1]] if rows else []
-    unknown = [h for h in header if h not in MANIFEST_COLUMNS]
-    if not rows or unknown or "file" not in header:
-        why = (f"unknown column(s) {', '.join(map(repr, unknown))}" if unknown
-               else "no 'file' column" if rows else "empty manifest")
-        raise InputError(f"{path.name} line 1: {why}; expected columns "
-                         f"{', '.join(MANIFEST_COLUMNS)} (file required)")
     plans = []
-    for n, row in rows[1:]:
-        where = f"{path.name} line {n}"
-        if len(row) > len(header):
-            raise InputError(f"{where}: {len(row)} cells, the header has {len(header)}")
-        cells = {h: c.strip() for h, c in zip(header, row, strict=False) if c.strip()}
-        if "file" not in cells:
-            raise InputError(f"{where}: no file named")
+    for where, cells in manifest_rows(path, MANIFEST_COLUMNS, what="plans", error=InputError):
         f = Path(cells["file"])
-        f = f if f.is_absolute() else path.parent / f
         change: dict[str, Any] = {}
         if "sheet" in cells:
             try:
@@ -102,8 +83,6 @@ def read_manifest(path: Path, opts: Any) -> list[tuple[str, Any]]:
                 raise InputError(f"{where}: units: for DXF plans only, {f.name} is an image")
             change["units"] = cells["units"].lower()
         plans.append((str(f), dataclasses.replace(opts, **change)))
-    if not plans:
-        raise InputError(f"{path.name}: no plans listed (only a header)")
     return plans
 
 
