@@ -503,8 +503,10 @@ CORNER = [
     td, ff = conv["Td = 1 ms"], conv["FF 90 %"]
     assert td["exact_stop"]["corner_deviation_um"] < p_only["exact_stop"]["corner_deviation_um"]
     assert td["exact_stop"]["oscillation_count"] < p_only["exact_stop"]["oscillation_count"]
+    # Td = 1 ms takes 27 % off the continuous corner with the total inertia (244 -> 178 µm;
+    # 50 % with the rotor's inertia only, the thesis's tau = 3.0 ms)
     assert td["continuous"]["corner_deviation_um"] \
-        < 0.6 * p_only["continuous"]["corner_deviation_um"]
+        < 0.75 * p_only["continuous"]["corner_deviation_um"]
     assert ff["continuous"]["corner_deviation_um"] > p_only["continuous"]["corner_deviation_um"]
     assert ff["exact_stop"]["corner_deviation_um"] > p_only["exact_stop"]["corner_deviation_um"]
     """),

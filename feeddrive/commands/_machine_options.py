@@ -11,6 +11,8 @@ from typing import Any
 
 import click
 
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, INERTIAS
+
 DEFAULT_PRESET = "mazak-stx48"
 
 
@@ -125,7 +127,7 @@ def panel_settings(machine: Any, axis: str, *, kp: float | None, kd: float | Non
 
 def check_stable(machine: Any, *, axes: tuple[str, ...] = ("x", "y"), kp: float | None = None,
                  kpy: float | None = None, kd: float | None = None, kff: float | None = None,
-                 inertia: str = "total", ideal: bool = False) -> None:
+                 inertia: str = DEFAULT_INERTIA, ideal: bool = False) -> None:
     """Refuse gains whose linear position loop is unstable (exit 4) before a simulation.
 
     ``kp`` is X's Kp (and Y's unless ``kpy``); ``None`` keeps the preset's. With the
@@ -142,9 +144,6 @@ def check_stable(machine: Any, *, axes: tuple[str, ...] = ("x", "y"), kp: float 
     check_loop_stable(machine, axes=axes, kp=kp_map or None, kd=kd, kff=kff, inertia=inertia)
 
 
-INERTIAS = ("motor", "total")  # = feeddrive.drive.drives.INERTIAS (kept light)
-
-
 def ideal_option(func: Callable) -> Callable:
     """``--ideal``: the linear loop (no quantisation, saturation, current limit, friction)."""
     return click.option("--ideal", is_flag=True,
@@ -152,20 +151,16 @@ def ideal_option(func: Callable) -> Callable:
                              "friction.")(func)
 
 
-#: the default of ``--inertia`` in every command (one default, issue 16). ``total`` (Jt, what
-#: the load sees) is the better physics, but every documented number of the circle and
-#: corner studies, tune and analyze is the thesis's tau = 3.0 ms of the motor's own J; a
-#: switch to ``total`` means re-deriving all of them at once, not one command at a time.
-DEFAULT_INERTIA = "motor"
-
-
-def inertia_option(default: str = DEFAULT_INERTIA) -> Callable[[Callable], Callable]:
-    """``--inertia motor|total``: the inertia in the speed loop's time constant tau_m
-    (default :data:`DEFAULT_INERTIA`, the same in every command)."""
+def inertia_option() -> Callable[[Callable], Callable]:
+    """``--inertia total|motor``: the inertia of the mechanics and of the speed loop's time
+    constant tau_m; its default is the one of every command and API function,
+    :data:`feeddrive.machine.inertia_rule.DEFAULT_INERTIA` (issue 15 item 2)."""
     def decorate(func: Callable) -> Callable:
         return click.option(
-            "--inertia", type=click.Choice(INERTIAS), default=default, show_default=True,
-            help="Inertia in the speed loop's tau_m: 'motor', the motor's own J (the "
-                 "thesis's tau = 3.0 ms; the default of every feeddrive command), or "
-                 "'total', the axis total Jt (eq. 3.35, what the load sees).")(func)
+            "--inertia", type=click.Choice(INERTIAS), default=DEFAULT_INERTIA,
+            show_default=True,
+            help="Inertia of the mechanics and the speed loop's tau_m: 'total', the axis "
+                 "total Jt (eq. 3.35, what the load sees; the default of every feeddrive "
+                 "command), or 'motor', the motor's own J only (the thesis's assumption, "
+                 "tau = 3.0 ms).")(func)
     return decorate

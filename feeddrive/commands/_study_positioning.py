@@ -29,8 +29,10 @@ UNITS = {
 }
 
 
-#: below this a printed value is 0 (float round-off of an exact zero, e.g. 4.89e-16 um)
-_TINY = 1e-9
+#: below this a printed value is 0: float round-off of an exact zero (4.89e-16 µm), or a
+#: residual no instrument resolves (2.6e-8 µm of the ideal loop's decay; the units here are
+#: µm, A, m/s², s, N m: 1e-6 of any of them is nothing the study can claim)
+_TINY = 1e-6
 
 
 def _cell(v: Any) -> str:

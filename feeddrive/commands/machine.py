@@ -10,11 +10,13 @@ import click
 from feeddrive.commands._machine_options import (
     axis_option,
     controller_options,
+    inertia_option,
     load,
     panel_settings,
     preset_options,
     reading_options,
 )
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA
 from metro.clikit import EXIT_CODES_HELP, json_option
 from metro.output import echo_json
 
@@ -53,13 +55,19 @@ def list_cmd(as_json: bool) -> None:
 
 
 def show_payload(machine: Any, axis: str, *, kp: float | None, kd: float | None,
-                 kff: float | None, feed_mm_min: float | None) -> dict[str, Any]:
-    """The document ``machine show --json`` prints (keys are a contract)."""
+                 kff: float | None, feed_mm_min: float | None,
+                 inertia: str = DEFAULT_INERTIA) -> dict[str, Any]:
+    """The document ``machine show --json`` prints (keys are a contract).
+
+    ``inertia`` (:mod:`feeddrive.machine.inertia_rule`) is the one in ``derived``'s tau_s,
+    damping and natural frequency.
+    """
     from feeddrive.machine import derived, moments
 
     ax = machine.axis(axis)
     consts = derived.axis_constants(machine, axis, kp=kp, kd=kd, kff=kff,
-                                    feed_mm_min=feed_mm_min).to_dict()
+                                    feed_mm_min=feed_mm_min,
+                                    inertia=inertia).to_dict()
     consts.pop("axis")
     mo = moments.axis_moments(ax).to_dict()
     gains = derived.loop_gains(machine, axis, kp=kp, kd=kd, kff=kff)
@@ -93,19 +101,20 @@ def _fmt(v: Any) -> str:
 @axis_option
 @controller_options
 @reading_options
+@inertia_option()
 @click.option("--feed", "feed_mm_min", type=float, default=None,
               help="Feed [mm/min] for 'Kp for feed' (3.22) and v/Kv; default: the axis's "
                    "maximum cutting feed.")
 @json_option
 def show_cmd(preset: str, overrides: tuple[str, ...], axis: str, kp: float | None,
              kd: float | None, kff: float | None, kv_per_s: float | None, td_s: float | None,
-             ff_percent: float | None, kd_reading: str, kff_reading: str,
+             ff_percent: float | None, kd_reading: str, kff_reading: str, inertia: str,
              feed_mm_min: float | None, as_json: bool) -> None:
     machine = load(preset, overrides)
     ctl = panel_settings(machine, axis, kp=kp, kd=kd, kff=kff, kv_per_s=kv_per_s, td_s=td_s,
                          ff_percent=ff_percent, kd_reading=kd_reading,
                          kff_reading=kff_reading)
-    doc = show_payload(machine, axis, feed_mm_min=feed_mm_min, **ctl)
+    doc = show_payload(machine, axis, feed_mm_min=feed_mm_min, inertia=inertia, **ctl)
     doc["readings"] = {"kd": kd_reading, "kff": kff_reading}  # of --kd / --kff
     if as_json:
         echo_json(doc, schema=SCHEMA_SHOW, units=SHOW_UNITS)

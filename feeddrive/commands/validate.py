@@ -46,6 +46,11 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         lines.append(f"  {kind}: {c['agrees']} agree, {c['differs']} differ")
     for label, c in doc.get("claim_counts_by_reading", {}).items():
         lines.append(f"  claim, {label}: {c['agrees']} agree, {c['differs']} differ")
+    rule = doc.get("inertia")
+    if rule:
+        lines.append(f"  inertia: {rule['simulations']} (Jt) in every simulation; "
+                     f"{', '.join(rule['thesis_assumption_rows'])}: "
+                     f"{rule['thesis_assumption']}")
     lines.append("")
     for r in doc["rows"]:
         def val(x: Any, r: dict = r) -> str:
@@ -91,7 +96,14 @@ def markdown(doc: dict[str, Any]) -> str:
     out += ["", "Claims are judged under two readings of the panel Kd and Kff: as eq. 3.23 "
             "defines them (the columns *ours* and *verdict*), and Kd x1000 with Kff as a "
             "fraction of the ideal feed-forward (the last two columns; "
-            "docs/guide/feeddrive-validate.md).", "", "![verdicts](verdicts.png)", ""]
+            "docs/guide/feeddrive-validate.md).", ""]
+    rule = doc.get("inertia")
+    if rule:
+        out += [f"Every simulation (the claims) has the axis's total inertia Jt (eq. 3.35) in "
+                f"its mechanics; the constants {', '.join(rule['thesis_assumption_rows'])} "
+                f"are computed under {rule['thesis_assumption']}, as the thesis's model "
+                "(eq. 3.10, J the motor's) has them.", ""]
+    out += ["![verdicts](verdicts.png)", ""]
     titles = {"input": "Machine data (sec. 4.1, 4.3, table 5.1) in the preset",
               "constant": "Constants (chapters 3-4)", "claim": "Claims (chapters 4-5)",
               "measurement": "Measurements (tables 5.4-5.5)"}

@@ -14,11 +14,11 @@ from typing import Any
 
 from feeddrive.drive.plant import DriveArrays
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, INERTIAS, check_inertia
 
 __all__ = ["drives_from_machine", "INERTIAS", "DUTIES"]
 
-#: which inertia the simulator's mechanics use
-INERTIAS = ("total", "motor")
+# INERTIAS: which inertia the simulator's mechanics use (feeddrive.machine.inertia_rule)
 #: which technological force of the preset acts (the duty point of the move)
 DUTIES = ("rapid", "cutting")
 
@@ -47,7 +47,8 @@ def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str
                         kp: float | Mapping[str, float] | None = None,
                         kd: float | Mapping[str, float] | None = None,
                         kff: float | Mapping[str, float] | None = None,
-                        duty: str = "rapid", inertia: str = "total") -> DriveArrays:
+                        duty: str = "rapid",
+                        inertia: str = DEFAULT_INERTIA) -> DriveArrays:
     """One parameter set (B = 1) of the given axes of ``machine``.
 
     Parameters
@@ -61,8 +62,9 @@ def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str
     duty : {"rapid", "cutting"}
         Which technological force of the preset opposes the motion.
     inertia : {"total", "motor"}
-        ``"total"``: Jt of eq. 3.35 (motor, coupling, screw, table mass) — physical;
-        ``"motor"``: the rotor's J only, as the thesis's tau = 3.0 ms implies.
+        ``"total"`` (the default, :mod:`feeddrive.machine.inertia_rule`): Jt of eq. 3.35
+        (motor, coupling, screw, table mass) — physical; ``"motor"``: the rotor's J only,
+        the thesis's assumption behind its tau = 3.0 ms.
 
     Returns
     -------
@@ -80,8 +82,7 @@ def drives_from_machine(machine: Any, *, axes: tuple[str, ...] | list[str] | str
 
     if duty not in DUTIES:
         raise InputError(f"duty: expected one of {', '.join(DUTIES)}, got {duty!r}")
-    if inertia not in INERTIAS:
-        raise InputError(f"inertia: expected one of {', '.join(INERTIAS)}, got {inertia!r}")
+    check_inertia(inertia)
     if isinstance(axes, str):
         axes = (axes,)
     axes = tuple(a.lower() for a in axes)

@@ -11,9 +11,10 @@ Blocks (SI)::
     open loop       L(s) = C(s) S(s) Kg / s * delay(s)
     closed loop     T(s) = (C(s) + kff s) S(s) Kg / s * delay(s) / (1 + L(s))
 
-``inertia="motor"`` uses the thesis's tau (the motor's own J in tau_m, 3.10);
-``inertia="total"`` puts the axis's total inertia Jt (3.35) into tau_m instead, which is
-what the load really sees (tau grows from 3.0 ms to 6.1 ms on the thesis's X axis).
+``inertia="total"`` (the default, :mod:`feeddrive.machine.inertia_rule`) puts the axis's
+total inertia Jt (3.35) into tau_m, which is what the load really sees (tau = 6.1 ms on the
+thesis's X axis); ``inertia="motor"`` uses the thesis's tau = 3.0 ms (the motor's own J in
+tau_m, 3.10), the thesis's assumption.
 
 :func:`analyze_axis` returns a :class:`LoopAnalysis` with the closed-loop poles, the
 damping and natural frequency of the dominant pair, gain and phase margins, -3 dB
@@ -33,9 +34,9 @@ from numpy.typing import NDArray
 from feeddrive.drive.loop_analysis import LoopAnalysis
 from feeddrive.errors import ComputationError, InputError
 from feeddrive.machine import derived, moments, units
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, check_inertia
+from feeddrive.machine.inertia_rule import INERTIAS as INERTIA_CHOICES
 from feeddrive.machine.params import Machine
-
-INERTIA_CHOICES = ("motor", "total")
 
 __all__ = [
     "INERTIA_CHOICES", "DriveModel", "LoopAnalysis", "drive_model", "speed_loop",
@@ -54,7 +55,7 @@ class DriveModel:
     gains: units.LoopGains
     delay_s: float = 0.0
     pade_order: int = 3
-    inertia: str = "motor"
+    inertia: str = DEFAULT_INERTIA
     #: sampling period of the digital position loop [s]; 0: the continuous approximation
     ts_s: float = 0.0
     #: computation delay of the controller in whole periods (the simulator's L)
@@ -75,9 +76,7 @@ class DriveModel:
         if not (isinstance(self.pade_order, int) and 1 <= self.pade_order <= 10):
             raise InputError(f"pade_order: expected an integer from 1 to 10, "
                              f"got {self.pade_order!r}")
-        if self.inertia not in INERTIA_CHOICES:
-            raise InputError(f"inertia: expected one of {', '.join(INERTIA_CHOICES)}, "
-                             f"got {self.inertia!r}")
+        check_inertia(self.inertia)
 
     @property
     def kv_per_s(self) -> float:
@@ -95,7 +94,7 @@ class DriveModel:
 
 def drive_model(machine: Machine, axis: str, *, kp: float | None = None,
                 kd: float | None = None, kff: float | None = None, delay: bool = False,
-                pade_order: int = 3, inertia: str = "motor", sampled: bool = False,
+                pade_order: int = 3, inertia: str = DEFAULT_INERTIA, sampled: bool = False,
                 delay_periods: int = 0) -> DriveModel:
     """Build the :class:`DriveModel` of ``axis`` (panel kp/kd/kff override the preset).
 
@@ -104,9 +103,7 @@ def drive_model(machine: Machine, axis: str, *, kp: float | None = None,
     otherwise the continuous approximation, where ``delay=True`` adds a pure delay of one
     CNC period Ts (Pade approximation).
     """
-    if inertia not in INERTIA_CHOICES:
-        raise InputError(f"inertia: expected one of {', '.join(INERTIA_CHOICES)}, "
-                         f"got {inertia!r}")
+    check_inertia(inertia)
     ax = machine.axis(axis)
     j = None if inertia == "motor" else moments.inertia(ax).total_kgm2
     return DriveModel(
@@ -356,7 +353,10 @@ def _sampled_figures(model: DriveModel) -> LoopAnalysis:
     loop = discrete_open_loop(model)
     cl = discrete_closed_loop(model)
     zp = np.asarray(cl.poles(), dtype=complex)
-    stable = bool(np.all(np.abs(zp) < 1.0))
+    # stability from the characteristic polynomial 1 + L(z) itself: minreal moves a pole at
+    # z = 1 - 1e-14 (Kp 1e-9) by its tolerance, to either side
+    char = np.asarray(control.feedback(loop, 1).poles(), dtype=complex)
+    stable = bool(np.all(np.abs(char) < 1.0))
     with np.errstate(divide="ignore"):
         sp = np.sort_complex(np.log(zp.astype(complex)) / ts)
     zp = zp[np.argsort(np.abs(zp))[::-1]]

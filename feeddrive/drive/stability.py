@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from feeddrive.errors import ComputationError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA
 
 __all__ = ["check_loop_stable", "PROBE_SAMPLES"]
 
@@ -41,7 +42,7 @@ def check_loop_stable(machine: Any, *, axes: tuple[str, ...] = ("x",),
                       kp: float | Mapping[str, float] | None = None,
                       kd: float | Mapping[str, float] | None = None,
                       kff: float | Mapping[str, float] | None = None,
-                      inertia: str = "total") -> None:
+                      inertia: str = DEFAULT_INERTIA) -> None:
     """Raise :class:`ComputationError` when an axis's linear position loop is unstable.
 
     Parameters
@@ -54,7 +55,7 @@ def check_loop_stable(machine: Any, *, axes: tuple[str, ...] = ("x",),
         Panel settings replacing the preset's (as
         :func:`feeddrive.drive.simulate.drives_from_machine`).
     inertia : {"total", "motor"}
-        Inertia of the mechanics.
+        Inertia of the mechanics (default :data:`feeddrive.machine.inertia_rule.DEFAULT_INERTIA`).
 
     Raises
     ------

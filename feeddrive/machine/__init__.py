@@ -10,6 +10,7 @@ feeddrive.
 
 Modules: ``params`` (:func:`load_machine`, ``Machine``) · ``sections`` (``Motor``, ...,
 ``Controller``, ``Axis``: the validated tables) · ``units`` · ``derived`` · ``moments`` ·
+``inertia_rule`` (which inertia the mechanics use: the one default, ``total``) ·
 ``program_setup`` (what the CNC brings to a program: parameters, kerf table, home, corner
 model).
 """

@@ -34,6 +34,7 @@ from dataclasses import asdict, dataclass
 
 from feeddrive.errors import InputError
 from feeddrive.machine import units
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, check_inertia
 from feeddrive.machine.params import Machine
 from feeddrive.machine.sections import Dac, Motor, SpeedLoop, Transmission
 
@@ -164,6 +165,7 @@ class AxisConstants:
     """The derived constants of one axis for one controller setting (``derived`` in JSON)."""
 
     axis: str
+    inertia: str
     ub_v: float
     ka: float
     tau_m_s: float
@@ -193,7 +195,8 @@ class AxisConstants:
 
 def axis_constants(machine: Machine, axis: str, *, kp: float | None = None,
                    kd: float | None = None, kff: float | None = None,
-                   feed_mm_min: float | None = None) -> AxisConstants:
+                   feed_mm_min: float | None = None,
+                   inertia: str = DEFAULT_INERTIA) -> AxisConstants:
     """All derived constants of ``axis`` (Kp, Kd, Kff default to the preset's controller).
 
     Parameters
@@ -205,14 +208,25 @@ def axis_constants(machine: Machine, axis: str, *, kp: float | None = None,
     feed_mm_min : float, optional
         Feed for ``kp_for_feed`` and the steady following error v/Kv (default: the axis's
         maximum cutting feed).
+    inertia : {"total", "motor"}
+        Inertia in the speed loop's tau (``tau_s``, ``damping_ratio``,
+        ``natural_frequency_rad_s``; :mod:`feeddrive.machine.inertia_rule`): ``"total"``
+        (default) Jt of 3.35, ``"motor"`` the rotor's J, the thesis's tau = 3.0 ms.
+        ``tau_m_s`` is always the bare motor's (3.10).
 
     Examples
     --------
     >>> from feeddrive.machine.params import load_machine
-    >>> c = axis_constants(load_machine("mazak-stx48"), "x", kp=20480)
-    >>> round(c.kv_per_s, 1), round(c.damping_ratio, 2)
-    (327.5, 0.5)
+    >>> m = load_machine("mazak-stx48")
+    >>> c = axis_constants(m, "x", kp=20480)
+    >>> round(c.kv_per_s, 1), round(c.tau_s * 1e3, 2), round(c.damping_ratio, 3)
+    (327.5, 6.13, 0.353)
+    >>> round(axis_constants(m, "x", kp=20480, inertia="motor").damping_ratio, 2)
+    0.5
     """
+    from feeddrive.machine import moments
+
+    check_inertia(inertia)
     ax = machine.axis(axis)
     m, sl, dac = ax.motor, ax.speed_loop, machine.dac
     gains = loop_gains(machine, axis, kp=kp, kd=kd, kff=kff)
@@ -221,11 +235,12 @@ def axis_constants(machine: Machine, axis: str, *, kp: float | None = None,
     k1 = k1_rad_per_v_s(m, sl, dac)
     kg = kg_m_per_rad(ax.transmission)
     conv = units.gains_to_conventional(gains, k1_rad_per_v_s=k1, kg_m_per_rad=kg)
-    tau = tau_s(m, sl, dac)
+    tau = tau_s(m, sl, dac, j_kgm2=moments.inertia(ax).total_kgm2 if inertia == "total"
+                else None)
     feed = ax.load.cutting_feed_mm_min if feed_mm_min is None else float(feed_mm_min)
     kp_used = ax.controller.kp if kp is None else float(kp)
     return AxisConstants(
-        axis=ax.name, ub_v=ub_v(m), ka=ka(m, sl, dac), tau_m_s=tau_m_s(m),
+        axis=ax.name, inertia=inertia, ub_v=ub_v(m), ka=ka(m, sl, dac), tau_m_s=tau_m_s(m),
         alpha=alpha(m, sl, dac), tau_s=tau, k1_rad_per_v_s=k1,
         kc_v_per_bit=kc_v_per_bit(dac), ke_pulses_per_rad=ke_pulses_per_rad(ax.encoder),
         kg_m_per_rad=kg, blu_um=units.m_to_um(blu_m(ax.transmission, ax.encoder)),

@@ -64,12 +64,13 @@ from numpy.typing import NDArray
 
 from feeddrive.checks import positive
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, THESIS_ASSUMPTION, check_inertia
 
 DIRECTIONS = ("ccw", "cw")
-INERTIAS = ("motor", "total")
 THESIS_KP = 2730.7
-#: docs/thesis.md: a first-order-lag P loop (Kv 43.67 1/s, tau 3.0 ms) loses about 7.2 µm of a
-#: 30 mm radius at 2000 mm/min (a closed form for orientation, not a figure of the text)
+#: docs/thesis.md: a first-order-lag P loop (Kv 43.67 1/s, tau 3.0 ms: the thesis's assumption,
+#: rotor inertia only) loses about 7.2 µm of a 30 mm radius at 2000 mm/min (a closed form for
+#: orientation, not a figure of the text)
 THESIS_RADIUS_CHANGE_UM = -7.2
 
 
@@ -88,8 +89,8 @@ class CircleSettings:
     direction : {"ccw", "cw"}
     ideal : bool
         Linear loop (no quantisation, saturation, current limit, friction).
-    inertia : {"motor", "total"}
-        ``"motor"``: the rotor's J (the thesis's tau = 3.0 ms); ``"total"``: Jt (3.35).
+    inertia : {"total", "motor"}
+        ``"total"`` (default): Jt (3.35); ``"motor"``: the rotor's J (the thesis's tau = 3.0 ms).
     method : str
         Reference-word method of the interpolator (:data:`feeddrive.cnc.reference_word.METHODS`).
     revolutions : float
@@ -110,7 +111,7 @@ class CircleSettings:
     kff: float | None = None
     direction: str = "ccw"
     ideal: bool = False
-    inertia: str = "motor"
+    inertia: str = DEFAULT_INERTIA
     method: str = "exact"
     revolutions: float = 1.0
     accdec: str = "none"
@@ -128,9 +129,7 @@ class CircleSettings:
         if self.direction not in DIRECTIONS:
             raise InputError(
                 f"direction: expected one of {', '.join(DIRECTIONS)}, got {self.direction!r}")
-        if self.inertia not in INERTIAS:
-            raise InputError(
-                f"inertia: expected one of {', '.join(INERTIAS)}, got {self.inertia!r}")
+        check_inertia(self.inertia)
         for name in ("radius_mm", "feed_mm_min", "revolutions"):
             positive(name, getattr(self, name))
         for name in ("kp", "kpy"):
@@ -438,7 +437,7 @@ def thesis_comparison(doc: dict[str, Any], st: CircleSettings) -> list[dict[str,
         sampled = doc["closed_form"]["radius_loss_um"]
         out.append(_entry("steady radius change [µm]", ours,
                           f"about {THESIS_RADIUS_CHANGE_UM:g} (docs/thesis.md closed form, "
-                          "continuous loop, no acc/dec)",
+                          f"continuous loop, no acc/dec, {THESIS_ASSUMPTION})",
                           verdict(abs(ours - THESIS_RADIUS_CHANGE_UM)
                                   <= 0.2 * abs(THESIS_RADIUS_CHANGE_UM)),
                           note(f"agree within 20 % of {THESIS_RADIUS_CHANGE_UM:g} µm; closed "

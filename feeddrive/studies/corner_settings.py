@@ -10,13 +10,13 @@ from typing import Any
 
 from feeddrive.checks import nonnegative, positive
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, INERTIAS
 from feeddrive.studies.corner_reference import MODES
 
 __all__ = ["CORNERS", "THESIS_SETS", "THESIS_KP", "THESIS_FEED", "IN_POSITION_PROBE_S",
            "CornerSettings"]
 
 CORNERS = ("outer", "inner")
-INERTIAS = ("motor", "total")
 #: the thesis's corner settings (sec. 4.7 / 5.5): label -> (kd, kff)
 THESIS_SETS = {"kd0_kff0": (0.0, 0.0), "kd10_kff0": (10.0, 0.0),
                "kd10_kff0.1": (10.0, 0.1), "kd10_kff0.08": (10.0, 0.08)}
@@ -48,8 +48,9 @@ class CornerSettings:
         feed steps.
     ideal : bool
         Linear loop (no quantisation, saturation, current limit, friction).
-    inertia : {"motor", "total"}
-        Inertia of the speed loop (as in the circle study; "motor": tau = 3.0 ms).
+    inertia : {"total", "motor"}
+        Inertia of the mechanics (as in the circle study; default "total": Jt of 3.35;
+        "motor": the rotor's J, the thesis's tau = 3.0 ms).
     dwell_s : float, optional
         Standstill simulated after the end (default ``max(0.02, 10 / min Kv)``).
     in_position_um : float, optional
@@ -75,7 +76,7 @@ class CornerSettings:
     leg_mm: float = 20.0
     accel_mm_s2: float | None = None
     ideal: bool = False
-    inertia: str = "motor"
+    inertia: str = DEFAULT_INERTIA
     dwell_s: float | None = None
     in_position_um: float | None = None
     kd_reading: str = "eq-3.23"

@@ -30,6 +30,7 @@ import numpy as np
 from feeddrive.cnc.trajectory import Profile, speed_step, trapezoidal
 from feeddrive.drive.simresult import SimulationResult
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA
 
 __all__ = ["Comparison", "PositioningStudy", "run_positioning", "THESIS", "plot_positioning",
            "PLOTS"]
@@ -145,7 +146,7 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
                     kp: float | None = None, kd: float | None = None, kff: float | None = None,
                     speed_step_rad_s: float | None = None, ideal: bool = False,
                     dwell_s: float = 0.3, step_duration_s: float = 0.06, substeps: int = 4,
-                    inertia: str = "total", kd_companion: float | None = None
+                    inertia: str = DEFAULT_INERTIA, kd_companion: float | None = None
                     ) -> PositioningStudy:
     """Simulate the fast-positioning study 4.5 (or its speed-step test) on ``machine``.
 
@@ -170,7 +171,8 @@ def run_positioning(machine: Any, *, axis: str = "x", distance_mm: float = 200.0
     substeps : int
         Sub-steps per CNC period for friction and the current clamp.
     inertia : {"total", "motor"}
-        Inertia of the mechanics (see :func:`feeddrive.drive.simulate.drives_from_machine`).
+        Inertia of the mechanics (default "total", :mod:`feeddrive.machine.inertia_rule`;
+        see :func:`feeddrive.drive.simulate.drives_from_machine`).
     kd_companion : float, optional
         The eq.-3.23 Kd of the companion run beside a Kd = 0 run (default: the thesis's
         Kd = 10 as eq. 3.23 defines it; 10000 is its x1000 reading).

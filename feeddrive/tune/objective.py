@@ -57,6 +57,7 @@ from numpy.typing import NDArray
 
 from feeddrive.checks import positive
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA
 
 __all__ = ["PARAMS", "TEST_KINDS", "OBJECTIVES", "TuneTest", "TuneProblem", "build_problem",
            "evaluate", "evaluate_chunk", "corner_deviation_um"]
@@ -209,7 +210,8 @@ class TuneProblem:
 
 
 def build_problem(machine: Any, tests: list[TuneTest] | tuple[TuneTest, ...], *,
-                  objective: str = "contour", ideal: bool = False, inertia: str = "motor",
+                  objective: str = "contour", ideal: bool = False,
+                  inertia: str = DEFAULT_INERTIA,
                   kv_min_per_s: float = 10.0,
                   accel_max_m_s2: float | None = None) -> TuneProblem:
     """Drive constants, factors and sampled references of ``tests`` on ``machine``.

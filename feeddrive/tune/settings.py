@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, check_inertia
 from feeddrive.tune.objective import OBJECTIVES, PARAMS, TuneProblem, TuneTest
 
 __all__ = ["AXES", "CONSTRAINTS", "SearchBounds", "Floors", "TuneSettings", "TuneMap",
@@ -143,8 +144,9 @@ class TuneSettings:
     floors : Floors
     ideal : bool
         Linear loop (no quantisation, saturation, current limit, friction).
-    inertia : {"motor", "total"}
-        Inertia of the speed loop (``"motor"``: the thesis's tau = 3.0 ms).
+    inertia : {"total", "motor"}
+        Inertia of the mechanics (default ``"total"``: Jt of 3.35; ``"motor"``: the
+        thesis's tau = 3.0 ms, :mod:`feeddrive.machine.inertia_rule`).
     grid_n : int
         Points per axis of each grid map (>= 2).
     maxiter, popsize : int
@@ -164,7 +166,7 @@ class TuneSettings:
     bounds: SearchBounds = field(default_factory=SearchBounds)
     floors: Floors = field(default_factory=Floors)
     ideal: bool = False
-    inertia: str = "motor"
+    inertia: str = DEFAULT_INERTIA
     grid_n: int = 7
     maxiter: int = 12
     popsize: int = 24
@@ -178,8 +180,7 @@ class TuneSettings:
         if self.objective not in OBJECTIVES:
             raise InputError(f"objective: expected one of {', '.join(OBJECTIVES)}, "
                              f"got {self.objective!r}")
-        if self.inertia not in ("motor", "total"):
-            raise InputError(f"inertia: expected one of motor, total, got {self.inertia!r}")
+        check_inertia(self.inertia)
         for name, low in (("grid_n", 2), ("maxiter", 0), ("popsize", 5), ("chunk_size", 1),
                           ("polish_iter", 0)):
             v = getattr(self, name)

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, THESIS_ASSUMPTION, THESIS_INERTIA
 from feeddrive.validate.kff_claims import corner_kff, corner_kff_contour
 from feeddrive.validate.tables import dead_band_um, kpy_quotas, quota_deviations_um
 
@@ -52,13 +53,16 @@ def _td_note(machine: Any, kd: float, kp: float, s: dict | None = None) -> str:
 
     reading = (s or {}).get("readings", {}).get("kd", "eq-3.23")
     kd_eq = kd_for_reading(kd, reading=reading)
-    c0 = derived.axis_constants(machine, "x", kp=kp, kd=0.0, kff=0.0)
-    c1 = derived.axis_constants(machine, "x", kp=kp, kd=kd_eq, kff=0.0)
+    zeta = {j: [derived.axis_constants(machine, "x", kp=kp, kd=k, kff=0.0,
+                                       inertia=j).damping_ratio for k in (0.0, kd_eq)]
+            for j in (DEFAULT_INERTIA, THESIS_INERTIA)}
+    td_s = derived.axis_constants(machine, "x", kp=kp, kd=kd_eq, kff=0.0).td_s
     how = "as 3.23 defines it is Td = 10 ms Kd/Kp" if reading == "eq-3.23" else \
         "x1000 is Td = 10 s Kd/Kp"
-    td = f"{c1.td_s * 1e6:.3g} µs" if c1.td_s < 1e-3 else f"{c1.td_s * 1e3:.3g} ms"
-    return (f"Kd = {kd:g} read {how} = {td}: linear-loop damping (motor inertia) "
-            f"{c0.damping_ratio:.3f} -> {c1.damping_ratio:.3f}")
+    td = f"{td_s * 1e6:.3g} µs" if td_s < 1e-3 else f"{td_s * 1e3:.3g} ms"
+    z, zt = zeta[DEFAULT_INERTIA], zeta[THESIS_INERTIA]
+    return (f"Kd = {kd:g} read {how} = {td}: linear-loop damping {z[0]:.3f} -> {z[1]:.3f} "
+            f"({THESIS_ASSUMPTION}: {zt[0]:.3f} -> {zt[1]:.3f})")
 
 
 def _pos_final_error(s: dict, m: Any) -> Result:

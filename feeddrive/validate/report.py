@@ -37,6 +37,7 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal, InvalidOperation
 from typing import Any
 
 from feeddrive.errors import InputError
+from feeddrive.machine.inertia_rule import DEFAULT_INERTIA, THESIS_ASSUMPTION, THESIS_INERTIA
 
 __all__ = ["VERDICTS", "THESIS_ORIGINS", "KINDS", "Row", "ValidationReport", "StudyRows",
            "printed_agrees", "printed_shown", "read_thesis_csv", "preset_value", "input_rows",
@@ -46,6 +47,12 @@ VERDICTS = ("agrees", "differs")
 #: where a row's ``thesis`` value comes from: printed in the text, or derived here from its data
 THESIS_ORIGINS = ("printed", "derived")
 KINDS = ("input", "constant", "claim", "measurement")
+#: the inertia rule of the report (issue 15 item 2): every simulation (the claims) runs with
+#: the total inertia; only the constants that are the thesis's own tau are computed under
+#: its assumption, and say so
+INERTIA_RULE = {"simulations": DEFAULT_INERTIA, "thesis_assumption": THESIS_ASSUMPTION,
+                "thesis_assumption_inertia": THESIS_INERTIA,
+                "thesis_assumption_rows": ["tau", "zeta_15000"]}
 ROW_KEYS = ("quantity", "source", "thesis", "ours", "unit", "verdict", "reason")
 
 
@@ -249,7 +256,8 @@ def constant_values(machine: Any) -> dict[str, float]:
         return derived.kp_for_feed(feed, fmax_mm_min=machine.cnc.fmax_mm_min,
                                    umax_v=dac.umax_v, kc_v_per_bit=kc)
 
-    c20480 = derived.axis_constants(machine, "x", kp=20480.0, kd=0.0, kff=0.0)
+    c20480 = derived.axis_constants(machine, "x", kp=20480.0, kd=0.0, kff=0.0,
+                                    inertia=THESIS_INERTIA)
     c2730 = derived.axis_constants(machine, "x", kp=2730.7, kd=0.0, kff=0.0)
     return {
         "Ub": derived.ub_v(m), "Ka": derived.ka(m, sl, dac),
@@ -270,9 +278,26 @@ def constant_values(machine: Any) -> dict[str, float]:
     }
 
 
+def _physics_notes(machine: Any) -> dict[str, str]:
+    """The rows computed under :data:`THESIS_ASSUMPTION`: what the total inertia gives."""
+    from feeddrive.machine import derived
+
+    c = derived.axis_constants(machine, "x", kp=20480.0, kd=0.0, kff=0.0)
+    notes = {"tau": f"τ = {c.tau_s * 1e3:.4g} ms", "zeta_15000": f"ζ = {c.damping_ratio:.3f}"}
+    assert set(notes) == set(INERTIA_RULE["thesis_assumption_rows"])
+    return notes
+
+
 def constant_rows(machine: Any) -> list[Row]:
-    """One row per line of ``chapter4-numbers.csv`` (verdict to the printed digits)."""
+    """One row per line of ``chapter4-numbers.csv`` (verdict to the printed digits).
+
+    tau and zeta_15000 are the thesis's (the rotor's J in tau_m, 3.10, as its model and
+    the motor's catalogue tau_m = 0.004 s of sec. 4.1 have it), labelled
+    :data:`THESIS_ASSUMPTION`; their reason gives the value with the total inertia Jt,
+    which every simulation of the report uses.
+    """
     ours = constant_values(machine)
+    physics = _physics_notes(machine)
     rows = []
     for rec in read_thesis_csv("chapter4-numbers.csv"):
         sym, text = rec["symbol"], rec["value"]
@@ -297,6 +322,10 @@ def constant_rows(machine: Any) -> list[Row]:
             reason = "; ".join(x for x in (
                 "not printed in the text: derived here from its data (docs/thesis.md)",
                 reason) if x)
+        if sym in physics:
+            reason = "; ".join(x for x in (
+                reason, f"{THESIS_ASSUMPTION}; with the total inertia Jt (the physics, "
+                f"as every simulation here): {physics[sym]}") if x)
         rows.append(Row(id=sym, kind="constant", quantity=rec["quantity"],
                         source=rec["source"], thesis=float(text), ours=v, unit=rec["unit"],
                         verdict=verdict(ok), reason=reason, thesis_origin=origin))
@@ -372,6 +401,7 @@ class ValidationReport:
         """The ``--json`` document (without the envelope)."""
         return {"machine": self.machine, "quick": self.quick, "counts": self.counts(),
                 "claim_counts_by_reading": self.counts_by_reading(),
+                "inertia": INERTIA_RULE,
                 "constants_agree": self.constants_agree,
                 "rows": [r.to_dict() for r in self.rows],
                 "table_5_5_fits": self.circles, "notes": list(self.notes)}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import json
 
 import pytest
@@ -113,10 +114,16 @@ def test_corner_options_share_names():
 
 
 @pytest.mark.parametrize("path", [("study", "positioning"), ("study", "circle"),
-                                  ("study", "corner"), ("tune",), ("analyze",)])
+                                  ("study", "corner"), ("tune",), ("analyze",),
+                                  ("machine", "show")])
 def test_one_inertia_default_named_in_the_help(path):
+    from feeddrive.drive.drives import drives_from_machine
+    from feeddrive.machine.inertia_rule import DEFAULT_INERTIA
+
     opt = _option(_command(*path), "inertia")
-    assert opt.default == "motor"
+    # one rule (issue 15 item 2): the physics, the same default as the API's
+    assert opt.default == DEFAULT_INERTIA == "total"
+    assert inspect.signature(drives_from_machine).parameters["inertia"].default == "total"
     assert "the default of every feeddrive command" in opt.help
 
 
@@ -145,7 +152,7 @@ def test_positioning_text_units_and_tiny_values():
     assert " um" not in summary and "µm" in summary
     assert "n/a s" not in summary and "e-1" not in summary
     assert "final error 0 µm" in summary  # a round-off 1e-12 prints as 0
-    assert "(motor inertia)" in summary
+    assert "(total inertia)" in summary
 
 
 @pytest.mark.parametrize(("n", "text"), [(0, "0 holes"), (1, "1 hole"), (2, "2 holes")])

@@ -39,12 +39,20 @@ def test_default_is_the_sampled_loop_as_simulated():
     result = run("--kp", "20480", "--json")
     a = json.loads(result.stdout)["analysis"]
     assert a["loop"] == "sampled (ZOH at Ts, as simulated)"
+    assert a["model"]["inertia"] == "total"  # the default: the total inertia Jt
+    assert a["phase_margin_deg"] == pytest.approx(32.8, abs=0.05)
+    assert a["gain_margin"] == pytest.approx(6.28, abs=0.005)
+    assert a["overshoot_percent"] == pytest.approx(38.0, abs=0.05)
+    assert a["continuous_approximation"]["phase_margin_deg"] == pytest.approx(38.6, abs=0.05)
+    text = run("--kp", "20480").stdout
+    assert "tau = 6.1273 ms (total inertia)" in text
+    assert "continuous approximation (no sampling): phase margin 38.61 deg" in text
+    # issue 15's figures, under the thesis's assumption (tau = 3.0 ms, rotor inertia only)
+    a = json.loads(run("--kp", "20480", "--inertia", "motor", "--json").stdout)["analysis"]
     assert a["phase_margin_deg"] == pytest.approx(44.8, abs=0.05)
     assert a["gain_margin"] == pytest.approx(6.47, abs=0.005)
     assert a["overshoot_percent"] == pytest.approx(23.3, abs=0.05)
     assert a["continuous_approximation"]["phase_margin_deg"] == pytest.approx(52.2, abs=0.05)
-    text = run("--kp", "20480").stdout
-    assert "continuous approximation (no sampling): phase margin 52.18 deg" in text
 
 
 def test_delay_gives_finite_gain_margin():
@@ -78,7 +86,7 @@ def test_out_writes_report(tmp_path):
 def test_bad_inertia_lists_choices():
     result = run("--inertia", "rotor")
     assert result.exit_code == 2
-    assert "'motor', 'total'" in result.stderr
+    assert "'total', 'motor'" in result.stderr
 
 
 def test_bad_preset_exit_3():
@@ -98,9 +106,10 @@ def test_conventional_kv_option():
 @pytest.mark.parametrize("args", [("--set", "x.motor.j_kgm2=1e-300"),
                                   ("--set", "x.motor.j_kgm2=1e300")])
 def test_values_no_drive_has_fail_as_a_computation_not_an_internal_error(args):
-    # a speed-loop time constant of 1e-300 s or 1e300 s: the ZOH discretisation is not
-    # finite; exit 4 naming the loop's constants, never 70
-    result = run(*args)
+    # a speed-loop time constant of 1e-300 s or 1e300 s (the rotor's J alone in tau_m, as
+    # --inertia motor has it): the ZOH discretisation is not finite; exit 4 naming the
+    # loop's constants, never 70
+    result = run(*args, "--inertia", "motor")
     assert result.exit_code == 4, result.output
     assert "cannot be analysed numerically" in result.stderr
     assert "tau = 1.154e" in result.stderr and "Traceback" not in result.stderr

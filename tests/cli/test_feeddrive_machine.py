@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 from click.testing import CliRunner
@@ -37,7 +38,12 @@ def test_show_json_values_match_thesis():
     d, mo = doc["derived"], doc["moments"]
     # docs/thesis.md table, to the printed digits (see tests/feeddrive/machine/test_derived.py)
     assert round(d["kv_per_s"], 2) == 43.67
-    assert round(d["alpha"], 4) == 0.7695 and round(d["tau_s"] * 1e3, 4) == 3.0009
+    # tau with the total inertia (the default): the thesis's 3.0009 ms x Jt / J (4.15, 4.1)
+    assert d["inertia"] == "total"
+    assert round(d["alpha"], 4) == 0.7695
+    assert d["tau_s"] * 1e3 == pytest.approx(3.0009 * 53.0884 / 26.0, abs=5e-4)
+    thesis = show_json("--kp", "2730.7", "--inertia", "motor")["derived"]
+    assert round(thesis["tau_s"] * 1e3, 4) == 3.0009 and thesis["inertia"] == "motor"
     assert round(d["k1_rad_per_v_s"], 3) == 32.923 and d["blu_um"] == pytest.approx(4.0)
     assert d["kp_for_feed"] == pytest.approx(20480.0)  # default feed: 15000 mm/min
     assert round(mo["rapid"]["static_nm"], 4) == 1.6304
@@ -50,8 +56,13 @@ def test_show_json_values_match_thesis():
 def test_show_kp_and_feed_options():
     doc = show_json("--kp", "20480", "--feed", "2000")
     assert round(doc["derived"]["kv_per_s"], 1) == 327.5
-    assert round(doc["derived"]["damping_ratio"], 2) == 0.50
+    # 1 / (2 sqrt(Kv tau)) with tau = 6.1273 ms (total inertia, the default)
+    assert doc["derived"]["damping_ratio"] == pytest.approx(
+        1 / (2 * math.sqrt(327.49309 * 6.12734e-3)), rel=1e-5)
     assert round(doc["derived"]["kp_for_feed"], 1) == 2730.7
+    # docs/thesis.md's 0.50: the thesis's assumption (tau = 3.0 ms, rotor inertia only)
+    doc = show_json("--kp", "20480", "--feed", "2000", "--inertia", "motor")
+    assert round(doc["derived"]["damping_ratio"], 2) == 0.50
 
 
 def test_show_set_override_and_y_axis():

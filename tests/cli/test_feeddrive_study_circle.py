@@ -28,8 +28,11 @@ def test_accdec_radius_change_is_not_judged_against_the_no_filter_figure():
     # loop without a filter; with a filter there is nothing in the text to compare with.
     doc = run("--kp", "2730.7", "--accdec", "exponential", "--t1", "0.032")
     e = _radius_entry(doc)
-    assert e["ours"] == pytest.approx(-27.4, abs=0.5)
+    assert e["ours"] == pytest.approx(-24.5, abs=0.5)  # total inertia (the default)
     assert e["agree"] is None
+    motor = _radius_entry(run("--kp", "2730.7", "--accdec", "exponential", "--t1", "0.032",
+                              "--inertia", "motor"))
+    assert motor["ours"] == pytest.approx(-27.4, abs=0.5) and motor["agree"] is None
     assert "acc/dec" in e["note"] and "not compared" in e["note"]
     # no entry of sec. 4.6.4 gets a verdict: the text's circle runs without a filter
     assert all(x["agree"] is None for x in doc["thesis"])
@@ -39,11 +42,15 @@ def test_radius_change_is_judged_against_the_figure_it_names():
     # without a filter: ours (nonlinear loop, friction) against the stated -7.2 µm, 20 %
     doc = run("--kp", "2730.7")
     e = _radius_entry(doc)
-    assert "-7.2" in e["thesis"]
+    assert "-7.2" in e["thesis"] and "the thesis's assumption (τ = 3.0 ms" in e["thesis"]
     assert e["agree"] is (abs(e["ours"] - THESIS_RADIUS_UM) <= 0.2 * abs(THESIS_RADIUS_UM))
-    # the ideal (linear, sampled) loop loses 6.7 µm: within 20 % of -7.2
-    ideal = _radius_entry(run("--kp", "2730.7", "--ideal"))
+    # the -7.2 µm is a closed form with the rotor's inertia only: the ideal (linear,
+    # sampled) loop with it loses 6.7 µm, within 20 %; with the total inertia (the default,
+    # tau = 6.13 ms) it loses 3.84 µm: it differs
+    ideal = _radius_entry(run("--kp", "2730.7", "--ideal", "--inertia", "motor"))
     assert ideal["ours"] == pytest.approx(-6.74, abs=0.05) and ideal["agree"] is True
+    ideal = _radius_entry(run("--kp", "2730.7", "--ideal"))
+    assert ideal["ours"] == pytest.approx(-3.84, abs=0.05) and ideal["agree"] is False
 
 
 def test_text_output_says_not_compared():

@@ -54,7 +54,7 @@ def test_closed_form_through_the_cli():
     # first-order axes (tau ~ 1e-9 s), feed steps, corner on sample 40: the sampled
     # closed form is exact to the tau effect (1e-5 relative)
     res = run("--kp", "20480", "--mode", "continuous", "--accel", "inf", "--leg-mm", "10",
-              "--ideal", *TINY_J, "--json")
+              "--ideal", *TINY_J, "--inertia", "motor", "--json")  # the rotor's J only
     assert res.exit_code == 0, res.output
     doc = json.loads(res.stdout)
     assert doc["settings"]["accel_mm_s2"] == "inf"
@@ -82,7 +82,9 @@ def test_out_report(tmp_path):
     doc = json.loads((out / "report.json").read_text())
     pred = read_predicted(out / "predicted.csv")
     assert len(pred) == doc["n_samples"]
-    assert pred.contour_error_um.max() == pytest.approx(
+    # the deviation is the largest |contour error| (outside the turn with the total inertia:
+    # X stops short of the corner in its friction dead band)
+    assert abs(pred.contour_error_um).max() == pytest.approx(
         doc["runs"]["exact_stop"]["corner_deviation_um"], abs=1e-6)  # %.6f in the CSV
     md = (out / "report.md").read_text()
     assert "## Beside the thesis" in md and "![corner_exact_stop.png](corner_exact_stop.png)" in md

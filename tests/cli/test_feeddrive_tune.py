@@ -37,9 +37,13 @@ def test_json_document_keys(runner):
     assert {"peak_current_a", "imax_a", "damping_ratio", "binding"} <= set(c)
     assert c["imax_a"] == 132.0
     assert c["binding"] == "damping_ratio"
-    # the current setting: Kp 2730.7 of the preset
+    # the current setting: Kp 2730.7 of the preset. With the total inertia (the default) its
+    # loop is underdamped (zeta 1 / (2 sqrt(Kv tau)) = 0.97 on X, 0.92 on Y, below the floor
+    # 1): infeasible, and the recommendation on the damping floor loses more radius than it
     assert doc["current"]["x"]["kp"] == pytest.approx(2730.7)
-    assert doc["recommended"]["objective_um"] < doc["current"]["objective_um"]
+    assert doc["current_feasible"] is False
+    assert min(c["damping_ratio"].values()) >= 1.0
+    assert doc["recommended"]["objective_um"] > doc["current"]["objective_um"]
 
 
 def test_text_and_report(runner, tmp_path):
@@ -69,9 +73,11 @@ def test_bad_test_name_exits_2(runner):
 def test_program_option(runner, tmp_path):
     nc = tmp_path / "sq.nc"
     nc.write_bytes(b"G21 G90 G64\nG00 X0 Y0\nM03\nG01 X8. F3000.\nY8.\nX0.\nY0.\nM05\nM30\n")
+    # the damping floor out of the way (with the total inertia, Kv 40-60 is zeta 0.8-1.0):
+    # this test is about the acceleration constraint
     args = ["tune", "--program", str(nc), "--ideal", "--matched", "--td-range", "0", "0",
             "--ff-range", "0", "0", "--kv-range", "40", "60", "--grid", "2", "--maxiter", "1",
-            "--popsize", "5", "--json"]
+            "--popsize", "5", "--damping-min", "0.7", "--json"]
     # the preset with the feed kept through corners (its own rule is Fanuc-type "angle")
     keep = tmp_path / "keep.toml"
     keep.write_text(data_path("machines/mazak-stx48.toml").read_text().replace(

@@ -70,8 +70,13 @@ def test_sample_verification(sample_doc):
     assert ver["before"]["amplitude_um"] == pytest.approx(ver["measured_amplitude_um"],
                                                           rel=0.02)
     assert abs(ver["before"]["major_axis_deg"] - 135.0) < 3.0
-    # ... and the recommended Kp removes at least 99 % of it
-    assert ver["after"]["amplitude_um"] < ver["before"]["amplitude_um"] / 100
+    # ... and the recommended Kp removes its diagonal (servo-mismatch) part: what stays is the
+    # axial 2-lobe of the axes' unequal inertia (the preset's heavier Y table: tau 6.71 ms
+    # against X's 6.13 ms with the total inertia), the linear loop's closed form, on Y
+    assert ver["after"]["amplitude_um"] == pytest.approx(
+        ver["after"]["closed_form_amplitude_um"], rel=1e-3)
+    assert abs(ver["after"]["major_axis_deg"] - 90.0) < 3.0
+    assert ver["after"]["amplitude_um"] < ver["before"]["amplitude_um"] / 10
     assert ver["plant_kv_factor"]["x"] == pytest.approx(1.0)
     assert ver["plant_kv_factor"]["y"] < 1.0
 
@@ -91,7 +96,12 @@ def test_cw_circle_with_x_lagging(tmp_path):
     assert sm["recommended_kp_ratio_y_over_x"] == pytest.approx(KVX / kvy, rel=1e-4)
     assert sm["recommended_kp_ratio_y_over_x"] < 1
     ver = doc["verification"]
-    assert ver["after"]["amplitude_um"] < ver["before"]["amplitude_um"] / 100
+    # the diagonal part goes; the axial 2-lobe of the preset's unequal inertias stays (its
+    # closed form, on Y: see test_sample_verification)
+    assert ver["after"]["amplitude_um"] == pytest.approx(
+        ver["after"]["closed_form_amplitude_um"], rel=1e-3)
+    assert abs(ver["after"]["major_axis_deg"] - 90.0) < 3.0
+    assert ver["after"]["amplitude_um"] < ver["before"]["amplitude_um"] / 10
 
 
 def test_kerf_compensated_circle(tmp_path):

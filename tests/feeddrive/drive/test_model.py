@@ -40,10 +40,20 @@ def test_poles_closed_form(fast):
     assert fast.stable
 
 
-def test_thesis_kv_and_damping(fast):
-    # docs/thesis.md: Kv = 327.5 1/s, damping 0.50 at Kp = 20480
-    assert round(fast.model.kv_per_s, 1) == 327.5
-    assert round(fast.damping_ratio, 2) == 0.50
+def test_thesis_kv_and_damping(mazak, fast):
+    # docs/thesis.md: Kv = 327.5 1/s, damping 0.50 at Kp = 20480 under the thesis's
+    # assumption (tau = 3.0 ms, rotor inertia only)
+    thesis = model.analyze_axis(mazak, "x", kp=20480, inertia="motor")
+    assert round(thesis.model.kv_per_s, 1) == 327.5
+    assert round(thesis.damping_ratio, 2) == 0.50
+    # the default is the physics: Jt = 53.0884e-4 kg m2 (4.15) in tau_m = R J / (R B + Kt Kemf)
+    # (3.10), tau = alpha tau_m with alpha = 0.76954 (3.13): zeta = 1 / (2 sqrt(Kv tau))
+    tau_total = 0.7695376237 * 0.18 * 53.088431e-4 / (0.18 * 0.75e-4 + 0.6 * 0.2)
+    assert fast.model.inertia == "total"
+    assert fast.model.tau_s == pytest.approx(tau_total, rel=1e-8)
+    assert fast.damping_ratio == pytest.approx(1 / (2 * math.sqrt(327.4930927 * tau_total)),
+                                               rel=1e-8)
+    assert round(fast.damping_ratio, 3) == 0.353
 
 
 def test_margins_closed_form(fast):
@@ -69,7 +79,8 @@ def test_bandwidth_and_overshoot_closed_form(fast):
 
 
 def test_overdamped_loop_at_kp_2730(mazak):
-    a = model.analyze_axis(mazak, "x", kp=2730.7)
+    # under the thesis's tau = 3.0 ms (rotor inertia only) the P loop is overdamped
+    a = model.analyze_axis(mazak, "x", kp=2730.7, inertia="motor")
     kv, tau = a.model.kv_per_s, a.model.tau_s
     assert round(kv, 2) == 43.67
     assert a.loop_damping_ratio == pytest.approx(1 / (2 * math.sqrt(kv * tau)), rel=1e-12)
@@ -123,8 +134,8 @@ def test_speed_loop_is_3_16(mazak):
 
 
 def test_total_inertia_slows_the_loop(mazak):
-    motor = model.drive_model(mazak, "x", kp=20480)
-    total = model.drive_model(mazak, "x", kp=20480, inertia="total")
+    motor = model.drive_model(mazak, "x", kp=20480, inertia="motor")
+    total = model.drive_model(mazak, "x", kp=20480)  # the default
     # tau scales with the inertia in tau_m (3.10): Jt / Jm = 53.0884e-4 / 26e-4
     assert total.tau_s / motor.tau_s == pytest.approx(53.088431046e-4 / 26e-4, rel=1e-8)
 
@@ -136,7 +147,7 @@ def test_unstable_loop_reported(mazak):
 
 
 def test_bad_options(mazak):
-    with pytest.raises(InputError, match=r"inertia: expected one of motor, total, got 'rotor'"):
+    with pytest.raises(InputError, match=r"inertia: expected one of total, motor, got 'rotor'"):
         model.drive_model(mazak, "x", inertia="rotor")
     with pytest.raises(InputError, match=r"pade_order: expected an integer from 1 to 10"):
         model.drive_model(mazak, "x", delay=True, pade_order=0)

@@ -31,6 +31,7 @@ def zoh(z, k, tau, ts):
 
 
 @pytest.mark.parametrize(("kp", "kd", "inertia"), [(20480, 0.0, "motor"),
+                                                   (20480, 0.0, "total"),
                                                    (2730.7, 0.0, "total"),
                                                    (20480, 10.0, "motor")])
 def test_margins_equal_the_closed_form_zoh_loop(machine, kp, kd, inertia):
@@ -52,12 +53,14 @@ def test_margins_equal_the_closed_form_zoh_loop(machine, kp, kd, inertia):
     assert a.gain_crossover_rad_s == pytest.approx(w[kc], rel=1e-3)
 
 
-def test_step_overshoot_equals_the_simulated_step(machine):
-    # the figures at Kp = 20480 (motor inertia): PM 44.8, GM 6.47, overshoot 23.3 %
-    a = analyze(drive_model(machine, "x", kp=20480, sampled=True, inertia="motor"))
-    assert a.phase_margin_deg == pytest.approx(44.8, abs=0.05)
-    assert a.gain_margin == pytest.approx(6.47, abs=0.005)
-    drives = drives_from_machine(machine, axes=("x",), kp={"x": 20480}, inertia="motor")
+@pytest.mark.parametrize(("inertia", "pm", "gm"), [
+    ("motor", 44.8, 6.47),   # the figures: the thesis's tau = 3.0 ms (overshoot 23.3 %)
+    ("total", 32.8, 6.28)])  # the default, the total inertia Jt (overshoot 38.0 %)
+def test_step_overshoot_equals_the_simulated_step(machine, inertia, pm, gm):
+    a = analyze(drive_model(machine, "x", kp=20480, sampled=True, inertia=inertia))
+    assert a.phase_margin_deg == pytest.approx(pm, abs=0.05)
+    assert a.gain_margin == pytest.approx(gm, abs=0.005)
+    drives = drives_from_machine(machine, axes=("x",), kp={"x": 20480}, inertia=inertia)
     step_mm = 0.01
     n = 400
     ref = np.full((1, 1, n), step_mm)

@@ -23,14 +23,16 @@ TS = 1e-3
 @pytest.mark.parametrize(("kp", "kd", "delay"), [(2730.7, 0.0, 0), (20480.0, 0.0, 0),
                                                  (20480.0, 30.0, 0), (2e5, 0.0, 0),
                                                  (2730.7, 0.0, 2), (1e9, 0.0, 0)])
-def test_spectral_radius_equals_python_control(kp, kd, delay):
+@pytest.mark.parametrize("inertia", ["total", "motor"])
+def test_spectral_radius_equals_python_control(kp, kd, delay, inertia):
     import control
 
     m = load_machine("mazak-stx48")
-    model = drive_model(m, "x", kp=kp, kd=kd, sampled=True, delay_periods=delay)
+    model = drive_model(m, "x", kp=kp, kd=kd, sampled=True, delay_periods=delay,
+                        inertia=inertia)
     poles = control.feedback(discrete_open_loop(model), 1).poles()
     expected = float(np.max(np.abs(poles)))
-    d = drives_from_machine(m, axes=("x",), kp=kp, kd=kd, inertia="motor")
+    d = drives_from_machine(m, axes=("x",), kp=kp, kd=kd, inertia=inertia)
     rho = float(loop_spectral_radius(d, ts_s=m.cnc.ts_s, delay=delay)[0, 0])
     assert rho == pytest.approx(expected, rel=1e-6)   # the same poles, two constructions
 

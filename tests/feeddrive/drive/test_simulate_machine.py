@@ -31,9 +31,11 @@ def test_drive_constants_from_the_preset(machine):
     c = derived.axis_constants(machine, "x", kp=20480)
     assert d.kv_per_s[0, 0] == pytest.approx(c.kv_per_s, rel=1e-12)
     assert d.blu_m[0, 0] == pytest.approx(4e-6, rel=1e-12)
+    assert d.tau_s[0, 0] == pytest.approx(c.tau_s, rel=1e-12)  # one default inertia: total
     # the thesis's tau uses the motor's J (3.0 ms); with Jt it doubles
     dm = drives_from_machine(machine, axes="x", inertia="motor")
-    assert dm.tau_s[0, 0] == pytest.approx(c.tau_s, rel=1e-12)
+    cm = derived.axis_constants(machine, "x", kp=20480, inertia="motor")
+    assert dm.tau_s[0, 0] == pytest.approx(cm.tau_s, rel=1e-12)
     assert d.tau_s[0, 0] / dm.tau_s[0, 0] == pytest.approx(53.0884e-4 / 0.26e-2, rel=1e-4)
 
 

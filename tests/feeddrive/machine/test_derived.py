@@ -188,7 +188,8 @@ def test_encoder_transmission_blu(x):
 # ---------------------------------------------------------------- Kv and damping
 @pytest.mark.parametrize(("kp", "kv", "zeta"), [(2730.7, "43.67", None), (20480, "327.5", "0.50")])
 def test_kv_and_damping(mazak, kp, kv, zeta):
-    c = derived.axis_constants(mazak, "x", kp=kp)
+    # docs/thesis.md's zeta 0.50 is the thesis's assumption (tau = 3.0 ms, rotor inertia only)
+    c = derived.axis_constants(mazak, "x", kp=kp, inertia="motor")
     printed(c.kv_per_s, kv)
     if zeta is not None:
         printed(c.damping_ratio, zeta)

@@ -34,13 +34,21 @@ def machine():
 
 
 @pytest.fixture(scope="module")
-def ideal_equal(machine):
-    return circle_study(machine, CircleSettings(kp=KP, ideal=True))
+def equal():
+    # equal axes: under the total inertia (the default) Y's heavier table (600 kg, an
+    # ASSUMPTION of the preset) gives it a larger Jt and tau (6.71 ms vs 6.13 ms); with X's
+    # mass the two axes are the same loop, the closed forms of one axis below apply to both
+    return load_machine("mazak-stx48", overrides=("y.load.mass_kg=400",))
 
 
-def control_gain(machine, kp):
+@pytest.fixture(scope="module")
+def ideal_equal(equal):
+    return circle_study(equal, CircleSettings(kp=KP, ideal=True))
+
+
+def control_gain(machine, kp, inertia="total"):
     """|T(e^{jwTs})| of the P loop with a ZOH plant Kg K1 / (s (1 + tau s)) (python-control)."""
-    d = drives_from_machine(machine, axes=("x",), kp=kp, inertia="motor", duty="cutting")
+    d = drives_from_machine(machine, axes=("x",), kp=kp, inertia=inertia, duty="cutting")
     ts = machine.cnc.ts_s
     plant = ct.tf([float(d.kg_m_per_rad[0, 0] * d.k1_rad_per_v_s[0, 0])],
                   [float(d.tau_s[0, 0]), 1.0, 0.0])
@@ -49,7 +57,8 @@ def control_gain(machine, kp):
     return abs(complex(loop(np.exp(1j * w * ts)))), d
 
 
-def test_ideal_radius_loss_matches_sampled_data_closed_form(machine, ideal_equal):
+def test_ideal_radius_loss_matches_sampled_data_closed_form(equal, ideal_equal):
+    machine = equal
     gain, d = control_gain(machine, KP)
     expected_um = -R * (1 - gain) * 1000
     doc = ideal_equal.to_dict()
@@ -63,13 +72,25 @@ def test_ideal_radius_loss_matches_sampled_data_closed_form(machine, ideal_equal
     assert doc["radial_error_um"]["mean"] == pytest.approx(-R * (1 - abs(lp / (1 + lp))) * 1e3,
                                                            rel=1e-3)
     assert doc["kv_per_s"]["x"] == pytest.approx(43.67, abs=0.01)  # docs/thesis.md: Kv = 43.67 1/s
-    assert doc["tau_s"]["x"] == pytest.approx(3.0009e-3, rel=1e-4)  # docs/thesis.md: 3.0009 ms
+    # the default is the total inertia: the thesis's tau 3.0009 ms (docs/thesis.md) x Jt / J
+    assert doc["tau_s"]["x"] == pytest.approx(3.0009e-3 * 53.0884e-4 / 26e-4, rel=1e-4)
     # contour error of a ccw circle: + left = + for a radius loss
     assert doc["contour_error_um"]["max_abs"] == pytest.approx(-doc["radial_error_um"]["min"],
                                                                rel=1e-9)
     # following error: the lag v/Kv of a P loop
     assert doc["following_error_um"]["x_max"] == pytest.approx(F / 60 / kv * 1e3, rel=0.01)
     assert doc["ellipse"]["amplitude_um"] < 1e-3  # equal axes: no 2-lobe term
+
+
+def test_thesis_radius_loss_under_its_assumption(machine):
+    # the thesis's assumption (tau = 3.0 ms, rotor inertia only), explicitly: the independent
+    # review's 6.74058 µm (issue 15) and python-control's ZOH loop of the same tau
+    gain, d = control_gain(machine, KP, inertia="motor")
+    assert float(d.tau_s[0, 0]) == pytest.approx(3.0009e-3, rel=1e-4)  # docs/thesis.md
+    doc = circle_study(machine, CircleSettings(kp=KP, ideal=True, inertia="motor")).to_dict()
+    assert doc["radial_error_um"]["mean"] == pytest.approx(-R * (1 - gain) * 1000, rel=1e-3)
+    assert doc["radial_error_um"]["mean"] == pytest.approx(-6.74058, abs=5e-3)
+    assert doc["tau_s"]["x"] == pytest.approx(3.0009e-3, rel=1e-4)
 
 
 @pytest.mark.parametrize("direction, axis_deg", [("ccw", 45.0), ("cw", 135.0)])
@@ -85,9 +106,10 @@ def test_unequal_gains_give_ellipse_on_diagonal(machine, direction, axis_deg):
 
 
 @pytest.mark.parametrize("kind", ["exponential", "linear"])
-def test_accdec_filter_adds_its_gain(machine, kind):
+def test_accdec_filter_adds_its_gain(equal, kind):
     from feeddrive.cnc.acceldec import radius_reduction_exact_mm
 
+    machine = equal
     t1 = 0.032
     plain, _ = control_gain(machine, KP)
     w = F / 60 / R
@@ -134,7 +156,7 @@ def test_predicted_path_consistent(ideal_equal):
 def test_settings_rejections(machine):
     with pytest.raises(InputError, match="direction: expected one of ccw, cw"):
         CircleSettings(direction="left")
-    with pytest.raises(InputError, match="inertia: expected one of motor, total"):
+    with pytest.raises(InputError, match="inertia: expected one of total, motor"):
         CircleSettings(inertia="rotor")
     with pytest.raises(InputError, match="radius_mm: must be a finite number > 0"):
         CircleSettings(radius_mm=-1.0)

@@ -21,7 +21,8 @@ from feeddrive.studies.corner_settings import CornerSettings
 
 V = 250.0  # 15000 mm/min in mm/s
 KV = 327.49309265  # Kp = 20480 on the ST-X48 (docs/thesis.md)
-TINY_J = ["axes.x.motor.j_kgm2=1e-9", "axes.y.motor.j_kgm2=1e-9"]  # tau ~ 1e-9 s
+TINY_J = ["axes.x.motor.j_kgm2=1e-9", "axes.y.motor.j_kgm2=1e-9"]  # tau ~ 1e-9 s with
+# inertia="motor" (the rotor's J only; the total inertia keeps the screw's and the table's)
 
 
 @pytest.fixture(scope="module")
@@ -31,6 +32,14 @@ def machine():
 
 @pytest.fixture(scope="module")
 def ideal_both(machine):
+    # the thesis's assumption (tau = 3.0 ms, rotor inertia only), explicitly: zeta 0.50 of
+    # docs/thesis.md, and X and Y the same loop (under the total inertia Y's table is heavier)
+    return corner_study(machine, CornerSettings(kp=20480, mode="both", ideal=True,
+                                                inertia="motor"))
+
+
+@pytest.fixture(scope="module")
+def ideal_total(machine):
     return corner_study(machine, CornerSettings(kp=20480, mode="both", ideal=True))
 
 
@@ -85,7 +94,7 @@ def test_simulator_matches_sampled_closed_form():
     # sample (10 mm / (250 mm/s * 1 ms) = 40). Exact but for tau: 1e-5 relative.
     m = load_machine("mazak-stx48", overrides=TINY_J)
     s = corner_study(m, CornerSettings(kp=20480, mode="continuous", accel_mm_s2=math.inf,
-                                       leg_mm=10.0, ideal=True, dwell_s=0.0))
+                                       leg_mm=10.0, ideal=True, dwell_s=0.0, inertia="motor"))
     d = s.to_dict()
     dev = d["runs"]["continuous"]["corner_deviation_um"]
     assert dev == pytest.approx(d["closed_form"]["sampled_first_order_corner_um"], rel=1e-5)
@@ -98,7 +107,7 @@ def test_simulator_first_order_v_over_e_kv():
     # within 0.1 %
     m = load_machine("mazak-stx48", overrides=[*TINY_J, "cnc.ts_s=2e-6"])
     s = corner_study(m, CornerSettings(kp=20480, mode="continuous", accel_mm_s2=math.inf,
-                                       leg_mm=8.0, ideal=True, dwell_s=0.0))
+                                       leg_mm=8.0, ideal=True, dwell_s=0.0, inertia="motor"))
     d = s.to_dict()
     dev = d["runs"]["continuous"]["corner_deviation_um"]
     assert dev == pytest.approx(V / (math.e * d["kv_per_s"]["x"]) * 1000.0, rel=1e-3)
@@ -165,25 +174,28 @@ def test_oscillation_invariants(values, scale):
 
 
 # ------------------------------------------------------------------ the study
-def test_linear_loop_against_scipy(ideal_both):
-    # the ideal run of the real loop (tau = 3 ms, Kv = 327.5 1/s) against an independent
-    # discrete closed loop: ZOH plant Kg K1 / (s (1 + tau s)), u_k = kp (r_k - x_k)
+@pytest.mark.parametrize("inertia", ["total", "motor"])
+def test_linear_loop_against_scipy(ideal_both, ideal_total, inertia):
+    # the ideal run of the real loop (Kv = 327.5 1/s; tau per axis: 6.13 / 6.71 ms with the
+    # total inertia, 3.0 ms with the rotor's) against an independent discrete closed loop:
+    # ZOH plant Kg K1 / (s (1 + tau s)), u_k = kp (r_k - x_k)
     from scipy.signal import cont2discrete, dlsim
 
     m = load_machine("mazak-stx48")
     from feeddrive.drive.simulate import drives_from_machine
 
-    d = drives_from_machine(m, axes=("x", "y"), kp=20480, duty="cutting", inertia="motor")
-    kp, k1, kg, tau = (float(getattr(d, n)[0, 0]) for n in (
-        "kp_v_per_m", "k1_rad_per_v_s", "kg_m_per_rad", "tau_s"))
-    num, den, _ = cont2discrete(([kg * k1], [tau, 1.0, 0.0]), 1e-3, method="zoh")
-    num = np.ravel(num)
-    num = num[np.argmax(num != 0):] if np.any(num) else num
-    cl_num = kp * np.ravel(num)
-    cl_den = np.polyadd(np.ravel(den), cl_num)
+    d = drives_from_machine(m, axes=("x", "y"), kp=20480, duty="cutting", inertia=inertia)
+    study = ideal_total if inertia == "total" else ideal_both
     for mode in ("exact-stop", "continuous"):
-        run = ideal_both.run(mode)
+        run = study.run(mode)
         for i in range(2):
+            kp, k1, kg, tau = (float(getattr(d, n)[0, i]) for n in (
+                "kp_v_per_m", "k1_rad_per_v_s", "kg_m_per_rad", "tau_s"))
+            num, den, _ = cont2discrete(([kg * k1], [tau, 1.0, 0.0]), 1e-3, method="zoh")
+            num = np.ravel(num)
+            num = num[np.argmax(num != 0):] if np.any(num) else num
+            cl_num = kp * np.ravel(num)
+            cl_den = np.polyadd(np.ravel(den), cl_num)
             _, x = dlsim((cl_num, cl_den, 1e-3), run.reference_mm[:, i])
             assert np.max(np.abs(x[:, 0] - run.position_mm[:, i])) < 1e-9  # mm
 
@@ -225,9 +237,9 @@ def test_kd_kff_as_the_units_read_them(ideal_both):
     assert thesis["X deviation sense (outer corner)"]["agree"] is True
 
 
-def test_inner_corner_flips_material_sense(machine, ideal_both):
+def test_inner_corner_flips_material_sense(machine, ideal_total):
     inner = corner_study(machine, CornerSettings(kp=20480, ideal=True, corner="inner"))
-    a = ideal_both.to_dict()["runs"]["exact_stop"]
+    a = ideal_total.to_dict()["runs"]["exact_stop"]
     b = inner.to_dict()["runs"]["exact_stop"]
     assert b["corner_deviation_um"] == a["corner_deviation_um"]  # same path
     assert b["axis_deviation_um"]["x"]["extreme"] == -a["axis_deviation_um"]["x"]["extreme"]
@@ -294,9 +306,10 @@ def test_exact_stop_with_an_in_position_check(machine):
     assert worst[kc] <= 5.0 < worst[kc - 1]
     assert run.summary["corner_time_s"] == pytest.approx(
         plain.run("exact-stop").summary["corner_time_s"] + wait, abs=1e-12)
-    # the corner is turned with X in position: within the band (without: 23.8 µm)
+    # the corner is turned with X in position: within the band (without: 13.9 µm with the
+    # total inertia, 23.8 µm with the rotor's only)
     assert run.summary["corner_deviation_um"] <= 5.0
-    assert plain.run("exact-stop").summary["corner_deviation_um"] > 4 * 5.0
+    assert plain.run("exact-stop").summary["corner_deviation_um"] > 2 * 5.0
     # every controller set of the sweep gets its own wait; continuous mode has none
     assert all(s["in_position_wait_s"] > 0 for s in checked.to_dict()["sweep"]["exact_stop"])
     assert checked.run("continuous").summary["in_position_wait_s"] is None

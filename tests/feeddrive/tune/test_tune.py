@@ -20,14 +20,28 @@ R_MM, F_MM_MIN = 5.0, 3000.0
 SMALL = (TuneTest(kind="circle", radius_mm=R_MM, feed_mm_min=F_MM_MIN),)
 
 
+EQUAL = ("y.load.mass_kg=400",)  # Y's table as heavy as X's: equal Jt, equal axes
+
+
 @pytest.fixture(scope="module")
 def machine():
     return load_machine("mazak-stx48")
 
 
+@pytest.fixture(scope="module")
+def equal():
+    # matched axes: with the total inertia (the default) Y's heavier table (600 kg, an
+    # ASSUMPTION of the preset) gives it a larger tau; with X's mass both are one loop
+    return load_machine("mazak-stx48", overrides=EQUAL)
+
+
 def _tau(machine, axis="x"):
+    """tau = alpha R Jt / (R B + Kt Kemf) (3.10-3.12 with Jt of 3.35: the default inertia)."""
+    from feeddrive.machine import moments
+
     ax = machine.axis(axis)
-    return derived.tau_s(ax.motor, ax.speed_loop, machine.dac)
+    return derived.tau_s(ax.motor, ax.speed_loop, machine.dac,
+                         j_kgm2=moments.inertia(ax).total_kgm2)
 
 
 def _gain(machine, kv, td=0.0, ff=0.0, axis="x"):
@@ -45,7 +59,8 @@ def _gain(machine, kv, td=0.0, ff=0.0, axis="x"):
                      omega_rad_s=F_MM_MIN / 60.0 / R_MM)
 
 
-def test_evaluate_matches_closed_form_radius_loss(machine):
+def test_evaluate_matches_closed_form_radius_loss(equal):
+    machine = equal
     # ideal loop, equal axes: the steady radius loss is R (1 - |T(jw)|) exactly (sampled
     # loop at the samples); tolerance 0.5 % of the loss (start transient decayed to
     # e^-10 of it over the measured revolution)
@@ -60,7 +75,8 @@ def test_evaluate_matches_closed_form_radius_loss(machine):
     assert ev["damping_ratio"][1, 0] == pytest.approx((1 + 80 * 0.001) / (2 * math.sqrt(80 * tau)))
 
 
-def test_search_finds_the_damping_boundary(machine):
+def test_search_finds_the_damping_boundary(equal):
+    machine = equal
     # P loop, matched axes, Kv free: the radius loss falls with Kv (Kv < 1/tau), so the
     # optimum sits on the damping floor: zeta = 1 / (2 sqrt(Kv tau)) = 1 -> Kv = 1/(4 tau)
     st = TuneSettings(tests=SMALL, ideal=True, grid_n=3, maxiter=3, popsize=5,
@@ -77,7 +93,14 @@ def test_search_finds_the_damping_boundary(machine):
     assert min(doc["constraints"]["damping_ratio"].values()) >= 1.0
     loss = R_MM * (1.0 - abs(_gain(machine, rec["x"]["kv_per_s"]))) * 1000.0
     assert rec["objective_um"] == pytest.approx(loss, rel=5e-3)
-    assert doc["improvement_percent"] > 0
+    # the preset's Kp 2730.7 (Kv 43.67 1/s) lies beyond the edge (Kv tau = 0.268 with the
+    # total inertia, zeta 0.967 < 1): infeasible, and its smaller loss makes the
+    # improvement negative, by the closed forms of both
+    cur = doc["current"]
+    assert cur["x"]["kv_per_s"] > kv_edge and not doc["current_feasible"]
+    cur_loss = R_MM * (1.0 - abs(_gain(machine, cur["x"]["kv_per_s"]))) * 1000.0
+    assert doc["improvement_percent"] == pytest.approx(
+        100.0 * (1.0 - loss / cur_loss), abs=0.5)
     # panel units through feeddrive.machine.units: Kv -> Kp of derived.kv_per_s inverted
     c = derived.axis_constants(machine, "x", kp=rec["x"]["kp"])
     assert c.kv_per_s == pytest.approx(rec["x"]["kv_per_s"], rel=1e-9)
@@ -111,7 +134,7 @@ def test_optimum_no_worse_than_grid_and_constraints_hold(machine):
     p = build_problem(machine, SMALL, kv_min_per_s=20.0)
     ref = p.references[0]
     panel = to_panel(machine, res.recommended_settings)
-    d = drives_from_machine(machine, axes=("x", "y"), duty="cutting", inertia="motor",
+    d = drives_from_machine(machine, axes=("x", "y"), duty="cutting",
                             kp={a: panel[a]["kp"] for a in "xy"},
                             kd={a: panel[a]["kd"] for a in "xy"},
                             kff={a: panel[a]["kff"] for a in "xy"})
@@ -133,7 +156,7 @@ def test_roundness_search_matches_the_axes(machine):
     # unequal Kp give the ellipse; with roundness (max - min radius) the search must
     # match the gains. Current: Kpy = 1.5 Kpx; its roundness from the closed-form steady
     # path x = R Re(Tx e^jt), y = R Im(Ty e^jt) (0.5 % tolerance: start transient)
-    m = load_machine("mazak-stx48", overrides=["y.controller.kp=4096.05"])
+    m = load_machine("mazak-stx48", overrides=["y.controller.kp=4096.05", *EQUAL])
     st = TuneSettings(tests=SMALL, ideal=True, objective="roundness", grid_n=4, maxiter=4,
                       popsize=8, bounds=SearchBounds(kv_per_s=(30, 80), td_s=(0, 0),
                                                      ff_percent=(0, 0)))

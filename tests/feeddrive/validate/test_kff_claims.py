@@ -30,15 +30,27 @@ def _kff_for_percent(m, pct):
                                    k1_rad_per_v_s=c.k1_rad_per_v_s, kg_m_per_rad=c.kg_m_per_rad)
 
 
-def test_the_corner_reports_the_y_following_error_that_kff_changes(mazak):
-    base = corner_study(mazak, CornerSettings(kp=20480.0, kd=0.0, kff=0.0, ideal=True))
-    ff = corner_study(mazak, CornerSettings(kp=20480.0, kd=0.0, ideal=True,
+@pytest.mark.parametrize(("inertia", "want0", "want1"), [
+    ("motor", 216.8, 195.4),   # issue 15's figures, under the thesis's tau = 3.0 ms
+    ("total", 219.6, 198.2)])  # the default: the total inertia Jt
+def test_the_corner_reports_the_y_following_error_that_kff_changes(mazak, inertia, want0,
+                                                                    want1):
+    base = corner_study(mazak, CornerSettings(kp=20480.0, kd=0.0, kff=0.0, ideal=True,
+                                              inertia=inertia))
+    ff = corner_study(mazak, CornerSettings(kp=20480.0, kd=0.0, ideal=True, inertia=inertia,
                                             kff=_kff_for_percent(mazak, 10.0)))
     y0 = base.summary["runs"]["exact_stop"]["following_error_um"]["y_max"]
     y1 = ff.summary["runs"]["exact_stop"]["following_error_um"]["y_max"]
-    assert y0 == pytest.approx(216.8, abs=0.05) and y1 == pytest.approx(195.4, abs=0.05)
+    assert y0 == pytest.approx(want0, abs=0.05) and y1 == pytest.approx(want1, abs=0.05)
+    # 10 % feed-forward takes 10 % off the lag v (1 - ff) / Kv of a P loop: within 0.5 %
+    # (the overshoot of the lag at the apex of the profile scales with it)
+    assert y1 / y0 == pytest.approx(0.9, abs=5e-3)
     v = math.sqrt(250.0 * 20.0)  # mm/s, the peak of the triangular feed profile
-    assert y0 == pytest.approx(v / base.summary["kv_per_s"]["y"] * 1e3, rel=0.01)
+    lag = v / base.summary["kv_per_s"]["y"] * 1e3
+    if inertia == "motor":  # tau = 3.0 ms: the peak is the ramp lag v/Kv within 1 %
+        assert y0 == pytest.approx(lag, rel=0.01)
+    else:  # tau = 6.7 ms on Y: the slower loop overshoots the ramp lag (by 1.7 %)
+        assert lag < y0 < 1.02 * lag
     q = {e["quantity"]: e for e in base.summary["thesis"]}
     assert "Y following error (exact stop), Kd 10 + Kff 0.1 [µm]" in q
 

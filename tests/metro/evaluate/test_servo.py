@@ -173,7 +173,7 @@ def test_kerf_compensated_on_feeddrive_sampled_loop(direction):
     per_kv = 2730.7 / KVX
     study = circle_study(machine, CircleSettings(
         radius_mm=R_MM, feed_mm_min=FEED, kp=50 * per_kv, kpy=40 * per_kv, ideal=True,
-        revolutions=1.25, direction=direction))
+        revolutions=1.25, direction=direction, inertia="motor"))  # tau = 3 ms on both axes
     n = int(round(2 * np.pi * R_MM / (V * machine.cnc.ts_s)))
     prof = lsci_profile(study.position_mm[-n:][::5])
     common = {"feed_mm_min": FEED, "direction": direction, "kv_nominal_per_s": KVX,
@@ -278,7 +278,10 @@ def test_verification_removes_the_simulated_ellipse():
     sm = servo_mismatch(lsci_profile(pts), feed_mm_min=FEED, kp=(2730.7, 2730.7),
                         kv_nominal_per_s=(KVX, KVX), tau_s=0.003, delay_s=0.0005,
                         nominal_radius_mm=R_MM)
-    ver = verify(load_machine("mazak-stx48"), sm)
+    # the preset with Y's table as heavy as X's: with the total inertia (the default) the
+    # preset's heavier Y (an ASSUMPTION) has its own tau, an axial 2-lobe no Kp removes
+    # (tests/cli/test_metro_diagnose.py); here the two axes differ only in their Kv
+    ver = verify(load_machine("mazak-stx48", overrides=("y.load.mass_kg=400",)), sm)
     before, after = ver["before"], ver["after"]
     # the sampled-data simulation reproduces the measured ellipse (within 2 %) ...
     assert before["amplitude_um"] == pytest.approx(sm.amplitude_um, rel=0.02)
