@@ -1,7 +1,8 @@
 """The fast path of the modal machine: plain motion blocks straight to moves.
 
-Nine blocks in ten of CAM output are plain motion blocks (:attr:`~feeddrive.cnc.tokens.Block.plain`:
-constant N, G0-G3, X, Y, Z, I, J, R and F words, each at most once), such as
+Most blocks of CAM output are plain motion blocks (all but a few in a CamBam program, seven
+in ten in an Inkscape gcodetools one; :attr:`~feeddrive.cnc.tokens.Block.plain`: constant N,
+G0-G3, X, Y, Z, I, J, R and F words, each at most once), such as
 ``G1 X40.538 Y97.8251`` or ``G3 X38.6741 Y100.845 I-0.4953 J0.0682``. :func:`run_plain` runs
 such a block as :meth:`Modal.block <feeddrive.cnc.modal.Modal.block>` would (the program
 driver, :mod:`feeddrive.cnc.interpreter`, tries it first), without its general dispatch
@@ -11,9 +12,10 @@ over every modal group, and builds the same records through the same
 
 It runs a block only in the common state (units known, G94 feed, no cutter compensation,
 G17), and only when the block is valid and moves or sets the feed plainly; everything else,
-errors and warnings included, is left to the general path by returning False before any
-state has changed. ``tests/feeddrive/cnc/test_plain.py`` checks that both paths give equal
-records, warnings and state on random programs.
+the general path's errors and warnings included, is left to the general path by returning
+False before any state has changed (the arcs' own checks and warnings are the shared ones
+of :mod:`feeddrive.cnc.arc_words`). ``tests/feeddrive/cnc/test_plain.py`` checks that both
+paths give equal records, warnings and errors on random programs and the corpus.
 """
 
 from __future__ import annotations
