@@ -238,7 +238,7 @@ def _evaluate(path: Path, spec: dict[str, Any]) -> dict[str, Any]:
     base = {"n_points": cloud.n_points, "corners": corners, "error": "",
             "warnings": [f"{path.name} {p.where}: {p.message}" for p in cloud.skipped]}
     if nominal is None and corners:  # as metro report: corners only, no circle
-        return {**base, "status": "ok", "ok": True, "failed_checks": [],
+        return {**base, "feature": None, "status": "ok", "ok": True, "failed_checks": [],
                 **dict.fromkeys((*CHARACTERISTICS, "nominal_diameter_mm"))}
     ev = evaluate_circle(cloud.points, nominal=nominal, filter_upr=parse_filter(spec.get("filter")),
                          tolerance_um=spec.get("tolerance_um"), direction=spec.get("direction"),

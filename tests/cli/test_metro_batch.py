@@ -181,6 +181,7 @@ def test_corner_statistics_match_the_generated_corners(corners):
     assert res.exit_code == 0, res.stderr
     doc = json.loads(res.stdout)
     assert [s["feature"] for s in doc["statistics"]] == ["corner 1"] * 5  # no circle
+    assert {p["feature"] for p in doc["parts"]} == {None}  # a part's circle: none here
     # the rounding arc crosses the bisector R (sqrt 2 - 1) from the vertex: 103.55 ... 207.11
     want = np.array(ROUNDING_MM) * (np.sqrt(2) - 1) * 1e3
     b = _stat(doc, "bisector_deviation_um")
