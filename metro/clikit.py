@@ -250,7 +250,12 @@ class ToolkitGroup(click.Group):
                 _echo_traceback()
             code = _exit_code_of(exc)
             if code is None:
-                if isinstance(exc, OSError):
+                if isinstance(exc, MemoryError):  # the input needs more than the machine has
+                    code = EXIT_COMPUTATION
+                    message = ("out of memory: the input needs more memory than this process "
+                               "may use (the limits and the options that lower the need: "
+                               "docs/guide/limits.md)")
+                elif isinstance(exc, OSError):
                     code = EXIT_INPUT
                     message = f"{exc.strerror or exc}: {exc.filename}" if exc.filename else str(exc)
                 else:

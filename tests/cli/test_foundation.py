@@ -120,6 +120,10 @@ def _toy_group():
     def _compute():
         raise MetroComputationError("least-squares fit did not converge")
 
+    @group.command("oom")
+    def oom() -> None:
+        raise MemoryError()
+
     @group.command("bug")
     def _bug():
         raise KeyError("oops")
@@ -168,6 +172,14 @@ def test_errors_are_one_line_with_exit_code(cmd, code, message):
     assert result.exit_code == code
     assert result.stderr.strip() == message
     assert "Traceback" not in result.output
+
+
+def test_out_of_memory_is_a_computation_failure_with_a_message():
+    # the fuzz suite's memory cap gave "internal error: MemoryError:" with nothing after it
+    result = CliRunner().invoke(_toy_group(), ["oom"])
+    assert result.exit_code == 4
+    assert result.stderr.strip().startswith("metro: error: out of memory: the input needs")
+    assert "limits.md" in result.stderr
 
 
 def test_internal_error_is_70_and_asks_for_debug():
