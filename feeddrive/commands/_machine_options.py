@@ -68,7 +68,7 @@ def reading_options(func: Callable) -> Callable:
     return click.option(
         "--kd-reading", type=click.Choice(KD_READINGS), default="eq-3.23", show_default=True,
         help="How --kd is read: 'eq-3.23', Td = 10 ms Kd/Kp (3.23 as written: Kd = 10 at "
-             "Kp = 20480 is 4.9 us); 'x1000', Td = 10 s Kd/Kp (the mm/m slip of Kp's "
+             "Kp = 20480 is 4.9 µs); 'x1000', Td = 10 s Kd/Kp (the mm/m slip of Kp's "
              "label: 4.9 ms).")(func)
 
 

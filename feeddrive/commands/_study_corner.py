@@ -48,7 +48,7 @@ def summary_lines(doc: dict[str, Any]) -> list[str]:
         f"{'ideal (linear) loop' if s['ideal'] else 'nonlinear loop'}, "
         f"Ts = {doc['ts_s'] * 1e3:g} ms",
         f"  Kp x/y = {c['kp']['x']:g}/{c['kp']['y']:g} bit/mm, Kd = {c['kd']:g} "
-        f"(Td = {c['td_s']['x'] * 1e6:.3g} µs), Kff = {c['kff']:g} "
+        f"(Td = {_time_text(c['td_s']['x'])}), Kff = {c['kff']:g} "
         f"({c['ff_percent']['x']:.3g} % of ideal feed-forward); Kv x/y = "
         f"{doc['kv_per_s']['x']:.4g}/{doc['kv_per_s']['y']:.4g} 1/s, tau = "
         f"{doc['tau_s']['x'] * 1e3:.4g} ms, damping ratio {cf['damping_ratio']['x']:.3g}",
@@ -199,3 +199,8 @@ def _write_report(rep: Any, study: Any, doc: dict[str, Any]) -> None:
 
 
 __all__ = ["command", "summary_lines", "plot_names", "SCHEMA", "UNITS"]
+
+
+def _time_text(t_s: float) -> str:
+    """A derivative time in µs below 1 ms, else in ms (Td under either reading of Kd)."""
+    return f"{t_s * 1e6:.3g} µs" if t_s < 1e-3 else f"{t_s * 1e3:.3g} ms"

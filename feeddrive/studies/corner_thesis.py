@@ -55,8 +55,7 @@ def thesis_comparison(doc: dict[str, Any], st: CornerSettings) -> list[dict[str,
                "oscillation removed",
                kd10["oscillation_count"] < 2 if base["oscillation_count"] >= 2 else None,
                ("" if base["oscillation_count"] >= 2 else "no oscillation with Kd = 0 to "
-                "remove; ") + "Kd = 10 is a derivative time Td = 10 ms * Kd / Kp = "
-               f"{0.01 * 10.0 / kpx * 1e6:.3g} µs (feeddrive.machine.units)"),
+                "remove; ") + _kd10_td(st, kpx)),
         _entry("corner deviation, Kd = 10 vs 0 [µm]", kd10["corner_deviation_um"],
                f"unchanged (Kd = 0: {base['corner_deviation_um']:.3g})",
                abs(kd10["corner_deviation_um"] - base["corner_deviation_um"])
@@ -91,3 +90,14 @@ def _kff_entries(what: str, by_kff: dict[str, float]) -> list[dict]:
         _entry(f"{what}, Kd 10 + Kff 0.08 [µm]", y08, f"lowest (Kff 0.1: {y1:.4g})",
                y08 < 0.99 * min(y1, y0), "agree if 1 % below both Kff 0 and 0.1"),
     ]
+
+
+def _kd10_td(st: CornerSettings, kpx: float) -> str:
+    """The thesis's Kd = 10 as a derivative time, under the study's reading of Kd."""
+    from feeddrive.machine.units import kd_for_reading, kd_to_td_s
+
+    td = kd_to_td_s(kd_for_reading(10.0, reading=st.kd_reading), kp=kpx)
+    how = "10 ms * Kd / Kp" if st.kd_reading == "eq-3.23" else "10 s * Kd / Kp (Kd x1000)"
+    return (f"Kd = 10 is a derivative time Td = {how} = "
+            + (f"{td * 1e6:.3g} µs" if td < 1e-3 else f"{td * 1e3:.3g} ms")
+            + " (feeddrive.machine.units)")

@@ -110,3 +110,12 @@ def test_usage_errors_exit_2():
         in res.output
     res = run("--kp", "20480", "--kv", "300")
     assert res.exit_code == 2 and "give --kp or --kv, not both" in res.output
+
+
+def test_the_thesis_kd_is_shown_under_the_reading_used():
+    # Kd = 10 under the x1000 reading is Td = 4.88 ms (10 s * 10 / 20480), not 4.88 µs
+    res = CliRunner().invoke(cli, ["study", "corner", "--feed", "15000", "--kp", "20480",
+                                   "--kd-reading", "x1000", "--kd", "10"])
+    assert res.exit_code == 0, res.output
+    assert "Kd = 10000 (Td = 4.88 ms)" in res.stdout  # the eq.-3.23 value applied
+    assert "Td = 10 s * Kd / Kp (Kd x1000) = 4.88 ms" in res.stdout
