@@ -165,7 +165,16 @@ def compensate(
         else:
             comp.straight(move)
     comp.finish(moves[-1].line)
-    return [[e for q in group for e in to_elements(q)] for group in comp.out]
+    out: list[list[Line | Arc]] = []
+    tool: tuple[float, float] | None = None  # where the last element ended
+    for group in comp.out:
+        elements = []
+        for q in group:
+            for e in to_elements(q, start=tool):
+                elements.append(e)
+                tool = e.end_mm
+        out.append(elements)
+    return out
 
 
 class _Compensator:

@@ -115,32 +115,40 @@ class Queued:
         return math.hypot(self.end[0] - self.centre[0], self.end[1] - self.centre[1])
 
 
-def to_elements(q: Queued) -> list[Line | Arc]:
-    """The path elements of a finished queued move (none when it has no length).
+#: the largest gap between where an element ended and where the next one was queued that is
+#: taken as an arc's radius difference (its end off its circle, at most the reader's arc
+#: tolerance of 0.01 mm): the next element starts where the arc ended instead
+JOG_MM = 0.02
+
+
+def to_elements(q: Queued, start: Point | None = None) -> list[Line | Arc]:
+    """The path elements of a finished queued move (none when it has no length), from
+    ``start`` (where the element before ended) when it is within :data:`JOG_MM` of the
+    queued start.
 
     An arc whose end is off the circle through its start (a programmed end point off its
-    circle: the controller cuts a spiral) keeps the start radius and is closed by a chord to
-    its end, as :mod:`feeddrive.cnc.arc_words` does for uncompensated arcs.
+    circle: the controller cuts a spiral) keeps the start radius and ends on the ray to its
+    end, as :mod:`feeddrive.cnc.arc_words` does for uncompensated arcs: no closing chord
+    (it would make two false corners), the next element starts where the arc ends.
     """
+    s = q.start if start is None or math.dist(start, q.start) > JOG_MM else start
     if math.hypot(q.end[0] - q.start[0], q.end[1] - q.start[1]) <= COINCIDENT_MM:
         if q.kind == "line" or not q.full:
             return []
     if q.kind == "line":
-        return [Line(start_mm=q.start, end_mm=q.end, source_line=q.line)]
-    a0 = math.atan2(q.start[1] - q.centre[1], q.start[0] - q.centre[0])
+        if math.hypot(q.end[0] - s[0], q.end[1] - s[1]) <= 1e-9:
+            return []
+        return [Line(start_mm=s, end_mm=q.end, source_line=q.line)]
+    a0 = math.atan2(s[1] - q.centre[1], s[0] - q.centre[0])
     coincident = math.hypot(q.end[0] - q.start[0], q.end[1] - q.start[1]) <= COINCIDENT_MM
     sweep = math.copysign(_TWO_PI, q.turn) if coincident else find_turn(
-        q.start, q.centre, q.turn, q.end
+        s, q.centre, q.turn, q.end
     )
-    r0 = math.hypot(q.start[0] - q.centre[0], q.start[1] - q.centre[1])
-    arc = Arc(
+    return [Arc(
         centre_mm=q.centre,
-        radius_mm=r0,
+        radius_mm=math.hypot(s[0] - q.centre[0], s[1] - q.centre[1]),
         start_angle_rad=a0,
         end_angle_rad=a0 + sweep,
         direction="ccw" if q.turn > 0 else "cw",
         source_line=q.line,
-    )
-    if math.dist(arc.end_mm, q.end) <= 1e-9:
-        return [arc]
-    return [arc, Line(start_mm=arc.end_mm, end_mm=q.end, source_line=q.line)]
+    )]

@@ -51,3 +51,20 @@ def test_a_rounded_circle_is_cut_without_slowing_down(model):
     # down for that; the closed form holds to the arc lengths' rounding
     expected = length / v + v / ACCEL_MM_S2
     assert plan.time_breakdown()["cutting_s"] == pytest.approx(expected, rel=1e-4)
+
+
+def test_a_rounded_circle_under_cutter_compensation_has_no_chords():
+    # the same 4-decimal circle cut with G41.1 (kerf compensation on the control): the
+    # compensated arcs keep their start radius too (kerf_geometry.to_elements), so no chord
+    # of a few 0.00001 mm makes false corners, and the path stays continuous
+    body = rounded_circle(72, 4).splitlines()
+    at = body.index(f"F{FEED_MM_MIN:g}") + 1
+    text = "\n".join(body[:at] + ["G41.1 D1", f"G1 X{RADIUS_MM + 1:.4f} Y0",
+                                  f"G1 X{RADIUS_MM:.4f} Y0"] + body[at:]) + "\n"
+    program = parse_gcode(text)
+    comp = [m for m in program.moves if m.comp_radius_mm > 0]
+    assert len(comp) > 70
+    tiny = [m for m in comp if m.segment.kind == "line" and m.length_mm < 0.02]
+    assert tiny == []
+    for a, b in zip(program.moves, program.moves[1:], strict=False):
+        assert math.dist(a.segment.end_mm, b.segment.start_mm) < 1e-12
