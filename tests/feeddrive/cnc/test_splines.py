@@ -56,19 +56,34 @@ def check_curve(program, points):
     assert pts[0] == pytest.approx(points[0], abs=1e-12)
     assert pts[-1] == pytest.approx(points[-1], abs=1e-12)
     # every vertex is on the curve (60 of them, evenly picked): at its parameter, found by
-    # a dense search and refined by a ternary search of the squared distance
+    # a dense search and refined by a ternary search of the squared distance; the vertices
+    # follow the curve's parameter, so each is searched after the one before (a looping
+    # curve passes near a vertex at another parameter too)
     ts = np.linspace(0, 1, 20001)
     dense = bernstein(points, ts)
+    k_prev = 0
     for v in pts[1:-1][::max(1, len(pts) // 60)]:
-        k = int(np.argmin(np.hypot(*(dense - v).T)))
-        lo, hi = ts[max(k - 1, 0)], ts[min(k + 1, len(ts) - 1)]
-        for _ in range(120):
-            a, c = lo + (hi - lo) / 3, hi - (hi - lo) / 3
-            if point_at(points, a, v) < point_at(points, c, v):
-                hi = c
-            else:
-                lo = a
-        assert math.sqrt(point_at(points, lo, v)) < 1e-9, v
+        d = np.hypot(*(dense[k_prev:] - v).T)
+        # every local minimum of the distance near v: a curve that folds back passes near
+        # a vertex twice, and the grid may favour the wrong pass
+        inner = (d[1:-1] <= d[:-2]) & (d[1:-1] <= d[2:])
+        cand = [0] + list(np.nonzero(inner)[0] + 1) + [len(d) - 1]
+        cand = [c for c in cand if d[c] <= d.min() + 1e-2]
+        best = (math.inf, 0)
+        for c in cand:  # in the curve's order: the first on which v lies is its place
+            if best[0] < 1e-9:
+                break
+            k = k_prev + c
+            lo, hi = ts[max(k - 1, 0)], ts[min(k + 1, len(ts) - 1)]
+            for _ in range(120):
+                a, b = lo + (hi - lo) / 3, hi - (hi - lo) / 3
+                if point_at(points, a, v) < point_at(points, b, v):
+                    hi = b
+                else:
+                    lo = a
+            best = min(best, (math.sqrt(point_at(points, lo, v)), k))
+        assert best[0] < 1e-9, v
+        k_prev = max(best[1] - 1, 0)
     # and the curve is within the tolerance of the lines
     worst = max(distance_to_polyline(q, pts) for q in dense[::50])
     assert worst <= SPLINE_TOLERANCE_MM * (1 + 1e-9)
