@@ -11,7 +11,9 @@ recursion and :mod:`~feeddrive.cnc.chord_error` its errors on a circle,
 point-to-point profiles and :mod:`~feeddrive.cnc.in_position` the in-position checks. Builds on
 :mod:`feeddrive.machine`; knows nothing of the drive loop.
 
-Modules: ``tokens`` · ``gcode`` (:func:`read_gcode`, :func:`parse_gcode`) · ``program`` ·
+Modules: ``tokens`` · ``gcode`` (:func:`read_gcode`, :func:`parse_gcode`) · ``interpreter`` ·
+``modal`` · ``plain`` (the fast path of plain motion blocks) · ``motion`` · ``arc_words`` ·
+``spline_words`` · ``kerf`` · ``limits`` (the reader's limits) · ``program`` ·
 ``plan`` · ``reference`` · ``path`` · ``arc`` · ``points`` · ``interpolate`` ·
 ``reference_word`` · ``chord_error`` · ``acceldec`` · ``trajectory`` · ``in_position``.
 """
