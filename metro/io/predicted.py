@@ -235,19 +235,25 @@ def _fixed_columns(x: NDArray[np.float64], decimals: int) -> tuple[NDArray[np.ui
     frac = scaled - np.floor(scaled)
     # |x * 10^d - exact| <= half an ulp < 2^-52 scaled: a tie is possible within 4e-16 x
     slow = (np.abs(frac - 0.5) <= 4e-16 * scaled) | (scaled >= 2.0 ** 52)
-    q = np.where(slow, 0.0, q).astype(np.int64)
+    q = np.where(slow, 0.0, q)  # whole numbers below 2^52: exact in floats
     groups = max(1, -(-max(len(str(int(q.max()))) if q.size else 1, decimals + 1) // 4))
     words = np.empty((x.shape[0], groups), dtype=np.uint32)
     table = _digits4()
-    for g in range(groups - 1, -1, -1):
-        q, r = np.divmod(q, 10000)
-        words[:, g] = table[r]
-    out = words.view(np.uint8)
     n_int = 4 * groups - decimals
+    # the integer part's digit count, for the leading zeros: from q / 10^d, whose floor is
+    # exact here (the quotient's fraction stays more than an ulp away from the next integer)
+    whole_part = np.floor(q / 10.0 ** decimals)
+    n_digits = np.ones(q.shape, dtype=np.intp)
+    for k in range(1, n_int):
+        n_digits += whole_part >= 10.0 ** k
+    for g in range(groups - 1, -1, -1):
+        # divmod by 10^4 in floats, exact for q < 2^52 (floor(q / 10^4) is never rounded up)
+        hi = np.floor(q / 10000.0)
+        words[:, g] = table[(q - hi * 10000.0).astype(np.intp)]
+        q = hi
+    out = words.view(np.uint8)
     whole = out[:, :n_int]
-    lead = np.logical_or.accumulate(whole != 48, axis=1)
-    lead[:, -1] = True
-    whole *= lead
+    whole *= np.arange(n_int)[None, :] >= (n_int - n_digits)[:, None]
     sign = np.where(np.signbit(x), 45, 0).astype(np.uint8)[:, None]   # "-", also -0.000
     parts = [sign, whole] + ([np.full((x.shape[0], 1), 46, np.uint8), out[:, n_int:]]
                              if decimals else [])

@@ -227,3 +227,19 @@ def test_writer_leaves_nothing_on_an_error(tmp_path, monkeypatch):
     with pytest.raises(OSError, match="disk full"):
         write_predicted_csv(tmp_path / "p.csv", sample())
     assert list(tmp_path.iterdir()) == []
+
+
+@given(st.lists(st.floats(-1e9, 1e9, allow_nan=False, allow_infinity=False), min_size=1,
+                max_size=60),
+       st.integers(-12, 9))
+@settings(max_examples=200, deadline=None)
+def test_the_fixed_point_text_is_np_savetxt_at_every_magnitude(values, exponent):
+    # the writer's digits come from float arithmetic (exact below 2^52, ties by Python):
+    # equal to np.savetxt's text for values of every size, with each column's decimals
+    import metro.io.predicted as mod
+
+    x = np.array(values) * 10.0 ** exponent
+    cols = [x, x, -x, x / 3, x * 7, np.rint(np.abs(x) % 1e7), x / 11, (np.abs(x) > 1).astype(float)]
+    buf = io.StringIO()
+    np.savetxt(buf, np.column_stack(cols), fmt=mod._FORMATS, delimiter=",")
+    assert mod._format_block(cols, ",".join(mod._FORMATS) + "\n") == buf.getvalue()
