@@ -28,7 +28,7 @@ import tempfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import click
 
@@ -150,7 +150,19 @@ def rename_exclusive(src: str | os.PathLike, dst: str | os.PathLike) -> None:
 
 
 def atomic_write(path: str | os.PathLike, data: str | bytes, *, exclusive: bool = False) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename.
+    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename
+    (:func:`atomic_stream`)."""
+    with atomic_stream(path, binary=isinstance(data, bytes), exclusive=exclusive) as fh:
+        fh.write(data)
+    return Path(path)
+
+
+@contextlib.contextmanager
+def atomic_stream(path: str | os.PathLike, *, binary: bool = False,
+                  exclusive: bool = False) -> Iterator[IO[Any]]:
+    """An open file (UTF-8 text, or ``binary``) whose content becomes ``path`` when the
+    block ends: written to a temporary file in the same folder, then renamed; on an error
+    nothing is left behind. For writers that stream (never one string of a whole file).
 
     With ``exclusive`` the final step refuses a ``path`` that exists (also one another run
     wrote meanwhile) with a usage error (exit 2) instead of replacing it. Stale temporaries
@@ -158,16 +170,15 @@ def atomic_write(path: str | os.PathLike, data: str | bytes, *, exclusive: bool 
     temporary names ``path``.
     """
     path = Path(path)
-    mode = "wb" if isinstance(data, bytes) else "w"
     clean_stale(path)
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     except OSError as exc:
         raise _named(exc, path) from None
     try:
-        text_args = {} if mode == "wb" else {"encoding": "utf-8", "newline": ""}
-        with os.fdopen(fd, mode, **text_args) as fh:
-            fh.write(data)
+        text_args = {} if binary else {"encoding": "utf-8", "newline": ""}
+        with os.fdopen(fd, "wb" if binary else "w", **text_args) as fh:
+            yield fh
         chmod_default(tmp)
         if exclusive:
             try:
@@ -180,7 +191,6 @@ def atomic_write(path: str | os.PathLike, data: str | bytes, *, exclusive: bool 
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
-    return path
 
 
 def check_new_output(path: Path | None, overwrite: bool) -> None:

@@ -55,7 +55,6 @@ import functools
 import io
 import os
 from dataclasses import dataclass
-from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
@@ -311,22 +310,10 @@ def write_predicted_csv(target: str | os.PathLike | IO[str], path: PredictedCont
     if hasattr(target, "write"):
         _write_rows(target, path, rows)
         return
-    import contextlib
-    import tempfile
+    from metro.atomic import atomic_stream
 
-    from metro.atomic import chmod_default
-
-    target = Path(target)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            _write_rows(fh, path, rows)
-        chmod_default(tmp)
-        os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    with atomic_stream(target) as fh:
+        _write_rows(fh, path, rows)
 
 
 #: Largest ``predicted.csv`` read, in bytes (512 MiB, as a G-code program).
